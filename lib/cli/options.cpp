@@ -1,0 +1,176 @@
+#include "cli/options.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+#include "base/error.hpp"
+
+namespace fracfsi {
+
+Options::Options(std::string tool, std::string synopsis, std::string purpose)
+    : tool_(std::move(tool)), synopsis_(std::move(synopsis)), purpose_(std::move(purpose)) {
+  flag("help", "print this help and exit");
+  flag("version", "print the fracfsi version and exit");
+  flag("quiet", "no progress output on stderr (errors and the summary line still print)");
+}
+
+void Options::flag(const std::string& name, const std::string& help) {
+  if (!specs_.count(name)) order_.push_back(name);
+  specs_[name] = Spec{"", help, "", true, false};
+}
+
+void Options::option(const std::string& name, const std::string& metavar, const std::string& help,
+                     const std::string& default_value, bool repeatable) {
+  if (!specs_.count(name)) order_.push_back(name);
+  specs_[name] = Spec{metavar, help, default_value, false, repeatable};
+}
+
+void Options::positionals(const std::string& metavar, const std::string& help, int min_count, int max_count) {
+  pos_metavar_ = metavar, pos_help_ = help, pos_min_ = min_count, pos_max_ = max_count;
+}
+
+void Options::output(bool required) {
+  has_output_ = true;
+  output_required_ = required;
+  option("output", "OUT.h5", "output file (written under a temporary name, renamed on success); also -o");
+}
+
+bool Options::parse(int argc, char** argv) {
+  for (int i = 0; i < argc; ++i) {
+    std::string a = argv[i];
+    const bool plain = a.find_first_of(" \t'\"$;&|()<>*?") == std::string::npos && !a.empty();
+    command_ += (i ? " " : "") + (plain ? a : "'" + a + "'");
+  }
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "-o" && has_output_) a = "--output";
+    if (a.size() > 2 && a.compare(0, 2, "--") == 0) {
+      std::string name = a.substr(2), value;
+      bool inline_value = false;
+      if (auto eq = name.find('='); eq != std::string::npos) {
+        value = name.substr(eq + 1), name = name.substr(0, eq), inline_value = true;
+      }
+      auto it = specs_.find(name);
+      if (it == specs_.end()) throw UsageError("unknown option '--" + name + "'");
+      if (it->second.is_flag) {
+        if (inline_value) throw UsageError("option '--" + name + "' takes no value");
+        values_[name].push_back("1");
+        continue;
+      }
+      if (!inline_value) {
+        if (i + 1 >= argc) throw UsageError("option '--" + name + "' needs a value (" + it->second.metavar + ")");
+        value = argv[++i];
+      }
+      if (!it->second.repeatable && values_.count(name))
+        throw UsageError("option '--" + name + "' given twice");
+      values_[name].push_back(value);
+    } else if (a.size() > 1 && a[0] == '-' && !(std::isdigit(static_cast<unsigned char>(a[1])) || a[1] == '.')) {
+      throw UsageError("unknown option '" + a + "'");
+    } else {
+      inputs_.push_back(a);
+    }
+  }
+  if (has("help")) {
+    std::cout << help_text();
+    return false;
+  }
+  if (has("version")) {
+    std::cout << tool_ << " (fracfsi) " << FRACFSI_VERSION << "\n";
+    return false;
+  }
+  if (int(inputs_.size()) < pos_min_)
+    throw UsageError("missing input " + pos_metavar_ + " (expected " + std::to_string(pos_min_) + ")");
+  if (int(inputs_.size()) > pos_max_)
+    throw UsageError("too many inputs: expected at most " + std::to_string(pos_max_) + " " + pos_metavar_);
+  if (output_required_ && !has("output")) throw UsageError("missing output: give -o OUT.h5");
+  return true;
+}
+
+bool Options::has(const std::string& name) const { return values_.count(name) > 0; }
+
+std::string Options::get(const std::string& name) const {
+  auto it = values_.find(name);
+  if (it != values_.end()) return it->second.back();
+  auto s = specs_.find(name);
+  return s == specs_.end() ? "" : s->second.default_value;
+}
+
+std::vector<std::string> Options::get_all(const std::string& name) const {
+  auto it = values_.find(name);
+  if (it != values_.end()) return it->second;
+  const std::string d = get(name);
+  return d.empty() ? std::vector<std::string>{} : std::vector<std::string>{d};
+}
+
+double Options::to_double(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
+    throw UsageError("option '--" + option + "': expected a finite number, got '" + text + "'");
+  return v;
+}
+
+double Options::get_double(const std::string& name) const { return to_double(name, get(name)); }
+
+long Options::get_int(const std::string& name) const {
+  const std::string t = get(name);
+  char* end = nullptr;
+  const long v = std::strtol(t.c_str(), &end, 10);
+  if (t.empty() || end != t.c_str() + t.size()) throw UsageError("option '--" + name + "': expected an integer, got '" + t + "'");
+  return v;
+}
+
+std::vector<std::string> Options::split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string part;
+  while (std::getline(ss, part, sep)) out.push_back(part);
+  if (!s.empty() && s.back() == sep) out.push_back("");
+  return out;
+}
+
+std::vector<double> Options::get_numbers(const std::string& name, int expect) const {
+  std::vector<double> out;
+  for (const auto& p : split(get(name), ',')) out.push_back(to_double(name, p));
+  if (expect > 0 && int(out.size()) != expect)
+    throw UsageError("option '--" + name + "': expected " + std::to_string(expect) + " comma-separated numbers, got '" +
+                     get(name) + "'");
+  return out;
+}
+
+std::pair<std::string, std::string> Options::name_value(const std::string& option, const std::string& value) {
+  auto eq = value.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw UsageError("option '--" + option + "': expected NAME=VALUE, got '" + value + "'");
+  return {value.substr(0, eq), value.substr(eq + 1)};
+}
+
+std::pair<std::string, std::vector<double>> Options::name_numbers(const std::string& option, const std::string& value) {
+  auto [name, rest] = name_value(option, value);
+  std::vector<double> v;
+  for (const auto& p : split(rest, ',')) v.push_back(to_double(option, p));
+  return {name, v};
+}
+
+std::string Options::help_text() const {
+  std::ostringstream o;
+  o << "Usage: " << tool_ << " " << synopsis_ << "\n\n" << purpose_ << "\n\n";
+  if (!pos_metavar_.empty()) o << "Inputs:\n  " << pos_metavar_ << "\n      " << pos_help_ << "\n\n";
+  o << "Options:\n";
+  if (has_output_) o << "  -o, --output OUT.h5\n      " << specs_.at("output").help << "\n";
+  for (const auto& name : order_) {
+    if (name == "output") continue;
+    const Spec& s = specs_.at(name);
+    o << "  --" << name << (s.is_flag ? "" : " " + s.metavar) << "\n      " << s.help;
+    if (!s.default_value.empty()) o << " (default: " << s.default_value << ")";
+    if (s.repeatable) o << " [repeatable]";
+    o << "\n";
+  }
+  if (!epilog_.empty()) o << "\n" << epilog_ << "\n";
+  o << "\nExit status: 0 success, 1 solver or runtime failure, 2 usage error or bad input.\n";
+  return o.str();
+}
+
+}  // namespace fracfsi

@@ -1,0 +1,72 @@
+#include "cli/tool.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+#include "base/error.hpp"
+#include "base/resources.hpp"
+
+namespace fracfsi {
+
+const std::string& Run::input(const std::string& path) {
+  for (const auto& p : prov.inputs)
+    if (p == path) return path;
+  prov.inputs.push_back(path);
+  return path;
+}
+
+void Run::log(const std::string& line) const {
+  if (!opts.quiet()) std::cerr << opts.tool() << ": " << line << "\n";
+}
+
+void Run::decide(const std::string& what, const std::string& choice) {
+  prov.decisions[what] = choice;
+  log("model: " + what + ": " + choice);
+}
+
+int run_tool(int argc, char** argv, Options& opts, const std::function<void(Run&)>& body) {
+  wall_seconds();  // start the clock
+  const std::string tool = opts.tool();
+  try {
+    if (!opts.parse(argc, argv)) return 0;
+    Run run(opts);
+    body(run);
+    char buf[96];
+    std::snprintf(buf, sizeof buf, " (%.3g s, %s peak)", wall_seconds(), human_bytes(peak_rss_bytes()).c_str());
+    std::cout << tool << ": " << (run.summary.empty() ? "done" : run.summary) << buf << std::endl;
+    return 0;
+  } catch (const UsageError& e) {
+    std::cerr << tool << ": error: " << e.what() << " (try '" << tool << " --help')\n";
+    return 2;
+  } catch (const InputError& e) {
+    std::cerr << tool << ": error: " << e.what() << "\n";
+    return 2;
+  } catch (const SolverError& e) {
+    std::cerr << tool << ": failed: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << tool << ": failed: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+Progress::Progress(const Run& run, std::string label, long total)
+    : run_(run), label_(std::move(label)), total_(total), t0_(wall_seconds()) {}
+
+void Progress::update(long done) {
+  if (run_.opts.quiet() || total_ <= 0) return;
+  const double now = wall_seconds(), el = now - t0_;
+  if (el < 2.0 || now - last_ < 1.0) return;
+  last_ = now;
+  shown_ = true;
+  const double f = double(done) / double(total_);
+  const double eta = f > 0 ? el * (1 - f) / f : 0;
+  std::fprintf(stderr, "%s: %s: %3.0f%% (ETA %.0f s)\n", run_.opts.tool().c_str(), label_.c_str(), 100 * f, eta);
+}
+
+Progress::~Progress() {
+  if (shown_ && !run_.opts.quiet())
+    std::fprintf(stderr, "%s: %s: 100%% (%.1f s)\n", run_.opts.tool().c_str(), label_.c_str(), wall_seconds() - t0_);
+}
+
+}  // namespace fracfsi

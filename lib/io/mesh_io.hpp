@@ -1,0 +1,26 @@
+// Meshes and fields in the HDF5 contract (docs/hdf5-layout.md) and mesh input from any format:
+// fracfsi .h5 or gmsh .msh, chosen by content (HDF5 signature) and extension.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "io/h5file.hpp"
+#include "mesh/field.hpp"
+#include "mesh/mesh.hpp"
+
+namespace fracfsi {
+
+void write_mesh(h5::File& f, const Mesh& m);
+Mesh read_mesh_h5(const h5::File& f);            // validated
+Mesh read_mesh(const std::string& path);         // .h5 or .msh, validated; InputError otherwise
+
+void write_field(h5::File& f, const Field& fld);
+Field read_field(const h5::File& f, const std::string& name, const Mesh& m);  // checks size vs mesh
+std::vector<std::string> field_names(const h5::File& f);
+
+// Looks up a region/boundary by name; InputError listing the known names if absent.
+const std::vector<Index>& region_cells(const Mesh& m, const std::string& name, const std::string& source);
+const std::vector<Index>& boundary_facets(const Mesh& m, const std::string& name, const std::string& source);
+
+}  // namespace fracfsi

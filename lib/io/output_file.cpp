@@ -1,0 +1,39 @@
+#include "io/output_file.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+#include "base/error.hpp"
+#include "io/xdmf_writer.hpp"
+
+namespace fracfsi {
+
+namespace {
+std::string temp_name(const std::string& path) { return path + ".tmp" + std::to_string(getpid()); }
+}  // namespace
+
+OutputFile::OutputFile(const std::string& path)
+    : path_(path), tmp_(temp_name(path)), file_(h5::File::create(tmp_)) {}
+
+OutputFile::~OutputFile() {
+  if (committed_) return;
+  file_.close();
+  std::remove(tmp_.c_str());
+}
+
+void OutputFile::commit(const Provenance& p) {
+  write_provenance(file_, p);
+  const std::string x = xdmf_path_for(path_), xb = xdmf_boundaries_path_for(path_);
+  const auto written = write_xdmf(file_, path_, temp_name(x), temp_name(xb));
+  file_.close();
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) throw InputError(path_ + ": cannot rename output into place");
+  committed_ = true;
+  for (const auto& w : written) {
+    const std::string final_name = w == temp_name(x) ? x : xb;
+    if (std::rename(w.c_str(), final_name.c_str()) != 0) throw InputError(final_name + ": cannot write sidecar");
+  }
+  if (written.size() < 2) std::remove(xb.c_str());  // no stale sidecar from an earlier run
+}
+
+}  // namespace fracfsi

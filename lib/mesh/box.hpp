@@ -1,0 +1,21 @@
+// Structured box mesher: quadrilaterals/hexahedra (or triangles/tetrahedra, each box cell split)
+// with named sides left/right (x), bottom/top (y), front/back (z, 3D only) and the region "domain".
+#pragma once
+
+#include <array>
+
+#include "mesh/mesh.hpp"
+
+namespace fracfsi {
+
+struct BoxSpec {
+  int dim = 2;
+  std::array<double, 3> lo{0, 0, 0};
+  std::array<double, 3> hi{1, 1, 1};
+  std::array<int, 3> n{1, 1, 1};  // cells per direction
+  bool simplex = false;          // split into triangles (2 per quad) / tetrahedra (6 per hex, Kuhn)
+};
+
+Mesh make_box(const BoxSpec& spec);
+
+}  // namespace fracfsi
