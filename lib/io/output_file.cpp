@@ -11,15 +11,26 @@ namespace fracfsi {
 
 namespace {
 std::string temp_name(const std::string& path) { return path + ".tmp" + std::to_string(getpid()); }
+// Errors name the output as given (-o), not the temporary file.
+h5::File create_temp(const std::string& path, const std::string& tmp) {
+  try {
+    return h5::File::create(tmp);
+  } catch (const InputError&) {
+    throw InputError(path + ": cannot create output file (missing directory or no write permission)");
+  }
+}
 }  // namespace
 
 OutputFile::OutputFile(const std::string& path)
-    : path_(path), tmp_(temp_name(path)), file_(h5::File::create(tmp_)) {}
+    : path_(path), tmp_(temp_name(path)), file_(create_temp(path, tmp_)) {}
 
 OutputFile::~OutputFile() {
   if (committed_) return;
   file_.close();
   std::remove(tmp_.c_str());
+  // commit() may have written the temporary sidecars before failing (e.g. the rename)
+  std::remove(temp_name(xdmf_path_for(path_)).c_str());
+  std::remove(temp_name(xdmf_boundaries_path_for(path_)).c_str());
 }
 
 void OutputFile::commit(const Provenance& p) {

@@ -1,0 +1,266 @@
+// Volume transfer (paper Sec. "Variational Transfer Operators"): for every cell E of the
+// destination W, the source cells whose boxes overlap E (bucket-grid search), the exact
+// intersection of each pair as simplices (lib/geom), and quadrature on it for B; D from the
+// whole cells of W. Cost: linear in the number of intersecting pairs.
+#include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <chrono>
+#include <memory>
+
+#include "base/error.hpp"
+#include "fe/quadrature.hpp"
+#include "geom/cell_intersect.hpp"
+#include "geom/search.hpp"
+#include "geom/simplex_quadrature.hpp"
+#include "transfer/cell_evaluator.hpp"
+#include "transfer/sparse_accumulator.hpp"
+#include "transfer/transfer.hpp"
+
+namespace fracfsi {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Total polynomial degree of a P1/Q1 shape function on an affine cell.
+int degree(CellType t) { return is_simplex(t) ? 1 : cell_dim(t); }
+
+std::vector<Index> selected_cells(const Mesh& m, const std::string& region, const char* what) {
+  if (!region.empty()) {
+    auto it = m.regions.find(region);
+    if (it == m.regions.end()) {
+      std::string known;
+      for (const auto& [n, ids] : m.regions) known += (known.empty() ? "" : ", ") + n;
+      throw InputError(std::string("unknown ") + what + " region '" + region + "' (known: " + known + ")");
+    }
+    return it->second;
+  }
+  std::vector<Index> all(m.num_cells());
+  for (Index c = 0; c < m.num_cells(); ++c) all[c] = c;
+  return all;
+}
+
+struct CellRef {
+  const CellBlock* block;
+  Index row;
+};
+// Same point set: every node of a is a node of b (cells of identical or partly shared meshes).
+bool same_cell(const NodeCoords& a, const NodeCoords& b) {
+  if (a.rows() != b.rows()) return false;
+  const double tol = 1e-13 * (b.colwise().maxCoeff() - b.colwise().minCoeff()).norm();
+  for (Index i = 0; i < a.rows(); ++i) {
+    bool found = false;
+    for (Index j = 0; j < b.rows() && !found; ++j) found = (a.row(i) - b.row(j)).norm() <= tol;
+    if (!found) return false;
+  }
+  return true;
+}
+
+CellRef cell_ref(const Mesh& m, Index id) {
+  auto [b, r] = m.locate_cell(id);
+  return {&m.cells[b], r};
+}
+
+}  // namespace
+
+TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, const TransferOptions& opt) {
+  if (src.dim != dst.dim)
+    throw InputError("assemble-transfer: source mesh is " + std::to_string(src.dim) + "D, destination " +
+                     std::to_string(dst.dim) + "D");
+  const int dim = dst.dim;
+  TransferOperator op;
+  op.multiplier = opt.multiplier;
+  const Index nV = src.num_points(), nW = dst.num_points();
+
+  // 1. Cells of the two volumes and the search structure over the source cells.
+  auto t0 = Clock::now();
+  const std::vector<Index> vcells = selected_cells(src, opt.src_region, "source");
+  const std::vector<Index> wcells = selected_cells(dst, opt.dst_region, "destination");
+  const std::vector<geom::Aabb> all_boxes = geom::cell_boxes(src);
+  std::vector<geom::Aabb> vboxes;
+  vboxes.reserve(vcells.size());
+  for (Index c : vcells) vboxes.push_back(all_boxes[size_t(c)]);
+  const geom::BucketGrid grid(vboxes);
+  const std::vector<geom::Aabb> wboxes = geom::cell_boxes(dst);
+  op.stats.seconds_search += since(t0);
+
+  // 2. Per destination cell: dual coefficients, D, candidates, intersections, B.
+  SparseAccumulator Bacc(nW, nV), Dacc(nW, nW);
+  Eigen::VectorXd cov = Eigen::VectorXd::Zero(nW), lumped = Eigen::VectorXd::Zero(nW);
+  std::unique_ptr<geom::CellPieces3> wp3, vp3;
+  std::unique_ptr<geom::CellPieces2> wp2, vp2;
+  if (dim == 3) wp3 = std::make_unique<geom::CellPieces3>(), vp3 = std::make_unique<geom::CellPieces3>();
+  else wp2 = std::make_unique<geom::CellPieces2>(), vp2 = std::make_unique<geom::CellPieces2>();
+  std::vector<geom::Tet> tets;
+  std::vector<geom::Triangle2> tris;
+  std::vector<geom::QuadPoint> qp;
+  std::vector<Index> cand;
+  CellEvaluator ew, ev;
+  ShapeVector Nw, Nv;
+  Eigen::MatrixXd Bloc, Aref_cache;
+  CellType aref_type = CellType::Vertex;
+  double t_int = 0, t_asm = 0;
+
+  for (Index wc : wcells) {
+    const CellRef w = cell_ref(dst, wc);
+    const CellType wt = w.block->type;
+    const int nw = nodes_per_cell(wt);
+    const NodeCoords Xw = cell_coordinates(dst, *w.block, w.row);
+    auto ta = Clock::now();
+    ew.reinit(wt, Xw);
+    // Dual coefficients: geometry independent on affine cells (A = diag(M1) M^-1 scales away).
+    Eigen::MatrixXd A;
+    if (opt.multiplier == Multiplier::Dual) {
+      if (ew.affine()) {
+        if (aref_type != wt) {
+          aref_type = wt;
+          Aref_cache = dual_coefficients(wt, cell_coordinates(dst, *w.block, w.row), 2 * degree(wt));
+        }
+        A = Aref_cache;
+      } else {
+        A = dual_coefficients(wt, Xw, 2 * degree(wt) + 2);
+      }
+    }
+    // D: lumped mass (dual) or the mass matrix (L2) of the whole cell.
+    {
+      const QuadratureRule q = rule(wt, 2 * degree(wt) + (ew.affine() ? 0 : 2));
+      NodeMatrix dN;
+      Eigen::MatrixXd M = Eigen::MatrixXd::Zero(nw, nw);
+      for (Index p = 0; p < q.size(); ++p) {
+        const Eigen::Vector3d xi = q.points.row(p).transpose();
+        shape_values(wt, xi, Nw);
+        shape_gradients(wt, xi, dN);
+        const double jw = q.weights(p) * std::abs(jacobian_determinant(jacobian(Xw, dN.topRows(nw))));
+        M += jw * Nw.head(nw) * Nw.head(nw).transpose();
+      }
+      for (int k = 0; k < nw; ++k) {
+        lumped(w.block->conn(w.row, k)) += M.row(k).sum();
+        if (opt.multiplier == Multiplier::Dual) {
+          Dacc.add(w.block->conn(w.row, k), w.block->conn(w.row, k), M.row(k).sum());
+        } else {
+          for (int j = 0; j < nw; ++j) Dacc.add(w.block->conn(w.row, k), w.block->conn(w.row, j), M(k, j));
+        }
+      }
+    }
+    t_asm += since(ta);
+
+    // Candidates.
+    auto ts = Clock::now();
+    cand.clear();
+    grid.query(wboxes[size_t(wc)], cand);
+    op.stats.seconds_search += since(ts);
+    if (cand.empty()) continue;
+    auto ti = Clock::now();
+    if (dim == 3) geom::cell_pieces(dst, wc, *wp3); else geom::cell_pieces(dst, wc, *wp2);
+    t_int += since(ti);
+
+    for (Index ci : cand) {
+      const Index vc = vcells[size_t(ci)];
+      ++op.stats.candidate_pairs;
+      // 2a. Exact intersection as simplices, quadrature points on it. Coinciding cells integrate
+      // in the reference coordinates of E instead: exact also for non-affine Q1 cells.
+      ti = Clock::now();
+      const CellRef v = cell_ref(src, vc);
+      const CellType vt = v.block->type;
+      const int order = opt.quadrature_order >= 0 ? opt.quadrature_order : degree(wt) + degree(vt);
+      double meas = 0;
+      qp.clear();
+      const NodeCoords Xv = cell_coordinates(src, *v.block, v.row);
+      if (vt == wt && !ew.affine() && same_cell(Xv, Xw)) {
+        const QuadratureRule q = rule(wt, opt.quadrature_order >= 0 ? opt.quadrature_order : 2 * degree(wt) + 2);
+        NodeMatrix dN;
+        for (Index k = 0; k < q.size(); ++k) {
+          const Eigen::Vector3d xi = q.points.row(k).transpose();
+          shape_gradients(wt, xi, dN);
+          const double jw = q.weights(k) * std::abs(jacobian_determinant(jacobian(Xw, dN.topRows(nw))));
+          const Eigen::Vector3d x = map_to_physical(wt, Xw, xi);
+          qp.push_back({{x.x(), x.y(), x.z()}, jw});
+          meas += jw;
+        }
+      } else if (dim == 3) {
+        geom::cell_pieces(src, vc, *vp3);
+        tets.clear();
+        meas = geom::intersect(*wp3, *vp3, &tets);
+        if (!(meas > 0)) { t_int += since(ti); continue; }
+        geom::append_quadrature(tets.data(), tets.size(), order, qp);
+      } else {
+        geom::cell_pieces(src, vc, *vp2);
+        tris.clear();
+        meas = geom::intersect(*wp2, *vp2, &tris);
+        if (!(meas > 0)) { t_int += since(ti); continue; }
+        geom::append_quadrature(tris.data(), tris.size(), order, qp);
+      }
+      t_int += since(ti);
+      ++op.stats.intersecting_pairs;
+      op.stats.overlap_measure += meas;
+
+      // 2b. B_loc(k, i) = sum_q w_q psi_k(x_q) phi_i(x_q).
+      ta = Clock::now();
+      const int nv = nodes_per_cell(vt);
+      ev.reinit(vt, Xv);
+      Bloc.setZero(nw, nv);
+      for (const auto& p : qp) {
+        const Eigen::Vector3d x(p.x.x, p.x.y, p.x.z);
+        ew.values(x, Nw);
+        ev.values(x, Nv);
+        Bloc.noalias() += p.w * Nw.head(nw) * Nv.head(nv).transpose();
+      }
+      for (int k = 0; k < nw; ++k) cov(w.block->conn(w.row, k)) += Bloc.row(k).sum();
+      if (opt.multiplier == Multiplier::Dual) Bloc = A * Bloc;
+      for (int k = 0; k < nw; ++k)
+        for (int i = 0; i < nv; ++i) Bacc.add(w.block->conn(w.row, k), v.block->conn(v.row, i), Bloc(k, i));
+      t_asm += since(ta);
+    }
+  }
+  op.stats.seconds_intersection = t_int;
+
+  // 3. Assemble B, D; T = D^-1 B for dual multipliers; covered nodes.
+  auto ta = Clock::now();
+  op.B = Bacc.finish();
+  op.D = Dacc.finish();
+  op.coverage = Eigen::VectorXd::Zero(nW);
+  for (Index r = 0; r < nW; ++r)
+    if (lumped(r) > 0) op.coverage(r) = std::min(1.0, std::max(0.0, cov(r) / lumped(r)));
+  op.covered.assign(size_t(nW), 0);
+  for (Index r = 0; r < nW; ++r)
+    if (op.B.outerIndexPtr()[r + 1] > op.B.outerIndexPtr()[r]) op.covered[size_t(r)] = 1;
+  if (opt.multiplier == Multiplier::Dual) {
+    op.T = op.B;
+    for (Index r = 0; r < nW; ++r) {
+      const double d = op.D.coeff(r, r);
+      for (CsrMatrix::InnerIterator it(op.T, r); it; ++it) it.valueRef() /= d;
+    }
+  }
+  t_asm += since(ta);
+  op.stats.seconds_assembly = t_asm;
+  return op;
+}
+
+Eigen::MatrixXd TransferOperator::apply(const Eigen::MatrixXd& v) const {
+  if (v.rows() != B.cols())
+    throw InputError("transfer: field has " + std::to_string(v.rows()) + " rows, the operator expects " +
+                     std::to_string(B.cols()));
+  if (multiplier == Multiplier::Dual) return T * v;
+  // L2: solve D w = B v on the covered nodes (D restricted there is SPD).
+  std::vector<Index> map(covered.size(), -1), nodes;
+  for (size_t k = 0; k < covered.size(); ++k)
+    if (covered[k]) map[k] = Index(nodes.size()), nodes.push_back(Index(k));
+  std::vector<Eigen::Triplet<double>> t;
+  for (Index r : nodes)
+    for (CsrMatrix::InnerIterator it(D, r); it; ++it)
+      if (map[size_t(it.col())] >= 0) t.emplace_back(int(map[size_t(r)]), int(map[size_t(it.col())]), it.value());
+  Eigen::SparseMatrix<double> Dc(Index(nodes.size()), Index(nodes.size()));
+  Dc.setFromTriplets(t.begin(), t.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> chol(Dc);
+  if (chol.info() != Eigen::Success) throw SolverError("transfer: the L2 mass matrix D is singular on the covered nodes");
+  const Eigen::MatrixXd rhs = B * v;
+  Eigen::MatrixXd rc(Index(nodes.size()), v.cols());
+  for (size_t k = 0; k < nodes.size(); ++k) rc.row(Index(k)) = rhs.row(nodes[k]);
+  const Eigen::MatrixXd wc = chol.solve(rc);
+  Eigen::MatrixXd w = Eigen::MatrixXd::Zero(B.rows(), v.cols());
+  for (size_t k = 0; k < nodes.size(); ++k) w.row(nodes[k]) = wc.row(Index(k));
+  return w;
+}
+
+}  // namespace fracfsi
