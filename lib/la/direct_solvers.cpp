@@ -1,0 +1,95 @@
+#include "la/direct_solvers.hpp"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/UmfPackSupport>
+#include <string>
+#include <type_traits>
+
+#include "base/error.hpp"
+#include "la/solver_checks.hpp"
+
+namespace fracfsi {
+
+namespace {
+
+using la_detail::Stopwatch;
+
+// Common part: keeps A for the residual, runs checks after each solve.
+template <class Backend>
+class DirectSolver : public LinearSolver {
+ public:
+  DirectSolver(const SolverOptions& opt, std::string name) : opt_(opt) { info_.method = std::move(name); }
+
+  void factorize(const SparseMatrix& A) override {
+    if (!try_factorize(A))
+      throw SolverError(info_.method + ": factorization failed (matrix singular" +
+                        std::string(is_cholmod() ? " or not positive definite" : "") + ", n = " +
+                        std::to_string(A.rows()) + ")");
+  }
+
+  bool try_factorize(const SparseMatrix& A) {
+    la_detail::check_matrix(A, info_.method);
+    Stopwatch sw;
+    A_ = A;
+    A_.makeCompressed();
+    configure(backend_);
+    backend_.compute(A_);
+    info_.setup_seconds = sw.seconds();
+    ok_ = backend_.info() == Eigen::Success;
+    return ok_;
+  }
+
+  Vector solve(const Vector& b) override {
+    if (!ok_) throw SolverError(info_.method + ": solve() without successful factorize()");
+    la_detail::check_rhs(A_, b, info_.method);
+    Stopwatch sw;
+    Vector x = backend_.solve(b);
+    if (backend_.info() != Eigen::Success) throw SolverError(info_.method + ": solve failed");
+    la_detail::check_finite(x, info_.method);
+    const double be = la_detail::backward_error(A_, x, b);
+    info_.residual = la_detail::relative_residual(A_, x, b);
+    info_.seconds = sw.seconds();
+    if (!(be <= opt_.max_backward_error))
+      throw SolverError(info_.method + ": inaccurate solution, backward error " + std::to_string(be) +
+                        " (matrix singular or nearly so)");
+    return x;
+  }
+
+  SolveInfo info() const override { return info_; }
+
+ private:
+  static constexpr bool is_cholmod() {
+    return !std::is_same<Backend, Eigen::UmfPackLU<SparseMatrix>>::value;
+  }
+  static void configure(Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>& s) {
+    s.cholmod().print = 0;  // "not positive definite" is reported through SolverError instead
+  }
+  static void configure(Eigen::UmfPackLU<SparseMatrix>&) {}
+
+  SolverOptions opt_;
+  SparseMatrix A_;
+  Backend backend_;
+  SolveInfo info_;
+  bool ok_ = false;
+};
+
+using Cholmod = DirectSolver<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>>;
+using Umfpack = DirectSolver<Eigen::UmfPackLU<SparseMatrix>>;
+
+}  // namespace
+
+std::unique_ptr<LinearSolver> make_cholmod_solver(const SolverOptions& opt) {
+  return std::make_unique<Cholmod>(opt, "cholmod");
+}
+
+std::unique_ptr<LinearSolver> make_umfpack_solver(const SolverOptions& opt) {
+  return std::make_unique<Umfpack>(opt, "umfpack");
+}
+
+bool try_cholmod_factorize(LinearSolver& s, const SparseMatrix& A) {
+  auto* c = dynamic_cast<Cholmod*>(&s);
+  if (!c) throw std::invalid_argument("try_cholmod_factorize: not a cholmod solver");
+  return c->try_factorize(A);
+}
+
+}  // namespace fracfsi

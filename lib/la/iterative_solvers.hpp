@@ -1,0 +1,14 @@
+// Eigen Krylov solvers behind LinearSolver (use make_solver; declared for the factory).
+#pragma once
+
+#include <memory>
+
+#include "la/linear_solver.hpp"
+
+namespace fracfsi {
+
+std::unique_ptr<LinearSolver> make_cg_solver(const SolverOptions& opt, bool incomplete_cholesky);
+std::unique_ptr<LinearSolver> make_bicgstab_solver(const SolverOptions& opt);
+std::unique_ptr<LinearSolver> make_gmres_solver(const SolverOptions& opt);
+
+}  // namespace fracfsi

@@ -1,0 +1,61 @@
+// Narrow linear-solver interface: assembly never sees the backend, so a PETSc backend can be
+// added as one more make_solver kind.
+//
+// Kinds: "cholmod"   sparse supernodal Cholesky (SPD),            Eigen::CholmodSupernodalLLT
+//        "umfpack"   sparse LU (any non-singular),                  Eigen::UmfPackLU
+//        "cg"        conjugate gradients + incomplete Cholesky (SPD)
+//        "cg-jacobi" conjugate gradients + diagonal preconditioner (SPD)
+//        "bicgstab"  BiCGSTAB + ILUT (unsymmetric)
+//        "gmres"     restarted GMRES + ILUT (unsymmetric), Eigen unsupported module
+//        "auto"      symmetric with positive diagonal -> cholmod, else (or if Cholesky fails) umfpack
+// Failure (factorization or iteration not successful, non-finite solution, direct-solve backward
+// error or iterative true residual above the SolverOptions limits) throws fracfsi::SolverError.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "la/types.hpp"
+
+namespace fracfsi {
+
+struct SolveInfo {
+  int iterations = 0;          // 0 for direct solvers
+  double residual = 0;         // relative residual |b - A x| / |b| of the last solve
+  double seconds = 0;          // wall time of the last solve
+  double setup_seconds = 0;    // wall time of the last factorize (analysis + factorization)
+  std::string method;          // e.g. "cholmod", "auto(umfpack)", "cg+ichol"
+};
+
+struct SolverOptions {
+  double tolerance = 1e-10;          // iterative: relative residual |r|/|b|
+  int max_iterations = 0;            // iterative: 0 = backend default (2n, resp. n)
+  int gmres_restart = 50;
+  double ilut_drop_tolerance = 1e-4; // bicgstab/gmres preconditioner
+  int ilut_fill_factor = 10;
+  double max_backward_error = 1e-8;  // direct: |b - A x|_inf / (|A|_inf |x|_inf + |b|_inf) above this -> SolverError
+  // iterative: true |b - A x| / |b| above factor * tolerance -> SolverError (GMRES measures the
+  // preconditioned residual and stops "successfully" on singular systems); 0 disables the check
+  double residual_check_factor = 100;
+};
+
+class LinearSolver {
+ public:
+  virtual ~LinearSolver() = default;
+  // Analyse and factorize (direct) or set up the preconditioner (iterative). The solver keeps its
+  // own copy of A (residual checks, iterative products); A may be freed afterwards.
+  virtual void factorize(const SparseMatrix& A) = 0;
+  virtual Vector solve(const Vector& b) = 0;
+  virtual SolveInfo info() const = 0;
+};
+
+// Throws std::invalid_argument for an unknown kind.
+std::unique_ptr<LinearSolver> make_solver(const std::string& kind, const SolverOptions& opt = {});
+std::vector<std::string> solver_kinds();
+
+// One-shot convenience: factorize + solve.
+Vector solve_linear(const SparseMatrix& A, const Vector& b, const std::string& kind = "auto",
+                    SolveInfo* info = nullptr);
+
+}  // namespace fracfsi
