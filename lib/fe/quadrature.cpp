@@ -1,3 +1,5 @@
+#include <map>
+#include <mutex>
 #include "fe/quadrature.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -55,7 +57,7 @@ double reference_measure(CellType type) {
   return 0;
 }
 
-QuadratureRule rule(CellType type, int order) {
+static QuadratureRule build_rule(CellType type, int order) {
   if (order < 0 || order > kMaxQuadratureOrder)
     throw std::invalid_argument("quadrature rule: order " + std::to_string(order) +
                                 " outside [0, " + std::to_string(kMaxQuadratureOrder) + "]");
@@ -123,6 +125,17 @@ QuadratureRule rule(CellType type, int order) {
       break;
   }
   return r;
+}
+
+// Rules are built once per (type, order) (Golub-Welsch eigen-solves are not free) and copied out.
+QuadratureRule rule(CellType type, int order) {
+  static std::mutex lock;
+  static std::map<std::pair<int, int>, QuadratureRule> cache;
+  const std::pair<int, int> key{int(type), order};
+  std::lock_guard<std::mutex> guard(lock);
+  auto it = cache.find(key);
+  if (it == cache.end()) it = cache.emplace(key, build_rule(type, order)).first;
+  return it->second;
 }
 
 }  // namespace fracfsi
