@@ -40,8 +40,13 @@ void Options::output(bool required) {
 bool Options::parse(int argc, char** argv) {
   for (int i = 0; i < argc; ++i) {
     std::string a = argv[i];
-    const bool plain = a.find_first_of(" \t'\"$;&|()<>*?") == std::string::npos && !a.empty();
-    command_ += (i ? " " : "") + (plain ? a : "'" + a + "'");
+    // POSIX shell quoting, so that `command` re-runs as is: safe characters bare, anything else in '...'
+    // with each ' written as '\''.
+    const bool plain = !a.empty() && a.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                                         "0123456789@%+=:,./_-") == std::string::npos;
+    std::string q = "'";
+    for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    command_ += (i ? " " : "") + (plain ? a : q + "'");
   }
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];

@@ -1,9 +1,9 @@
-#include <map>
-#include <mutex>
 #include "fe/quadrature.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 

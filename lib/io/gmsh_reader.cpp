@@ -705,9 +705,14 @@ void Parser::parse_elements2(RawMesh& m) {
   const std::int64_t imin = std::numeric_limits<int>::min(), imax = std::numeric_limits<int>::max();
   const std::size_t int_bytes = binary_ ? 4 : 2;
   std::vector<int> tags;
+  int last_phys = 0, last_group = 0;  // elements come in runs of one physical group
   auto add = [&](std::uint64_t tag, const GmshType& type, std::size_t pos) {
-    const int phys = tags.empty() ? 0 : tags[0];
-    m.elems.push_back({tag, type.id, phys != 0 ? m.intern({phys}) : 0, pos, m.conn.size()});
+    const int phys = tags.empty() ? 0 : tags[0];  // tags: physical, elementary, partitions...
+    if (phys != last_phys) {
+      last_phys = phys;
+      last_group = phys != 0 ? m.intern({phys}) : 0;
+    }
+    m.elems.push_back({tag, type.id, last_group, pos, m.conn.size()});
     for (int k = 0; k < type.nodes; ++k) {
       auto what = [&] { return "node " + std::to_string(k + 1) + " of element " + std::to_string(tag); };
       m.conn.push_back(in_data_ ? std::uint64_t(get_int(what, 0, imax))
@@ -803,7 +808,6 @@ RawMesh Parser::parse() {
       parse_names(m);
     } else if (sec == "Entities" && major_ == 4) {
       once(entities);
-      if (elements) fail_at(pos, "$Entities after $Elements");
       parse_entities(m);
     } else if (sec == "PartitionedEntities") {
       fail_at(pos, "partitioned meshes ($PartitionedEntities) are not supported; save the mesh unpartitioned");

@@ -13,6 +13,8 @@ namespace {
 std::string temp_name(const std::string& path) { return path + ".tmp" + std::to_string(getpid()); }
 // Errors name the output as given (-o), not the temporary file.
 h5::File create_temp(const std::string& path, const std::string& tmp) {
+  if (xdmf_path_for(path) == path || xdmf_boundaries_path_for(path) == path)  // e.g. -o out.xdmf
+    throw UsageError(path + ": output name is also the name of its XDMF sidecar; give an .h5 name");
   try {
     return h5::File::create(tmp);
   } catch (const InputError&) {

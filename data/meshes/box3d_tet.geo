@@ -1,0 +1,21 @@
+// 3D channel [0,2]x[0,1]x[0,1], unstructured tetrahedra.
+// Groups: fluid (volume), inlet (x=0), outlet (x=2), walls (y=0, y=1, z=0, z=1),
+// top (z=1, also in walls). Regenerate the .msh files with make_meshes.sh.
+lc = 0.5;
+Point(1) = {0, 0, 0, lc};
+Point(2) = {2, 0, 0, lc};
+Point(3) = {2, 1, 0, lc};
+Point(4) = {0, 1, 0, lc};
+Line(1) = {1, 2};
+Line(2) = {2, 3};
+Line(3) = {3, 4};
+Line(4) = {4, 1};
+Curve Loop(1) = {1, 2, 3, 4};
+Plane Surface(1) = {1};
+// out[0] = top (z=1), out[1] = volume, out[2..5] = the sides swept by lines 1..4
+out[] = Extrude {0, 0, 1} { Surface{1}; };
+Physical Surface("inlet") = {out[5]};
+Physical Surface("outlet") = {out[3]};
+Physical Surface("walls") = {1, out[0], out[2], out[4]};
+Physical Surface("top") = {out[0]};
+Physical Volume("fluid") = {out[1]};

@@ -1,0 +1,25 @@
+// Iterative solver for the stabilised equal-order Navier-Stokes Jacobian: restarted GMRES (Saad &
+// Schultz 1986) with right preconditioning by a node-block ILU(0) (Saad, Iterative Methods for
+// Sparse Linear Systems, 2nd ed. 2003, Sec. 10.3 and 10.7 on block ILU): the (d+1) x (d+1) blocks
+// of velocity and pressure at a node are factorised together, which is what makes ILU work on
+// the coupled system (PSPG gives the pressure block its diagonal; a scalar ILU(0) would pivot
+// on the small pressure entries alone). Kind "gmres-bilu0" in make_fluid_linear_solver.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "la/linear_solver.hpp"
+
+namespace fracfsi {
+
+// block_size: dofs per node (interleaved, dof = node * block_size + comp).
+std::unique_ptr<LinearSolver> make_block_ilu_gmres(const SolverOptions& opt, int block_size);
+
+// The fluid solver's linear-solver choice: "auto" = umfpack for 2D and for 3D up to
+// auto_node_limit nodes, gmres-bilu0 above; "gmres-bilu0"; or any la/ kind.
+std::unique_ptr<LinearSolver> make_fluid_linear_solver(const std::string& kind, int dim, long num_nodes,
+                                                      const SolverOptions& opt, std::string* chosen = nullptr);
+constexpr long kAutoIterativeNodeLimit = 100000;
+
+}  // namespace fracfsi

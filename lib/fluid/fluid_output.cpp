@@ -1,0 +1,86 @@
+#include "fluid/fluid_output.hpp"
+
+#include "fluid/boundary_data.hpp"
+#include "io/mesh_io.hpp"
+#include "io/operator_io.hpp"
+
+namespace fracfsi {
+
+namespace {
+
+Field point_field(const std::string& name, const Eigen::MatrixXd& v, const std::string& units) {
+  Field f;
+  f.name = name;
+  f.location = Location::Point;
+  f.units = units;
+  f.values = v;
+  return f;
+}
+
+}  // namespace
+
+void FluidRunLog::add(const NonlinearReport& r, double time) {
+  nonlinear_residuals.insert(nonlinear_residuals.end(), r.residuals.begin(), r.residuals.end());
+  linear_residuals.insert(linear_residuals.end(), r.linear_residuals.begin(), r.linear_residuals.end());
+  for (int it : r.linear_iterations) linear_iterations.push_back(it);
+  step_iterations.push_back(r.iterations);
+  times.push_back(time);
+  uzawa_updates += r.uzawa_updates;
+  constraint_violation = r.constraint_violation;
+  if (!r.linear_method.empty()) linear_method = r.linear_method;
+  seconds_assembly += r.seconds_assembly;
+  seconds_linear += r.seconds_linear;
+}
+
+FluidSummary fluid_summary(const FluidSolver& s, const std::vector<FluxPlane>& planes) {
+  FluidSummary sum;
+  const Mesh& m = s.mesh();
+  const Eigen::MatrixXd v = s.velocity();
+  const std::vector<double> orient = facet_orientation(m);
+  for (const auto& [name, ids] : m.boundaries) sum.flow_rates[name] = boundary_flow_rate(m, v, name, orient);
+  for (const FluxPlane& p : planes) sum.flow_rates[p.name] = plane_flow_rate(m, v, p);
+  sum.forces = s.solid_region_forces();
+  sum.divergence_l2 = divergence_l2(m, v);
+  sum.gradient_l2 = gradient_l2(m, v);
+  return sum;
+}
+
+void write_fluid_output(h5::File& f, const FluidSolver& s, const FluidRunLog& log, const FluidSummary& sum) {
+  const int d = s.dim();
+  write_field(f, point_field("velocity", s.velocity(), "m/s"));
+  write_field(f, point_field("velocity_old", s.velocity_old(), "m/s"));
+  write_field(f, point_field("pressure", s.pressure(), "Pa"));
+  if (s.has_coupling()) {
+    write_field(f, point_field("lambda_fsi", s.fsi_multiplier(), d == 3 ? "N/m^3" : "N/m^2"));
+    Eigen::MatrixXd ind = Eigen::MatrixXd::Zero(s.mesh().num_points(), 1);
+    for (Index k : s.coupling()->nodes) ind(k, 0) = 1;
+    write_field(f, point_field("fsi_indicator", ind, "1"));
+    write_field(f, point_field("fsi_transfer_ones", s.coupling()->t_one, "1"));
+    const Eigen::MatrixXd fs = s.solid_nodal_force();
+    write_result(f, "solid_nodal_force", std::vector<double>(fs.data(), fs.data() + fs.size()), "N");
+    for (const auto& [name, F] : sum.forces)
+      write_result(f, "force/" + name, std::vector<double>(F.data(), F.data() + d), "N");
+    write_result(f, "fsi/constraint_violation", {log.constraint_violation}, "1");
+    write_result(f, "fsi/uzawa_updates", {double(log.uzawa_updates)}, "1");
+    write_result(f, "fsi/indicated_nodes", {double(s.coupling()->nodes.size())}, "1");
+  }
+  for (const auto& [name, q] : sum.flow_rates) write_result(f, "flow_rate/" + name, {q}, d == 3 ? "m^3/s" : "m^2/s");
+  write_result(f, "residual_history/nonlinear", log.nonlinear_residuals, "1");
+  write_result(f, "residual_history/linear", log.linear_residuals, "1");
+  write_result(f, "linear_iterations", log.linear_iterations, "1");
+  write_result(f, "nonlinear_iterations", log.step_iterations, "1");
+  write_result(f, "divergence_l2", {sum.divergence_l2}, d == 3 ? "m^1.5/s" : "m/s");
+  write_result(f, "velocity_gradient_l2", {sum.gradient_l2}, d == 3 ? "m^1.5/s" : "m/s");
+  write_result(f, "time", {s.time()}, "s");
+  write_result(f, "time_step", {s.parameters().time_step}, "s");
+  write_result(f, "seconds_assembly", {log.seconds_assembly}, "s");
+  write_result(f, "seconds_linear_solve", {log.seconds_linear}, "s");
+  f.set_attr("/results/linear_iterations", "method", log.linear_method);
+}
+
+void write_solid_force(h5::File& f, const FluidSolver& s) {
+  write_mesh(f, *s.coupling()->in.solid);
+  write_field(f, point_field("fluid_force", s.solid_nodal_force(), "N"));
+}
+
+}  // namespace fracfsi

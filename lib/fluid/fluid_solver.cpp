@@ -1,0 +1,518 @@
+#include "fluid/fluid_solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "base/error.hpp"
+#include "fe/assembly.hpp"
+#include "fe/dirichlet.hpp"
+#include "fe/geometry.hpp"
+#include "fluid/block_ilu_gmres.hpp"
+#include "fluid/boundary_data.hpp"
+#include "fluid/ns_element.hpp"
+#include "la/solver_checks.hpp"
+
+namespace fracfsi {
+
+namespace {
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(3);
+  s << v;
+  return s.str();
+}
+
+double inf_norm(const Vector& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
+
+}  // namespace
+
+FluidSolver::FluidSolver(const Mesh& mesh, FluidParameters prm, FluidBoundaryConditions bc)
+    : mesh_(mesh), prm_(std::move(prm)), bc_(std::move(bc)), dim_(mesh.dim) {}
+
+void FluidSolver::set_coupling(FsiCouplingInput in) { coupling_input_ = std::move(in); }
+
+// ---------------------------------------------------------------------------------------------
+// 1. Setup: dofs, pattern, boundary data, coupling, constraints.
+void FluidSolver::setup() {
+  if (dim_ != 2 && dim_ != 3) throw InputError("fluid mesh must be 2D or 3D");
+  if (!(prm_.density > 0) || !std::isfinite(prm_.density)) throw InputError("--density must be a positive number");
+  if (!(prm_.viscosity > 0) || !std::isfinite(prm_.viscosity))
+    throw InputError("--viscosity must be a positive number (dynamic viscosity, Pa s)");
+  if (prm_.scheme == TimeScheme::BDF2 && !(prm_.time_step > 0 && std::isfinite(prm_.time_step)))
+    throw InputError("--time-step must be a positive number");
+  const int c = components();
+  ndofs_ = mesh_.num_points() * c;
+  AssemblyOptions ao;
+  ao.components = c;
+  pattern_ = sparsity_pattern(mesh_, ao);
+  orientation_ = facet_orientation(mesh_);
+
+  // Neumann data: traction -p n (eq_bc_f_nm) on the pressure boundaries.
+  neumann_ = Vector::Zero(ndofs_);
+  for (const auto& [name, p] : bc_.pressure) add_pressure_traction(mesh_, name, p, orientation_, c, neumann_);
+  for (const auto& [name, umax] : bc_.parabolic_inflow) profiles_[name] = developed_profile(mesh_, name);
+  slip_normals_.clear();
+  for (const std::string& name : bc_.free_slip) slip_normals_.push_back(nodal_normals(mesh_, {name}, orientation_));
+
+  // Hanging-node dofs (all components, velocity and pressure are both Q1).
+  hanging_dofs_.clear();
+  for (const NodeConstraint& nc : mesh_.constraints)
+    for (int i = 0; i < c; ++i) hanging_dofs_.push_back(nc.node * c + i);
+  std::sort(hanging_dofs_.begin(), hanging_dofs_.end());
+
+  // Pressure level: fixed at one node when no boundary is left to a traction (all Dirichlet/slip).
+  std::set<Index> covered;
+  auto cover = [&](const std::string& name) {
+    const auto it = mesh_.boundaries.find(name);
+    if (it == mesh_.boundaries.end()) throw InputError("mesh has no boundary '" + name + "'");
+    covered.insert(it->second.begin(), it->second.end());
+  };
+  for (const auto& n : bc_.no_slip) cover(n);
+  for (const auto& n : bc_.free_slip) cover(n);
+  for (const auto& [n, v] : bc_.velocity) cover(n);
+  for (const auto& [n, v] : bc_.parabolic_inflow) cover(n);
+  for (const auto& [n, v] : bc_.velocity_function) cover(n);
+  for (const auto& [n, v] : bc_.pressure) cover(n);
+  pressure_pin_ = -1;
+  if (bc_.pressure.empty() && Index(covered.size()) == mesh_.num_facets()) {
+    std::vector<char> hanging(size_t(mesh_.num_points()), 0);
+    for (const NodeConstraint& nc : mesh_.constraints) hanging[size_t(nc.node)] = 1;
+    for (Index p = 0; p < mesh_.num_points() && pressure_pin_ < 0; ++p)
+      if (!hanging[size_t(p)]) pressure_pin_ = p;
+    decide("pressure level", "every boundary carries a velocity condition: p = 0 at node " +
+                                 std::to_string(pressure_pin_));
+  }
+
+  // Fictitious-domain coupling (eq_coupling_weak, eq_indicator).
+  coupling_.reset();
+  if (coupling_input_) {
+    AssemblyOptions so;
+    const SparseMatrix K = stiffness_matrix(mesh_, so);
+    const SparseMatrix M = mass_matrix(mesh_, so);
+    viscous_diag_ = K.diagonal();
+    mass_diag_ = M * Eigen::VectorXd::Ones(M.cols());
+    coupling_ = std::make_unique<FsiCoupling>();
+    coupling_->in = *coupling_input_;
+    const double dt = prm_.scheme == TimeScheme::BDF2 ? prm_.time_step : 0.0;
+    coupling_->setup(mesh_, prm_.density, prm_.viscosity, dt, viscous_diag_, mass_diag_);
+    const char* kinds[] = {"augmented", "penalty", "multiplier"};
+    decide("fsi coupling", std::string(kinds[int(coupling_->in.kind)]) + " on " +
+                               std::to_string(coupling_->nodes.size()) + " of " + std::to_string(mesh_.num_points()) +
+                               " fluid nodes with T_fsi 1 > " + fmt(coupling_->in.threshold) + " (eq_indicator)");
+    if (coupling_->in.kind != CouplingKind::Multiplier)
+      decide("fsi penalty", "eps = " + fmt(coupling_->in.penalty) +
+                                " relative to each node's viscous + inertial diagonal, mu int|grad phi_k|^2 + rho/dt int "
+                                "phi_k (docs/fluid.md)");
+    if (coupling_->nodes.empty())
+      decide("fsi overlap", "no fluid node passes the indicator: the solid does not constrain the flow");
+  }
+  decide("discretisation", std::string(is_simplex(mesh_.cell_block().type) ? "P1-P1" : "Q1-Q1") +
+                               " with SUPG/PSPG + grad-div, tau of Shakib, Hughes & Johan (1991) in metric form");
+  decide("viscous term", "Laplacian form mu grad v : grad w; unlisted boundaries are do-nothing outflows "
+                         "(Heywood, Rannacher & Turek 1996)");
+  if (!bc_.no_slip.empty() && (!bc_.velocity.empty() || !bc_.parabolic_inflow.empty()))
+    decide("shared nodes", "no-slip wins where it meets a prescribed velocity (watertight corners)");
+
+  x_ = Vector::Zero(ndofs_);
+  x_old_ = x_old2_ = x_;
+  time_ = 0;
+  step_ = 0;
+  build_constraints(0.0);
+  constraints_.distribute(x_);
+  setup_done_ = true;
+}
+
+void FluidSolver::build_constraints(double t) {
+  const int c = components(), d = dim_;
+  constraints_ = DofConstraints();
+  constraints_.add_mesh_constraints(mesh_, c);
+  auto hanging = [&](Index dof) { return std::binary_search(hanging_dofs_.begin(), hanging_dofs_.end(), dof); };
+  auto set_velocity = [&](Index node, const Eigen::Vector3d& v, bool overwrite) {
+    for (int i = 0; i < d; ++i) {
+      const Index dof = node * c + i;
+      if (!hanging(dof)) constraints_.add_line(dof, {}, v[i], overwrite);
+    }
+  };
+  for (const auto& [name, g] : bc_.velocity_function)
+    for (Index p : boundary_nodes(mesh_, name)) {
+      Eigen::Vector3d x = mesh_.points.row(p).transpose();
+      if (d == 2) x.z() = 0;
+      set_velocity(p, g(x, t), true);
+    }
+  for (const auto& [name, v] : bc_.velocity)
+    for (Index p : boundary_nodes(mesh_, name)) set_velocity(p, v, true);
+  for (const auto& [name, umax] : bc_.parabolic_inflow) {
+    const Eigen::Vector3d dir = -boundary_normal(mesh_, name, orientation_);
+    for (const auto& [p, phi] : profiles_.at(name)) set_velocity(p, umax * phi * dir, true);
+  }
+  for (Index p : boundary_nodes(mesh_, bc_.no_slip)) set_velocity(p, Eigen::Vector3d::Zero(), true);
+  // Free slip v . n = 0: an axis-aligned normal fixes that component, otherwise the largest
+  // component is expressed by the others (a constraint line with masters on the same node).
+  for (const auto& normals : slip_normals_)
+    for (const auto& [p, n] : normals) {
+      int k = 0;
+      for (int i = 1; i < d; ++i)
+        if (std::abs(n[i]) > std::abs(n[k])) k = i;
+      const Index dof = p * c + k;
+      if (hanging(dof) || constraints_.is_constrained(dof)) continue;
+      std::vector<std::pair<Index, double>> e;
+      for (int i = 0; i < d; ++i)
+        if (i != k && std::abs(n[i]) > 1e-12 * std::abs(n[k])) e.emplace_back(p * c + i, -n[i] / n[k]);
+      constraints_.add_line(dof, std::move(e), 0.0);
+    }
+  // Multiplier coupling: v_k = g_k on the indicated nodes (row C with Dhat diagonal).
+  if (coupling_ && coupling_->in.kind == CouplingKind::Multiplier)
+    for (size_t r = 0; r < coupling_->nodes.size(); ++r) {
+      const Index k = coupling_->nodes[r];
+      for (int i = 0; i < d; ++i)
+        if (!hanging(k * c + i)) constraints_.add_line(k * c + i, {}, coupling_->target(Index(r), i), false);
+    }
+  if (pressure_pin_ >= 0) constraints_.add_line(pressure_pin_ * c + d, {}, 0.0, true);
+  constraints_.close();
+}
+
+// ---------------------------------------------------------------------------------------------
+// 2. Assembly of the residual and Jacobian (ns_element.hpp) plus the coupling terms of row F.
+void FluidSolver::assemble(const Vector& x, bool matrix, bool picard, bool with_coupling, SparseMatrix* J,
+                           Vector& R) const {
+  const int c = components(), d = dim_;
+  R.setZero(ndofs_);
+  if (matrix) *J = pattern_;
+  NsElementSettings s;
+  s.rho = prm_.density;
+  s.mu = prm_.viscosity;
+  s.stokes = prm_.stokes;
+  s.picard = picard;
+  s.dt = dt_;
+  s.a0 = a0_, s.a1 = a1_, s.a2 = a2_;
+  s.force = &prm_.body_force;
+  s.time = t_eval_;
+  NsElementState st;
+  Eigen::VectorXd Fe;
+  Eigen::MatrixXd Ke;
+  std::vector<Index> dofs;
+  const Eigen::MatrixXd G = prm_.viscous_reconstruction ? projected_gradient(x) : Eigen::MatrixXd();
+  for (const ElementSet& set : cell_sets(mesh_)) {
+    ElementValues ev(mesh_, *set.block, prm_.quadrature_order);
+    const int nn = ev.num_nodes();
+    st.v.resize(nn, d), st.v_old.resize(nn, d), st.v_old2.resize(nn, d), st.p.resize(nn);
+    for (Index r : set.rows) {
+      ev.reinit(r);
+      for (int a = 0; a < nn; ++a) {
+        const Index base = ev.node(a) * c;
+        for (int i = 0; i < d; ++i) {
+          st.v(a, i) = x[base + i];
+          if (dt_ > 0) st.v_old(a, i) = x_old_[base + i], st.v_old2(a, i) = x_old2_[base + i];
+        }
+        st.p[a] = x[base + d];
+      }
+      if (G.size()) {
+        st.grad_proj.resize(nn, d * d);
+        for (int a = 0; a < nn; ++a) st.grad_proj.row(a) = G.row(ev.node(a));
+      }
+      ns_element(ev, s, st, Fe, matrix ? &Ke : nullptr);
+      element_dofs(*set.block, r, c, dofs);
+      add_element_vector(R, dofs, Fe);
+      if (matrix) add_element_matrix(*J, dofs, Ke);
+    }
+  }
+  R -= neumann_;
+  // Penalty P_f = eps^-1 I M_f (lumped) and the Uzawa multiplier (eq_coupling_weak).
+  if (with_coupling && coupling_ && coupling_->in.kind != CouplingKind::Multiplier)
+    for (size_t r = 0; r < coupling_->nodes.size(); ++r) {
+      const Index k = coupling_->nodes[r];
+      const double kap = coupling_->kappa[Index(r)];
+      for (int i = 0; i < d; ++i) {
+        const Index dof = k * c + i;
+        R[dof] += kap * (x[dof] - coupling_->target(Index(r), i)) + coupling_->uzawa(Index(r), i);
+        if (matrix) J->coeffRef(int(dof), int(dof)) += kap;
+      }
+    }
+}
+
+Eigen::MatrixXd FluidSolver::projected_gradient(const Vector& x) const {
+  // G_a = (int N_a grad v) / (int N_a): lumped L2 projection of grad v (Jansen et al. 1999).
+  const int c = components(), d = dim_;
+  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(mesh_.num_points(), d * d);
+  Eigen::VectorXd m = Eigen::VectorXd::Zero(mesh_.num_points());
+  for_each_element(mesh_, cell_sets(mesh_), 2, [&](const ElementValues& ev) {
+    const int nn = ev.num_nodes();
+    for (int q = 0; q < ev.num_points(); ++q) {
+      Eigen::MatrixXd gv = Eigen::MatrixXd::Zero(d, d);
+      for (int a = 0; a < nn; ++a)
+        for (int i = 0; i < d; ++i) gv.row(i) += x[ev.node(a) * c + i] * ev.grad(q).row(a);
+      for (int a = 0; a < nn; ++a) {
+        const double w = ev.N(q, a) * ev.JxW(q);
+        m[ev.node(a)] += w;
+        for (int i = 0; i < d; ++i)
+          for (int j = 0; j < d; ++j) G(ev.node(a), i * d + j) += w * gv(i, j);
+      }
+    }
+  });
+  for (Index k = 0; k < G.rows(); ++k)
+    if (m[k] > 0) G.row(k) /= m[k];
+  return G;
+}
+
+Vector FluidSolver::fluid_residual() const {
+  Vector R;
+  assemble(x_, false, false, false, nullptr, R);
+  return R;
+}
+
+// ---------------------------------------------------------------------------------------------
+// 3. Nonlinear solve: Newton with backtracking line search on |P^T R| (Picard start, Picard
+//    fallback when a Newton direction does not descend), Uzawa rounds for the augmented coupling.
+void FluidSolver::newton_loop(NonlinearReport& rep) {
+  const Index nn = mesh_.num_points();
+  SolverOptions so;
+  so.tolerance = prm_.linear_tolerance;
+  std::string chosen;
+  auto solver = make_fluid_linear_solver(prm_.linear_solver, dim_, long(nn), so, &chosen);
+  Vector R, Rt, xt;
+  SparseMatrix J;
+  la_detail::Stopwatch sw;
+  assemble(x_, false, false, true, nullptr, R);
+  rep.seconds_assembly += sw.seconds();
+  double norm = constraints_.condense_vector(R).norm();
+  const double norm0 = norm;
+  rep.residuals.push_back(norm);
+  if (!std::isfinite(norm))
+    throw SolverError("the initial residual is NaN/Inf: non-finite input data (initial state, boundary values, "
+                      "body force or solid velocity)");
+  const double atol = prm_.absolute_tolerance;
+  if (norm == 0 || norm <= atol) {
+    rep.converged = true;
+    return;
+  }
+  for (int it = 0; it < prm_.max_iterations; ++it) {
+    const bool picard = prm_.stokes ? false : rep.iterations < prm_.picard_iterations;
+    auto direction = [&](bool use_picard) {
+      la_detail::Stopwatch sa;
+      assemble(x_, true, use_picard, true, &J, R);
+      rep.seconds_assembly += sa.seconds();
+      Vector b = -R;
+      constraints_.condense(J, b, true);
+      la_detail::Stopwatch sl;
+      Vector dx;
+      try {
+        solver->factorize(J);
+        dx = solver->solve(b);
+      } catch (const SolverError& e) {
+        throw SolverError(std::string("linear solve failed at nonlinear iteration ") + std::to_string(rep.iterations + 1) +
+                          ": " + e.what() +
+                          (pressure_pin_ < 0 && bc_.pressure.empty()
+                               ? ""
+                               : "; a singular Jacobian means an undetermined velocity or pressure (check the boundary "
+                                 "conditions)"));
+      }
+      rep.seconds_linear += sl.seconds();
+      const SolveInfo info = solver->info();
+      rep.linear_residuals.push_back(info.residual);
+      rep.linear_iterations.push_back(info.iterations);
+      rep.linear_method = info.method.empty() ? chosen : info.method;
+      constraints_.distribute(dx, true);
+      return dx;
+    };
+    Vector dx = direction(picard);
+    if (picard) ++rep.picard_iterations;
+    ++rep.iterations;
+    // Backtracking (Armijo on |R|).
+    auto try_step = [&](const Vector& d, double& alpha, double& nt) {
+      alpha = 1.0;
+      for (int ls = 0; ls < 12; ++ls, alpha *= 0.5) {
+        xt = x_ + alpha * d;
+        la_detail::Stopwatch sa;
+        assemble(xt, false, false, true, nullptr, Rt);
+        rep.seconds_assembly += sa.seconds();
+        nt = constraints_.condense_vector(Rt).norm();
+        if (std::isfinite(nt) && nt <= (1 - 1e-4 * alpha) * norm) return true;
+      }
+      return false;
+    };
+    double alpha = 1, nt = norm;
+    const double step_size = inf_norm(dx), scale = std::max(inf_norm(x_), 1e-300);
+    bool ok = try_step(dx, alpha, nt);
+    if (!ok && !picard && !prm_.stokes) {
+      dx = direction(true);
+      ++rep.picard_iterations;
+      ok = try_step(dx, alpha, nt);
+    }
+    if (!ok) {
+      // No descent: at the round-off floor this is convergence, otherwise a failure.
+      if (norm <= 1e-6 * norm0 || step_size <= 1e-10 * scale) {
+        rep.converged = true;
+        return;
+      }
+      throw SolverError("Newton stagnated at nonlinear iteration " + std::to_string(rep.iterations) + ": no step along the "
+                        "Newton or Picard direction decreases the residual (|R| = " + fmt(norm) + ", " +
+                        fmt(norm / norm0) + " of the initial); " + diagnose_stagnation());
+    }
+    x_ = xt;
+    norm = nt;
+    rep.residuals.push_back(norm);
+    rep.step_lengths.push_back(alpha);
+    if (!std::isfinite(norm)) throw SolverError("the residual became NaN/Inf; " + diagnose_stagnation());
+    if (norm <= prm_.tolerance * norm0 || norm <= atol || (alpha == 1.0 && step_size <= 1e-10 * std::max(inf_norm(x_), 1e-300))) {
+      rep.converged = true;
+      return;
+    }
+  }
+  std::string hist;
+  for (size_t i = rep.residuals.size() > 6 ? rep.residuals.size() - 6 : 0; i < rep.residuals.size(); ++i)
+    hist += (hist.empty() ? "" : ", ") + fmt(rep.residuals[i]);
+  throw SolverError("Newton did not converge in " + std::to_string(prm_.max_iterations) + " iterations (last residuals " +
+                    hist + "; initial " + fmt(norm0) + "); " + diagnose_stagnation());
+}
+
+NonlinearReport FluidSolver::newton() {
+  NonlinearReport rep;
+  const int max_rounds = 40;
+  for (int round = 0;; ++round) {
+    newton_loop(rep);
+    if (!coupling_ || coupling_->nodes.empty()) break;
+    rep.constraint_violation = coupling_->violation(velocity());
+    if (coupling_->in.kind != CouplingKind::Augmented || rep.constraint_violation <= 1e-9) break;
+    if (round == max_rounds)
+      throw SolverError("augmented coupling: " + std::to_string(max_rounds) + " Uzawa updates left a velocity mismatch of " +
+                        fmt(rep.constraint_violation) + " on the solid; --penalty " + fmt(coupling_->in.penalty) +
+                        " is too large (use 1e-4 or smaller)");
+    // Uzawa: Lambda += eps^-1 I M_f (v - g)
+    const Eigen::MatrixXd v = velocity();
+    for (size_t r = 0; r < coupling_->nodes.size(); ++r)
+      coupling_->uzawa.row(Index(r)) +=
+          coupling_->kappa[Index(r)] * (v.row(coupling_->nodes[r]) - coupling_->target.row(Index(r)));
+    ++rep.uzawa_updates;
+  }
+  for (double r : rep.residuals)
+    if (!std::isfinite(r)) throw SolverError("non-finite residual in the solution history");
+  if (!x_.allFinite()) throw SolverError("the solution contains NaN/Inf");
+  return rep;
+}
+
+std::string FluidSolver::diagnose_stagnation() const {
+  const double re = max_cell_reynolds();
+  std::string s = "largest cell Reynolds number rho|v|h/mu = " + fmt(re);
+  if (!std::isfinite(re)) return s + ": the iterate blew up (try --picard 5, a smaller --time-step or transient stepping)";
+  if (re > 2 && prm_.scheme == TimeScheme::Steady)
+    return s + ": convection-dominated steady flow, refine the mesh (cell Reynolds number above ~50 rarely converges), "
+               "try --picard 5 or time stepping (--time-step, --steps)";
+  if (coupling_ && coupling_->in.kind != CouplingKind::Multiplier && coupling_->in.penalty < 1e-10)
+    return s + "; the coupling penalty (--penalty " + fmt(coupling_->in.penalty) +
+           ") may be at the round-off limit: try --coupling multiplier";
+  return s + "; check the boundary conditions and the mesh quality";
+}
+
+double FluidSolver::max_cell_reynolds() const {
+  const int c = components();
+  double re = 0;
+  for (const CellBlock& b : mesh_.cells) {
+    if (cell_dim(b.type) != mesh_.dim) continue;
+    for (Index r = 0; r < b.size(); ++r) {
+      const NodeCoords X = cell_coordinates(mesh_, b, r);
+      const double h = std::pow(element_measure(b.type, X), 1.0 / dim_);
+      double vmax = 0;
+      for (Index a = 0; a < b.conn.cols(); ++a)
+        for (int i = 0; i < dim_; ++i) vmax = std::max(vmax, std::abs(x_[b.conn(r, a) * c + i]));
+      re = std::max(re, prm_.density * vmax * h / prm_.viscosity);
+      if (!std::isfinite(vmax)) return INFINITY;
+    }
+  }
+  return re;
+}
+
+// ---------------------------------------------------------------------------------------------
+// 4. Steady and transient drivers.
+NonlinearReport FluidSolver::solve_steady() {
+  if (!setup_done_) throw std::logic_error("FluidSolver: setup() first");
+  dt_ = 0, a0_ = a1_ = a2_ = 0;
+  t_eval_ = time_;
+  build_constraints(time_);
+  constraints_.distribute(x_);
+  NonlinearReport rep = newton();
+  x_old_ = x_;
+  return rep;
+}
+
+void FluidSolver::set_initial(const Eigen::MatrixXd& v, const Eigen::MatrixXd* v_old, const Eigen::VectorXd* p,
+                              double time) {
+  if (!setup_done_) throw std::logic_error("FluidSolver: setup() first");
+  const int c = components();
+  const Index n = mesh_.num_points();
+  if (v.rows() != n || v.cols() < dim_) throw InputError("initial velocity has the wrong shape");
+  if (v_old && (v_old->rows() != n || v_old->cols() < dim_)) throw InputError("velocity_old has the wrong shape");
+  if (p && p->size() != n) throw InputError("initial pressure has the wrong size");
+  x_.setZero(ndofs_);
+  x_old_.setZero(ndofs_);
+  for (Index k = 0; k < n; ++k) {
+    for (int i = 0; i < dim_; ++i) {
+      x_[k * c + i] = v(k, i);
+      x_old_[k * c + i] = v_old ? (*v_old)(k, i) : v(k, i);
+    }
+    if (p) x_[k * c + dim_] = x_old_[k * c + dim_] = (*p)[k];
+  }
+  if (!x_.allFinite() || !x_old_.allFinite()) throw InputError("initial state contains NaN/Inf");
+  have_history_ = v_old != nullptr;
+  time_ = time;
+  step_ = 0;
+}
+
+NonlinearReport FluidSolver::advance() {
+  if (!setup_done_) throw std::logic_error("FluidSolver: setup() first");
+  const double dt = prm_.time_step;
+  if (!(dt > 0)) throw std::logic_error("FluidSolver::advance: time_step must be positive");
+  x_old2_ = x_old_;  // v^{n-1}
+  x_old_ = x_;       // v^n
+  dt_ = dt;
+  if (step_ == 0 && !have_history_)
+    a0_ = 1.0, a1_ = -1.0, a2_ = 0.0;  // BDF1 start
+  else
+    a0_ = 1.5, a1_ = -2.0, a2_ = 0.5;  // BDF2
+  t_eval_ = time_ + dt;
+  build_constraints(t_eval_);
+  constraints_.distribute(x_);
+  NonlinearReport rep = newton();
+  time_ = t_eval_;
+  ++step_;
+  return rep;
+}
+
+// ---------------------------------------------------------------------------------------------
+// 5. Output helpers.
+Eigen::MatrixXd FluidSolver::nodal_velocity(const Vector& x) const {
+  const int c = components();
+  const Index n = mesh_.num_points();
+  Eigen::MatrixXd v(n, dim_);
+  for (Index k = 0; k < n; ++k)
+    for (int i = 0; i < dim_; ++i) v(k, i) = x[k * c + i];
+  return v;
+}
+
+Eigen::MatrixXd FluidSolver::velocity_old() const { return nodal_velocity(step_ > 0 ? x_old_ : x_); }
+
+Eigen::VectorXd FluidSolver::pressure() const {
+  const int c = components();
+  Eigen::VectorXd p(mesh_.num_points());
+  for (Index k = 0; k < p.size(); ++k) p[k] = x_[k * c + dim_];
+  return p;
+}
+
+Eigen::MatrixXd FluidSolver::fsi_multiplier() const {
+  if (!coupling_) return Eigen::MatrixXd::Zero(mesh_.num_points(), dim_);
+  return coupling_->multiplier(fluid_residual(), components());
+}
+
+Eigen::MatrixXd FluidSolver::solid_nodal_force() const {
+  if (!coupling_) return {};
+  return coupling_->solid_force(fsi_multiplier());
+}
+
+std::map<std::string, Eigen::Vector3d> FluidSolver::solid_region_forces() const {
+  if (!coupling_) return {};
+  return coupling_->region_forces(solid_nodal_force());
+}
+
+}  // namespace fracfsi

@@ -1,0 +1,125 @@
+// The fluid solver (issue 4, docs/fluid.md): stabilised equal-order incompressible Navier-Stokes
+// on P1/Q1 meshes with hanging nodes, steady or BDF2, Newton with line search (Picard start),
+// optionally coupled to an immersed solid by the fictitious-domain constraint of eq_coupling_weak
+// (rows F and C of eq_discrete_system; fsi_coupling.hpp).
+//
+// Rhythm of a deal.II tutorial program:
+//   FluidSolver s(mesh, parameters, conditions);
+//   s.set_coupling(...);            // optional
+//   s.setup();                      // dofs, sparsity pattern, Neumann data, constraints
+//   s.solve_steady();  or  s.set_initial(...); for (...) s.advance();
+//   s.velocity(), s.pressure(), s.fsi_multiplier(), ...   // output
+// Unknowns: (v_1..v_d, p) interleaved per mesh node (dof = node * (d+1) + comp).
+#pragma once
+
+#include <Eigen/Core>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "fe/hanging_constraints.hpp"
+#include "fluid/fluid_problem.hpp"
+#include "fluid/fsi_coupling.hpp"
+#include "la/linear_solver.hpp"
+#include "mesh/mesh.hpp"
+
+namespace fracfsi {
+
+struct NonlinearReport {
+  bool converged = false;
+  int iterations = 0;                   // Newton/Picard iterations (all Uzawa rounds)
+  int picard_iterations = 0;
+  int uzawa_updates = 0;                // augmented coupling: multiplier updates
+  std::vector<double> residuals;        // |R| (condensed) before each iteration and at the end
+  std::vector<double> linear_residuals; // relative residual of each linear solve
+  std::vector<int> linear_iterations;   // iterations of each linear solve (0: direct)
+  std::vector<double> step_lengths;     // line-search factor of each step
+  double constraint_violation = 0;      // coupling: max |v - g| / velocity scale
+  std::string linear_method;
+  double seconds_assembly = 0, seconds_linear = 0;
+};
+
+class FluidSolver {
+ public:
+  FluidSolver(const Mesh& mesh, FluidParameters prm, FluidBoundaryConditions bc);
+
+  // Immersed solid (fictitious domain); before setup().
+  void set_coupling(FsiCouplingInput in);
+  void setup();
+
+  // Steady (or Stokes) solve from the current state.
+  NonlinearReport solve_steady();
+  // Initial state of a transient run: velocity (n x d), optionally the previous step (BDF2
+  // history: the first step is then BDF2, else BDF1) and a pressure guess.
+  void set_initial(const Eigen::MatrixXd& velocity, const Eigen::MatrixXd* velocity_old = nullptr,
+                   const Eigen::VectorXd* pressure = nullptr, double time = 0);
+  // One step of prm.time_step.
+  NonlinearReport advance();
+
+  // --- results ---
+  const Mesh& mesh() const { return mesh_; }
+  int dim() const { return dim_; }
+  int components() const { return dim_ + 1; }
+  const Vector& solution() const { return x_; }
+  Eigen::MatrixXd velocity() const { return nodal_velocity(x_); }
+  Eigen::MatrixXd velocity_old() const;  // previous step (transient) or velocity (steady)
+  Eigen::VectorXd pressure() const;
+  double time() const { return time_; }
+  int steps_done() const { return step_; }
+  bool has_coupling() const { return bool(coupling_); }
+  const FsiCoupling* coupling() const { return coupling_.get(); }
+  // lambda_fsi on the fluid nodes (n x d, N/m^d), force of the fluid on the solid nodes (B^T lambda,
+  // n_solid x d, N) and per solid region (N).
+  Eigen::MatrixXd fsi_multiplier() const;
+  Eigen::MatrixXd solid_nodal_force() const;
+  std::map<std::string, Eigen::Vector3d> solid_region_forces() const;
+  // Residual of the fluid rows alone (no coupling, no constraints): A_f(x) - f_f.
+  Vector fluid_residual() const;
+  // Model decisions taken in setup (what, choice) for Run::decide.
+  const std::vector<std::pair<std::string, std::string>>& decisions() const { return decisions_; }
+  const FluidParameters& parameters() const { return prm_; }
+  // Largest cell Reynolds number rho |v| h / mu of the current state (diagnostics).
+  double max_cell_reynolds() const;
+
+ private:
+  void build_constraints(double t);
+  void assemble(const Vector& x, bool matrix, bool picard, bool with_coupling, SparseMatrix* J, Vector& R) const;
+  Eigen::MatrixXd projected_gradient(const Vector& x) const;
+  NonlinearReport newton();
+  void newton_loop(NonlinearReport& rep);
+  Eigen::MatrixXd nodal_velocity(const Vector& x) const;
+  void decide(const std::string& what, const std::string& choice) { decisions_.emplace_back(what, choice); }
+  std::string diagnose_stagnation() const;
+
+  const Mesh& mesh_;
+  FluidParameters prm_;
+  FluidBoundaryConditions bc_;
+  int dim_ = 0;
+  Index ndofs_ = 0;
+  SparseMatrix pattern_;
+  Vector neumann_;                 // int h . w over the pressure boundaries
+  std::vector<double> orientation_;
+  DofConstraints constraints_;
+  std::vector<Index> hanging_dofs_;
+  std::map<std::string, std::map<Index, double>> profiles_;  // parabolic inflow shapes
+  std::vector<std::map<Index, Eigen::Vector3d>> slip_normals_;  // per free-slip boundary
+  Index pressure_pin_ = -1;
+  std::unique_ptr<FsiCoupling> coupling_;
+  std::optional<FsiCouplingInput> coupling_input_;
+  Eigen::VectorXd viscous_diag_, mass_diag_;
+
+  // state and BDF history
+  Vector x_, x_old_, x_old2_;
+  double time_ = 0;
+  int step_ = 0;
+  bool have_history_ = false;
+  // current time-discretisation of assemble()
+  double dt_ = 0, a0_ = 0, a1_ = 0, a2_ = 0, t_eval_ = 0;
+  std::vector<std::pair<std::string, std::string>> decisions_;
+  bool setup_done_ = false;
+};
+
+}  // namespace fracfsi

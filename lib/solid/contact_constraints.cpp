@@ -1,0 +1,193 @@
+#include "solid/contact_constraints.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "base/error.hpp"
+#include "fe/geometry.hpp"
+#include "fe/lagrange.hpp"
+
+namespace fracfsi::solid {
+
+ContactPair parse_contact_pair(const std::string& text) {
+  const auto c = text.find(':');
+  if (c == std::string::npos || c == 0 || c + 1 == text.size() || text.find(':', c + 1) != std::string::npos)
+    throw UsageError("option '--contact': expected MORTAR:NONMORTAR (two boundary names), got '" + text + "'");
+  ContactPair p{text.substr(0, c), text.substr(c + 1)};
+  if (p.mortar == p.nonmortar) throw UsageError("option '--contact': mortar and non-mortar boundary are the same");
+  return p;
+}
+
+ContactSystem make_contact_system(const Mesh& mesh, const std::vector<ContactPair>& pairs,
+                                  const std::vector<MortarOperator>& ops, const DirichletBC& bc) {
+  const int d = mesh.dim;
+  ContactSystem cs;
+  cs.pairs = pairs;
+  std::map<Index, int> nonmortar_pair, mortar_pair;  // node -> pair
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    const MortarOperator& op = ops[p];
+    const Index rows = Index(op.nonmortar_nodes.size());
+    Index found = 0;
+    for (Index k = 0; k < rows; ++k) found += op.projected.empty() || op.projected[k];
+    if (found == 0)
+      throw SolverError("contact pair '" + pairs[p].name() + "': the projection of the non-mortar boundary '" +
+                        pairs[p].nonmortar + "' found no facet of the mortar boundary '" + pairs[p].mortar +
+                        "' (are the boundaries facing each other within the search distance?)");
+    for (Index k = 0; k < rows; ++k) {
+      if (!op.projected.empty() && !op.projected[k]) continue;
+      ContactNode c;
+      c.pair = int(p);
+      c.node = op.nonmortar_nodes[k];
+      c.normal = op.normals.row(k).transpose();
+      c.normal.normalize();
+      c.gap = op.gap[k];
+      c.weight = op.D[k];
+      for (CsrMatrix::InnerIterator it(op.T, k); it; ++it)
+        if (it.value() != 0) {
+          c.mortar_nodes.push_back(op.mortar_nodes[it.col()]);
+          c.T.push_back(it.value());
+        }
+      if (c.mortar_nodes.empty()) continue;
+      // Rows whose support is projected only in part have sum_i T_ki != 1: they do not reproduce rigid
+      // translations, and their dual-weighted gap (psi_k changes sign) is meaningless. Such nodes lie at the
+      // rim of the mortar image; they carry no constraint.
+      double row_sum = 0;
+      for (double t : c.T) row_sum += t;
+      if (std::abs(row_sum - 1) > 1e-3) {
+        cs.partial.push_back(c.node);
+        continue;
+      }
+      auto [pos, fresh] = nonmortar_pair.emplace(c.node, int(p));
+      if (!fresh)
+        throw InputError("contact pairs '" + pairs[pos->second].name() + "' and '" + pairs[p].name() +
+                         "' share the non-mortar node " + std::to_string(c.node) +
+                         " (a node may carry one contact constraint only)");
+      for (Index m : c.mortar_nodes) mortar_pair.emplace(m, int(p));
+      // the component solved for when active: most aligned with n_k among the free ones
+      double best = 0;
+      for (int comp = 0; comp < d; ++comp)
+        if (!bc.values().count(c.node * d + comp) && std::abs(c.normal[comp]) > best) {
+          best = std::abs(c.normal[comp]);
+          c.component = comp;
+        }
+      if (best < 1e-6) {
+        cs.dropped.push_back(c.node);
+        continue;
+      }
+      cs.nodes.push_back(std::move(c));
+    }
+  }
+  for (const ContactNode& c : cs.nodes) {
+    auto it = mortar_pair.find(c.node);
+    if (it != mortar_pair.end())
+      throw InputError("node " + std::to_string(c.node) + " is non-mortar in contact pair '" +
+                       pairs[c.pair].name() + "' and mortar in '" + pairs[it->second].name() +
+                       "' (choose the pairs' sides so that no node is both)");
+  }
+  return cs;
+}
+
+namespace {
+
+// Outward unit normal of a boundary facet: facet_normal, flipped away from the adjacent cell.
+struct FacetNormals {
+  explicit FacetNormals(const Mesh& m) : mesh(m), node_cells(std::size_t(m.num_points())) {
+    for (int b = 0; b < int(m.cells.size()); ++b)
+      for (Index r = 0; r < m.cells[b].size(); ++r)
+        for (Index a = 0; a < m.cells[b].conn.cols(); ++a) node_cells[m.cells[b].conn(r, a)].push_back({b, r});
+  }
+  Eigen::Vector3d operator()(const CellBlock& fb, Index row) const {
+    const NodeCoords X = cell_coordinates(mesh, fb, row);
+    const Eigen::Vector3d xi = reference_centroid(fb.type);
+    for (const auto& [b, r] : node_cells[fb.conn(row, 0)]) {
+      const auto& conn = mesh.cells[b].conn;
+      bool all = true;
+      for (Index a = 0; a < fb.conn.cols() && all; ++a) {
+        bool in = false;
+        for (Index j = 0; j < conn.cols(); ++j) in = in || conn(r, j) == fb.conn(row, a);
+        all = in;
+      }
+      if (all) {
+        const Eigen::Vector3d c = vertex_centroid(cell_coordinates(mesh, mesh.cells[b], r));
+        return outward_normal(fb.type, X, xi, c);
+      }
+    }
+    return facet_normal(fb.type, X, xi);
+  }
+  const Mesh& mesh;
+  std::vector<std::vector<std::pair<int, Index>>> node_cells;
+};
+
+std::vector<Index> facet_nodes(const Mesh& mesh, const std::string& boundary) {
+  auto it = mesh.boundaries.find(boundary);
+  if (it == mesh.boundaries.end()) throw InputError("mesh has no boundary '" + boundary + "'");
+  std::vector<Index> nodes;
+  for (Index f : it->second) {
+    const auto [b, r] = mesh.locate_facet(f);
+    for (Index a = 0; a < mesh.facets[b].conn.cols(); ++a) nodes.push_back(mesh.facets[b].conn(r, a));
+  }
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  return nodes;
+}
+
+}  // namespace
+
+MortarOperator matching_mortar(const Mesh& mesh, const std::string& mortar, const std::string& nonmortar,
+                               double tolerance) {
+  const int d = mesh.dim;
+  MortarOperator op;
+  op.nonmortar_nodes = facet_nodes(mesh, nonmortar);
+  op.mortar_nodes = facet_nodes(mesh, mortar);
+  const Index ns = Index(op.nonmortar_nodes.size()), nm = Index(op.mortar_nodes.size());
+  std::map<Index, Index> row_of;
+  for (Index k = 0; k < ns; ++k) row_of[op.nonmortar_nodes[k]] = k;
+  // lumped nodal areas D_kk = int phi_k and area-weighted normals
+  op.D = Eigen::VectorXd::Zero(ns);
+  op.normals = Eigen::MatrixXd::Zero(ns, 3);
+  FacetNormals normal(mesh);
+  for (Index f : mesh.boundaries.at(nonmortar)) {
+    const auto [b, r] = mesh.locate_facet(f);
+    const CellBlock& fb = mesh.facets[b];
+    const double area = element_measure(fb.type, cell_coordinates(mesh, fb, r));
+    const Eigen::Vector3d n = normal(fb, r);
+    for (Index a = 0; a < fb.conn.cols(); ++a) {
+      const Index k = row_of.at(fb.conn(r, a));
+      op.D[k] += area / double(fb.conn.cols());
+      op.normals.row(k) += area * n.transpose();
+    }
+  }
+  op.gap = Eigen::VectorXd::Zero(ns);
+  op.projected.assign(std::size_t(ns), 0);
+  double size = 0;
+  for (Index j = 0; j < nm; ++j) size = std::max(size, mesh.points.row(op.mortar_nodes[j]).norm());
+  std::vector<Eigen::Triplet<double, std::int64_t>> trip;
+  for (Index k = 0; k < ns; ++k) {
+    op.normals.row(k).normalize();
+    const Eigen::Vector3d n = op.normals.row(k).transpose();
+    const Eigen::Vector3d x = mesh.points.row(op.nonmortar_nodes[k]).transpose();
+    // the mortar node on the normal line through x (tangential distance ~ 0), nearest along n
+    Index best = -1;
+    double best_gap = 0;
+    for (Index j = 0; j < nm; ++j) {
+      const Eigen::Vector3d y = mesh.points.row(op.mortar_nodes[j]).transpose();
+      const Eigen::Vector3d dx = y - x;
+      const double g = dx.dot(n);
+      if ((dx - g * n).norm() > tolerance * std::max(size, 1.0)) continue;
+      if (best < 0 || std::abs(g) < std::abs(best_gap)) best = j, best_gap = g;
+    }
+    if (best < 0) continue;
+    op.projected[k] = 1;
+    op.gap[k] = best_gap;
+    trip.emplace_back(k, best, 1.0);
+  }
+  (void)d;
+  op.T.resize(ns, nm);
+  op.T.setFromTriplets(trip.begin(), trip.end());
+  op.B = op.T;
+  for (Index k = 0; k < ns; ++k) op.B.row(k) *= op.D[k];
+  return op;
+}
+
+}  // namespace fracfsi::solid

@@ -1,0 +1,58 @@
+// Frictionless contact by the primal-dual active set method = semismooth Newton (Hüeber &
+// Wohlmuth 2005) on the complementarity function of each contact node k (eq_neg_sigma_n,
+// eq_nonpen, eq_compl, eq_nofriction):
+//   C_k(u, mu) = mu_k - max(0, mu_k + c_k (n_k . [u]_k - g_k)) = 0,   [u]_k = u(k) - sum_i T_ki u(i).
+// Each step: active nodes get the equality n_k . [u]_k = g_k, inactive ones mu_k = 0. The active
+// equalities and the Dirichlet conditions are eliminated by the substitution u = Q z + h (change of
+// basis, paper Sec. "Algorithm and Discretization"), so the step solves the SPD system
+//   Q^T K Q z = Q^T (f - K h)   by CHOLMOD,
+// and mu_k = (f - K u)_(k, component) / n_k,component >= 0 is the normal contact force of node k
+// (N; N/m in 2D), mu_k / D_kk the contact pressure lambda_C. The method stops when the active set
+// repeats the previous one (the step is then the exact solution); a set seen earlier is a cycle.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "fe/dirichlet.hpp"
+#include "la/types.hpp"
+#include "solid/contact_constraints.hpp"
+
+namespace fracfsi::solid {
+
+struct NewtonOptions {
+  int max_iterations = 50;
+  std::string linear_solver = "cholmod";
+  // relative hysteresis of the active-set test |C_k| <= tol * c_k * max|u|: such nodes keep their state
+  double tolerance = 1e-12;
+};
+
+struct NewtonStep {
+  Index active = 0;           // active-set size used by the step
+  Index entered = 0, left = 0;  // nodes that became active / inactive after it
+  Index unknowns = 0;         // size of the reduced SPD system
+  double seconds = 0;         // wall time of the step (assembly of Q^T K Q, factorisation, solve)
+};
+
+struct ContactSolution {
+  Vector u;                   // displacements (dof = node * dim + component)
+  Vector residual;            // f - K u: reactions at Dirichlet dofs, contact forces at contact nodes
+  Eigen::VectorXd mu;         // normal contact force per contact node (>= 0)
+  Eigen::VectorXd jump;       // n_k . [u]_k per contact node
+  std::vector<char> active;   // per contact node
+  int iterations = 0;         // linear solves
+  std::vector<NewtonStep> history;
+};
+
+// Called with the active set before each factorisation; throws to stop (rigid-motion check).
+using ActiveSetCheck = std::function<void(const std::vector<char>& active)>;
+using StepLog = std::function<void(int iteration, const NewtonStep& step)>;
+
+// `initial` (per contact node; empty: active where g_k <= 0). SolverError on cycling, on no
+// convergence within max_iterations, and on a failed factorisation.
+ContactSolution solve_contact(const SparseMatrix& K, const Vector& f, const DirichletBC& bc, const ContactSystem& cs,
+                              int dim, const NewtonOptions& opt, std::vector<char> initial = {},
+                              const ActiveSetCheck& check = {}, const StepLog& log = {});
+
+}  // namespace fracfsi::solid

@@ -1,0 +1,113 @@
+// refine-by-indicator: selective refinement of a quad/hex fluid mesh where the projected solid
+// indicator is below a threshold (paper, Sec. "Benchmark problems"), with 2:1 balance and
+// hanging-node constraints. docs/refinement.md.
+//   box-mesh --size 0.01,0.005 --cells 40,20 -o coarse.h5
+//   refine-by-indicator coarse.h5 solid.h5 -o fluid.h5 --levels 4 --indicator-threshold 0.99
+#include <cmath>
+#include <sstream>
+
+#include "cli/tool.hpp"
+#include "io/mesh_io.hpp"
+#include "io/operator_io.hpp"
+#include "io/output_file.hpp"
+#include "mesh/refine_indicator.hpp"
+
+using namespace fracfsi;
+
+namespace {
+
+std::string num(double x, int digits = 4) {
+  std::ostringstream s;
+  s.precision(digits);
+  s << x;
+  return s.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opts("refine-by-indicator", "FLUID SOLID -o REFINED.h5 --levels N --indicator-threshold T [options]",
+               "Refines a quadrilateral/hexahedral fluid mesh (box-mesh, or any conforming quad/hex mesh) where\n"
+               "the solid does not cover it: the indicator of SOLID is transferred to the fluid nodes (volume\n"
+               "transfer, docs/transfer.md), every cell with a node whose indicator is below T (the void, the\n"
+               "fracture and its boundary) is split 1->4 (2D) / 1->8 (3D), the mesh is 2:1 balanced across faces\n"
+               "and edges, and this repeats on the refined mesh N times. REFINED holds the refined mesh (regions\n"
+               "and named boundaries carried over), its hanging-node constraints (/mesh/constraints), the point\n"
+               "field `indicator`, the cell field `level` and /results/refine/*.");
+  opts.positionals("FLUID SOLID", "the coarse fluid mesh and the solid mesh (.h5 or .msh)", 2, 2);
+  opts.output(true);
+  opts.option("levels", "N", "refinement levels below the coarse cells (required)");
+  opts.option("indicator-threshold", "T", "refine cells with a node whose indicator < T, 0 < T <= 1 (required)");
+  opts.option("solid-region", "NAME", "restrict the solid to a region");
+  opts.option("indicator", "coverage|dual", "coverage: int_overlap phi_k / int phi_k in [0,1]; dual: T.1 of "
+              "eq_indicator", "coverage");
+  opts.epilog("Choice of indicator and threshold, balance and constraints: docs/refinement.md.");
+  return run_tool(argc, argv, opts, [&](Run& run) {
+    // 1. Options.
+    if (!opts.has("levels")) throw UsageError("need --levels N");
+    if (!opts.has("indicator-threshold")) throw UsageError("need --indicator-threshold T");
+    IndicatorRefineOptions ro;
+    const long levels = opts.get_int("levels");
+    if (levels < 0 || levels > 20) throw UsageError("option '--levels': must lie in [0, 20], got " + std::to_string(levels));
+    ro.levels = int(levels);
+    ro.threshold = opts.get_double("indicator-threshold");
+    if (!(ro.threshold > 0 && ro.threshold <= 1))
+      throw UsageError("option '--indicator-threshold': must lie in (0, 1], got " + opts.get("indicator-threshold"));
+    const std::string which = opts.get("indicator");
+    if (which != "coverage" && which != "dual")
+      throw UsageError("option '--indicator': expected coverage or dual, got '" + which + "'");
+    ro.indicator = which == "dual" ? RefineIndicator::Dual : RefineIndicator::Coverage;
+    ro.solid_region = opts.get("solid-region");
+    run.decide("refinement indicator", which == "dual"
+                   ? "dual: T.1 of eq_indicator (may leave [0,1] on partly covered nodes)"
+                   : "coverage: int_overlap phi_k / int phi_k, monotone in [0,1], 1 exactly where the solid covers "
+                     "the node's support");
+    run.decide("refinement rule", "split cells having a node with indicator < " + num(ro.threshold) +
+                   ", isotropic, 2:1 balance across faces and edges, hanging nodes constrained");
+
+    // 2. Read the meshes.
+    const std::string fluid_path = run.input(opts.inputs()[0]), solid_path = run.input(opts.inputs()[1]);
+    const Mesh fluid = read_mesh(fluid_path), solid = read_mesh(solid_path);
+    if (!ro.solid_region.empty()) region_cells(solid, ro.solid_region, solid_path);
+
+    // 3. Refine level after level, re-evaluating the indicator each time.
+    const IndicatorRefineResult res =
+        refine_by_indicator(fluid, solid, ro, [&](const std::string& s) { run.log(s); }, fluid_path);
+    if (res.stopped_early) run.decide("levels", "stopped after " + std::to_string(res.flagged.size()) +
+                                                    " of " + std::to_string(ro.levels) + " passes: nothing left below the threshold");
+
+    // 4. Write the refined mesh, its fields and the report.
+    OutputFile out(opts.output_path());
+    write_mesh(out.h5(), res.mesh);
+    write_field(out.h5(), Field{"indicator", Location::Point, "1", res.indicator});
+    Field lev{"level", Location::Cell, "1", {}};
+    lev.values.resize(Index(res.level.size()), 1);
+    for (size_t c = 0; c < res.level.size(); ++c) lev.values(Index(c), 0) = res.level[c];
+    write_field(out.h5(), lev);
+    const double nodes = double(res.mesh.num_points()), uniform = double(res.uniform_nodes);
+    std::vector<double> per_level(res.cells_per_level.begin(), res.cells_per_level.end());
+    write_result(out.h5(), "refine/nodes", {nodes}, "1");
+    write_result(out.h5(), "refine/coarse_nodes", {double(res.coarse_nodes)}, "1");
+    write_result(out.h5(), "refine/uniform_nodes", {uniform}, "1");
+    write_result(out.h5(), "refine/node_ratio", {uniform / nodes}, "1");
+    write_result(out.h5(), "refine/cells_per_level", per_level, "1");
+    write_result(out.h5(), "refine/hanging_nodes", {double(res.mesh.constraints.size())}, "1");
+    write_result(out.h5(), "refine/finest_level", {double(res.finest_level)}, "1");
+    write_result(out.h5(), "refine/finest_width", {res.finest_width}, "m");
+    write_result(out.h5(), "refine/threshold", {ro.threshold}, "1");
+    write_result(out.h5(), "refine/cells_split_by_indicator", std::vector<double>(res.flagged.begin(), res.flagged.end()), "1");
+    write_result(out.h5(), "refine/cells_split_by_balance", std::vector<double>(res.balanced.begin(), res.balanced.end()), "1");
+    write_result(out.h5(), "refine/nodes_per_pass", std::vector<double>(res.nodes.begin(), res.nodes.end()), "1");
+    write_result(out.h5(), "refine/seconds_indicator", {res.seconds_indicator}, "s");
+    write_result(out.h5(), "refine/seconds_refine", {res.seconds_refine}, "s");
+    out.commit(run.prov);
+
+    std::string cpl;
+    for (size_t l = 0; l < res.cells_per_level.size(); ++l) cpl += (l ? "/" : "") + std::to_string(res.cells_per_level[l]);
+    run.summary = "wrote " + opts.output_path() + ": " + std::to_string(res.mesh.num_points()) + " nodes vs " +
+                  std::to_string(res.uniform_nodes) + " uniform at h = " + num(res.finest_width) + " m (" +
+                  num(uniform / nodes, 3) + "x fewer), cells per level " + cpl + ", " +
+                  std::to_string(res.mesh.constraints.size()) + " hanging nodes; indicator " + num(res.seconds_indicator, 3) +
+                  " s, refinement " + num(res.seconds_refine, 3) + " s";
+  });
+}
