@@ -46,6 +46,8 @@ int main(int argc, char** argv) {
     if (surface) {
       // 2a. Mortar operator T_C, gap and normals on the non-mortar boundary.
       if (mult != "dual") throw UsageError("surface transfer uses dual multipliers only");
+      boundary_facets(src, opts.get("src-boundary"), src_path);  // unknown names: exit 2 naming the file
+      boundary_facets(dst, opts.get("dst-boundary"), dst_path);
       MortarOptions mo;
       mo.mortar_boundary = opts.get("src-boundary");
       mo.nonmortar_boundary = opts.get("dst-boundary");

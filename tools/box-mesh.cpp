@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
     spec.simplex = opts.has("simplex");
     for (int d = 0; d < spec.dim; ++d) {
       if (!(size[d] > 0)) throw UsageError("option '--size': lengths must be positive");
-      if (cells[d] < 1 || cells[d] != double(long(cells[d]))) throw UsageError("option '--cells': positive integers expected");
+      if (cells[d] < 1 || cells[d] > 1e6 || cells[d] != double(long(cells[d]))) throw UsageError("option '--cells': integers from 1 to 1e6 expected");
       spec.lo[d] = origin[d], spec.hi[d] = origin[d] + size[d], spec.n[d] = int(cells[d]);
     }
     // 2. Mesh it.
