@@ -24,7 +24,8 @@ int main(int argc, char** argv) {
   opts.option("mismatch-length", "LM", "wavelength in m below which the surfaces become independent", "0.01");
   opts.option("mean-aperture", "A", "mean separation of the surfaces in m (before clipping at contact)", "1e-3");
   opts.option("seed", "N", "seed of the upper surface's phases", "1");
-  opts.option("lower-seed", "N", "seed of the lower surface's own phases (default: derived from --seed)");
+  opts.option("lower-seed", "N", "seed of the lower surface's own phases (default: --seed; the lower stream is\n"
+              "      seeded through splitmix64, so it never repeats the upper one)");
   opts.epilog("The same --seed with another --lower-seed gives another fracture sharing the upper surface\n"
               "(surf2solid's rough3 scene uses such fractures for the branches).");
   opts.output(true);

@@ -15,6 +15,7 @@
 // Output: one CSV row on stdout (--header prints the header row first); a human summary on stderr.
 // Usage: bench_transfer [--dim 2|3] [--n N] [--reps R] [--geometry cross|inside]
 //                       [--multiplier l2|dual] [--header]
+//        bench_transfer --csv-header      (the header row only)
 #include <sys/resource.h>
 #include <time.h>
 
@@ -104,6 +105,7 @@ int main(int argc, char** argv) {
     else if (a == "--geometry") geometry = next();
     else if (a == "--multiplier") mult = next();
     else if (a == "--header") header = true;
+    else if (a == "--csv-header") { std::printf("%s\n", kHeader); return 0; }
     else {
       std::fprintf(stderr,
                    "usage: bench_transfer [--dim 2|3] [--n N] [--reps R] [--geometry cross|inside] "
@@ -130,7 +132,6 @@ int main(int argc, char** argv) {
   std::vector<double> cpu, wall, ts, ti, ta;
   TransferStats st;
   double moment = 0;
-  Index nqp = 0;
   for (int r = 0; r < reps; ++r) {
     const double c0 = cpu_now(), w0 = wall_now();
     const TransferOperator op = assemble_volume_transfer(src, dst, opt);
@@ -139,15 +140,14 @@ int main(int argc, char** argv) {
     st = op.stats;
     ts.push_back(st.seconds_search), ti.push_back(st.seconds_intersection), ta.push_back(st.seconds_assembly);
     moment = (op.B * f).sum();
-    nqp = 0;  // not exposed by the library; left 0
   }
   const double t = median(cpu);
   const double rel = (st.overlap_measure - exact) / exact;
-  std::printf("fracfsi,%d,%s,%d,%lld,%lld,%s,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%lld,%lld,%.6g,%lld,%.17g,%.17g,%.3e,%.17g,%.1f,%.1f\n",
+  std::printf("fracfsi,%d,%s,%d,%lld,%lld,%s,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%lld,%lld,%.6g,,%.17g,%.17g,%.3e,%.17g,%.1f,%.1f\n",
               dim, geometry.c_str(), n, (long long)src.num_cells(), (long long)dst.num_cells(), mult.c_str(), reps, t,
               median(wall), *std::min_element(cpu.begin(), cpu.end()), median(ts), median(ti), median(ta),
               (long long)st.candidate_pairs, (long long)st.intersecting_pairs, double(st.intersecting_pairs) / t,
-              (long long)nqp, st.overlap_measure, exact, rel, moment, rss_setup, peak_rss_mib());
+              st.overlap_measure, exact, rel, moment, rss_setup, peak_rss_mib());
   std::fprintf(stderr,
                "fracfsi %dD %s n=%d: %lld src x %lld dst cells, %s: %.3f s CPU (%.3f s wall) median of %d "
                "[search %.3f, intersection %.3f, assembly %.3f], %lld candidate / %lld intersecting pairs, "

@@ -41,7 +41,7 @@ def main(argv):
     rows = list(csv.DictReader(open(src)))
     for r in rows:
         for k in ("dim", "n", "src_cells", "dst_cells", "reps", "candidate_pairs", "intersecting_pairs", "qpoints"):
-            r[k] = int(r[k])
+            r[k] = int(r[k] or 0)
         for k in ("cpu_s", "wall_s", "cpu_min_s", "search_s", "intersection_s", "assembly_s", "pairs_per_s",
                   "overlap", "overlap_exact", "overlap_rel_err", "moment", "rss_setup_mib", "rss_peak_mib"):
             r[k] = float(r[k])

@@ -59,7 +59,9 @@ void DofConstraints::close() {
         g += w * it->second.inhomogeneity;
         for (const auto& [m2, w2] : it->second.entries) acc[m2] += w * w2;
       }
-      acc.erase(dof);  // x = a x + ... would be a cycle through this dof; dropped with the check below
+      if (acc.count(dof))
+        throw InputError("constraints form a cycle through dof " + std::to_string(dof) +
+                         " (a node constrained to itself through its masters)");
       line.entries.assign(acc.begin(), acc.end());
       line.inhomogeneity = g;
     }

@@ -50,7 +50,8 @@ struct RefinementForest::KeyHash {
   }
 };
 
-RefinementForest::RefinementForest(const Mesh& coarse, const std::string& source) : coarse_(&coarse) {
+RefinementForest::RefinementForest(const Mesh& coarse, const std::string& source)
+    : points_(coarse.points), regions_(coarse.regions), boundaries_(coarse.boundaries) {
   dim_ = coarse.dim;
   if (dim_ != 2 && dim_ != 3) throw InputError(source + ": mesh dimension must be 2 or 3");
   type_ = dim_ == 2 ? CellType::Quadrilateral : CellType::Hexahedron;
@@ -219,7 +220,7 @@ std::array<double, 3> RefinementForest::position(Index cell, const std::array<st
     for (int a = 0; a < dim_; ++a) w *= b[a] ? xi[a] : 1 - xi[a];
     if (w == 0) continue;
     const Index n = conn_(cell, corner(b));
-    for (int d = 0; d < 3; ++d) x[d] += w * coarse_->points(n, d);
+    for (int d = 0; d < 3; ++d) x[d] += w * points_(n, d);
   }
   return x;
 }
@@ -261,10 +262,15 @@ Index RefinementForest::refine(const std::vector<char>& flags) {
 }
 
 std::vector<Index> RefinementForest::unbalanced_leaves() const {
-  // A leaf L of level l has a face/edge neighbour of level >= l + 2 exactly when one of the points
-  // of L's boundary at odd quarter positions (the quarter lattice minus the half lattice) is a
-  // vertex of some leaf: such a point lies in the relative interior of an edge or face of L, and
-  // the leaves having it as a vertex are across that edge/face and have width <= width(L) / 4.
+  // A leaf L of level l has a face/edge neighbour of level >= l + 2 exactly when some leaf has a
+  // vertex at one of these points of L's boundary (quarter lattice of L):
+  //   - face neighbours: the 4 points (1/4|3/4, 1/4|3/4) of each face (the face centres of the
+  //     level-(l+1) cells across the face, vertices of their children once split);
+  //   - edge neighbours: the points 1/4, 3/4 of each edge (the midpoints of the edges of the
+  //     level-(l+1) cells along it); in 2D these are the face (= edge) probes.
+  // Such a point lies in the relative interior of an edge or face of L, so a leaf having it as a
+  // vertex lies across that edge/face and is at most width(L)/4 wide.
+  const int finest = finest_level();
   std::unordered_set<Key, KeyHash> vertices;
   vertices.reserve(leaves_.size() * 2);
   for (const auto& lf : leaves_) {
@@ -275,21 +281,22 @@ std::vector<Index> RefinementForest::unbalanced_leaves() const {
       vertices.insert(key(lf.coarse, p));
     }
   }
-  // Offsets (quarters) of the points to check: on the boundary, at least one odd coordinate.
   std::vector<std::array<int, 3>> probes;
   const int nq = dim_ == 3 ? 5 : 1;
   for (int z = 0; z < nq; ++z)
     for (int y = 0; y < 5; ++y)
       for (int x = 0; x < 5; ++x) {
         const std::array<int, 3> q{x, y, z};
-        bool boundary = false, odd = false;
-        for (int a = 0; a < dim_; ++a) boundary |= q[a] == 0 || q[a] == 4, odd |= q[a] % 2 == 1;
-        if (boundary && odd) probes.push_back(q);
+        int on = 0, odd = 0;  // coordinates on the boundary (0 or 4) / odd
+        for (int a = 0; a < dim_; ++a) on += q[a] == 0 || q[a] == 4, odd += q[a] % 2;
+        const bool face = on == 1 && odd == dim_ - 1;
+        const bool edge = dim_ == 3 && on == 2 && odd == 1;
+        if (face || edge) probes.push_back(q);
       }
   std::vector<Index> bad;
   for (size_t i = 0; i < leaves_.size(); ++i) {
     const Leaf& lf = leaves_[i];
-    if (lf.level + 2 > kKeyLevel) continue;
+    if (lf.level + 2 > finest) continue;  // nothing is two levels finer
     const int sh = kKeyLevel - lf.level - 2;
     for (const auto& q : probes) {
       std::array<std::int64_t, 3> p{0, 0, 0};
@@ -319,7 +326,7 @@ Index RefinementForest::balance() {
 
 Index RefinementForest::uniform_node_count(int level) const {
   const Index m = (Index(1) << level) - 1;
-  Index n = coarse_->num_points() + coarse_edges_ * m;
+  Index n = points_.rows() + coarse_edges_ * m;
   if (dim_ == 2) return n + Index(conn_.rows()) * m * m;
   return n + coarse_faces_ * m * m + Index(conn_.rows()) * m * m * m;
 }
@@ -333,15 +340,15 @@ Mesh RefinementForest::mesh() const {
   const int nc = nodes_per_cell(type_);
   // 1. Nodes: the coarse points keep their numbers, new nodes follow in order of appearance.
   std::unordered_map<Key, Index, KeyHash> node;
-  node.reserve(leaves_.size() * 2 + size_t(coarse_->num_points()));
+  node.reserve(leaves_.size() * 2 + size_t(points_.rows()));
   std::vector<std::array<double, 3>> pts;
   pts.reserve(node.bucket_count());
-  for (Index i = 0; i < coarse_->num_points(); ++i) {
+  for (Index i = 0; i < points_.rows(); ++i) {
     Key k;
     k.type = kVertex;
     k.id[0] = i;
     node.emplace(k, i);
-    pts.push_back({coarse_->points(i, 0), coarse_->points(i, 1), coarse_->points(i, 2)});
+    pts.push_back({points_(i, 0), points_(i, 1), points_(i, 2)});
   }
   // Node number of the point at quarter offsets q of leaf lf (inserted if new and `insert`; -1 if absent).
   auto node_at = [&](const Leaf& lf, const std::array<int, 3>& q, bool insert) -> Index {
@@ -371,7 +378,9 @@ Mesh RefinementForest::mesh() const {
   // 3. Hanging nodes: an edge midpoint or (3D) face centre of a leaf that is a vertex of another
   // leaf; its masters are the corners of that edge/face (2:1 balance: no deeper nesting in one leaf).
   std::unordered_map<Index, std::vector<Index>> hanging;  // node -> direct masters (weights 1/size)
+  const int finest = finest_level();
   for (const auto& lf : leaves_) {
+    if (lf.level == finest) continue;  // no finer neighbour, nothing hangs on its edges
     auto probe = [&](const std::array<int, 3>& mid, const std::vector<std::array<int, 3>>& corners) {
       const Index h = node_at(lf, mid, false);
       if (h < 0 || hanging.count(h)) return;
@@ -444,7 +453,7 @@ Mesh RefinementForest::mesh() const {
   // 4. Regions: a leaf belongs to its coarse cell's regions.
   {
     std::vector<std::vector<std::string>> names(size_t(conn_.rows()));
-    for (const auto& [name, ids] : coarse_->regions) {
+    for (const auto& [name, ids] : regions_) {
       out.regions[name];
       for (Index c : ids) names[size_t(c)].push_back(name);
     }
@@ -511,7 +520,7 @@ Mesh RefinementForest::mesh() const {
     }
     first[sub.size()] = r;
     out.facets.push_back(std::move(fb));
-    for (const auto& [name, ids] : coarse_->boundaries) {
+    for (const auto& [name, ids] : boundaries_) {
       std::vector<Index> refined;
       for (Index id : ids)
         for (Index k = first[size_t(id)]; k < first[size_t(id) + 1]; ++k) refined.push_back(k);

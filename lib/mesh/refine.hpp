@@ -11,6 +11,8 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "mesh/mesh.hpp"
@@ -64,7 +66,8 @@ class RefinementForest {
   struct KeyHash;
   int dim_ = 0;
   CellType type_ = CellType::Quadrilateral, facet_type_ = CellType::Line;
-  const Mesh* coarse_ = nullptr;
+  Points points_;                     // coarse points
+  std::map<std::string, std::vector<Index>> regions_, boundaries_;  // of the coarse mesh
   Connectivity conn_;                 // coarse cells, one block
   std::vector<Leaf> leaves_;
   bool balanced_ = true;

@@ -74,6 +74,7 @@ Heightfield rasterise(const std::vector<std::array<double, 3>>& p, const std::ve
   g.x0 = xa, g.y0 = ya, g.dx = (xb - xa) / (g.nx - 1), g.dy = (yb - ya) / (g.ny - 1);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   g.z.assign(std::size_t(g.nx) * g.ny, nan);
+  const double ztol = 1e-9 * std::max(xb - xa, yb - ya);
   for (const auto& t : tris) {
     const auto &a = p[t[0]], &b = p[t[1]], &c = p[t[2]];
     const double det = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
@@ -91,7 +92,12 @@ Heightfield rasterise(const std::vector<std::array<double, 3>>& p, const std::ve
         const double eps = -1e-10;
         if (l1 >= eps && l2 >= eps && l3 >= eps) {
           double& z = g.z[i + std::size_t(g.nx) * j];
-          if (std::isnan(z)) z = l1 * a[2] + l2 * b[2] + l3 * c[2];
+          const double zt = l1 * a[2] + l2 * b[2] + l3 * c[2];
+          if (std::isnan(z)) z = zt;
+          else if (std::fabs(z - zt) > ztol)
+            throw InputError(source + ": not a surface over (x, y): two triangles above (" + std::to_string(x) + ", " +
+                             std::to_string(y) + ") at z = " + std::to_string(z) + " and " + std::to_string(zt) +
+                             " (overhang or closed surface)");
         }
       }
   }

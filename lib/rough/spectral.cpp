@@ -96,7 +96,9 @@ SurfacePairGrid synthesize_pair(const SynthParams& p) {
   const double beta_half = 4.0 - p.fractal_dimension;  // amplitude exponent
   const std::size_t n = std::size_t(nx) * ny;
 
-  std::mt19937_64 gu(p.seed), gl(p.lower_seed ? p.lower_seed : derived_lower_seed(p.seed));
+  // The lower stream is seeded through splitmix64, so that --lower-seed equal to --seed still gives
+  // phases independent of the upper ones.
+  std::mt19937_64 gu(p.seed), gl(derived_lower_seed(p.lower_seed ? p.lower_seed : p.seed));
   std::vector<cplx> zu(n, cplx(0, 0)), zl(n, cplx(0, 0));
   for (int b = 0; b < ny; ++b)
     for (int a = 0; a < nx; ++a) {

@@ -38,13 +38,14 @@ struct SynthParams {
   double mismatch_length = 0.01;      // m
   double mean_aperture = 1e-3;        // m
   std::uint64_t seed = 1;             // phases of the upper surface
-  std::uint64_t lower_seed = 0;       // independent phases of the lower one (0: derived from seed)
+  std::uint64_t lower_seed = 0;       // independent phases of the lower one (0: use seed); the lower
+                                      // stream is seeded with derived_lower_seed(lower_seed)
 };
 
 // The raised-cosine matching fraction gamma(lambda) (1: same phases, 0: independent).
 double matching_fraction(double wavelength, double mismatch_length, double transition_length);
 
-// The default lower seed derived from `seed` (a splitmix64 step, never equal to seed).
+// The seed of the lower surface's phase stream: a splitmix64 step of `seed` (never equal to it).
 std::uint64_t derived_lower_seed(std::uint64_t seed);
 
 struct SurfacePairGrid {

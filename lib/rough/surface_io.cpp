@@ -91,7 +91,8 @@ void write_surface_pair(h5::File& f, const SynthParams& p, const SurfacePairGrid
   f.set_attr(s, "mismatch_length", p.mismatch_length);
   f.set_attr(s, "mean_aperture", p.mean_aperture);
   f.set_attr(s, "seed", std::to_string(p.seed));
-  f.set_attr(s, "lower_seed", std::to_string(p.lower_seed ? p.lower_seed : derived_lower_seed(p.seed)));
+  f.set_attr(s, "lower_seed", std::to_string(p.lower_seed ? p.lower_seed : p.seed));
+  f.set_attr(s, "lower_stream_seed", std::to_string(derived_lower_seed(p.lower_seed ? p.lower_seed : p.seed)));
 }
 
 std::string clipping_note(const PairStats& st) {

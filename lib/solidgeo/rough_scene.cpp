@@ -78,26 +78,24 @@ RoughLayout rough_layout(const RoughSceneParams& p, const std::vector<rough::Fra
   }
   const std::size_t n = std::size_t(L.nx + 1) * (L.ny + 1);
   L.T.resize(n), L.B.resize(n), L.Wu.resize(n), L.Wl.resize(n);
+  std::vector<double> a1(n), a2(n);  // branch apertures before raising them to a_min
   for (int j = 0; j <= L.ny; ++j)
     for (int i = 0; i <= L.nx; ++i) {
       const double x = L.xs[i], X = ox + x, Y = oy + L.ys[j];
       const double U = main.upper.sample(X, Y), Lo = main.lower.sample(X, Y);
       const double cu = zc + std::max(0.0, xi - x) * tu, cl = zc - std::max(0.0, xi - x) * tl;
       const std::size_t k = L.node(i, j);
-      if (U - Lo >= amin) {
+      if ((cu + U) - (cl + Lo) >= amin) {
         L.T[k] = cu + U, L.B[k] = cl + Lo;
-      } else {
-        const double mid = 0.5 * (U + Lo);
-        L.T[k] = cu + mid + 0.5 * amin, L.B[k] = cl + mid - 0.5 * amin;
+      } else {  // contact: open symmetrically to a_min
+        const double mid = 0.5 * ((cu + U) + (cl + Lo));
+        L.T[k] = mid + 0.5 * amin, L.B[k] = mid - 0.5 * amin;
         ++L.lifted[0];
       }
-      double a1 = up.upper.sample(X, Y) - up.lower.sample(X, Y), a2 = lo.upper.sample(X, Y) - lo.lower.sample(X, Y);
-      if (x <= xi) {
-        if (a1 < amin) a1 = amin, ++L.lifted[1];
-        if (a2 < amin) a2 = amin, ++L.lifted[2];
-      }
-      L.Wu[k] = L.T[k] - std::max(a1, amin);
-      L.Wl[k] = L.B[k] + std::max(a2, amin);
+      a1[k] = up.upper.sample(X, Y) - up.lower.sample(X, Y);
+      a2[k] = lo.upper.sample(X, Y) - lo.lower.sample(X, Y);
+      L.Wu[k] = L.T[k] - std::max(a1[k], amin);
+      L.Wl[k] = L.B[k] + std::max(a2[k], amin);
     }
   // Bodies must keep some thickness: the top and bottom bodies everywhere, the wedge up to its tip.
   double top_min = 1e300, bot_min = 1e300;
@@ -119,6 +117,11 @@ RoughLayout rough_layout(const RoughSceneParams& p, const std::vector<rough::Fra
                      ": increase '--branch-angles' or '--intersection-x', or reduce the apertures");
   L.itip = itip;
   L.x_tip = L.xs[itip];
+  for (int j = 0; j <= L.ny; ++j)
+    for (int i = 0; i <= itip; ++i) {
+      if (a1[L.node(i, j)] < amin) ++L.lifted[1];
+      if (a2[L.node(i, j)] < amin) ++L.lifted[2];
+    }
   if (L.lifted[0] || L.lifted[1] || L.lifted[2])
     L.notes.push_back("contact: gap raised to --min-aperture " + mm(amin) + " at " + std::to_string(L.lifted[0]) +
                       " main, " + std::to_string(L.lifted[1]) + " upper-branch and " + std::to_string(L.lifted[2]) +

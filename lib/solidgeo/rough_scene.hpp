@@ -10,8 +10,8 @@
 //   Wu = T - max(a1, a_min)    wedge's upper face (x <= x_tip)
 //   Wl = B + max(a2, a_min)    wedge's lower face (x <= x_tip)
 // with (U, L) the main fracture's surfaces and a1, a2 the apertures (upper - lower) of the upper and
-// lower branch fractures, all sampled at (origin + (x, y)). Where U - L < a_min, T and B are moved
-// apart symmetrically about (U + L)/2 to a gap a_min (the bodies never overlap). The wedge ends at
+// lower branch fractures, all sampled at (origin + (x, y)). Where T - B < a_min (contact), T and B
+// are moved apart symmetrically about (T + B)/2 to the gap a_min (the bodies never overlap). The wedge ends at
 // the last grid column x_tip <= XI up to which its thickness Wu - Wl is >= the tip thickness
 // everywhere; the void between x_tip and XI is the intersection zone. docs/geometry.md.
 #pragma once

@@ -298,11 +298,13 @@ SceneResult build_rough3(const SceneRequest& r, const std::vector<rough::Fractur
 }  // namespace
 
 SceneResult build_scene(const SceneRequest& r, const std::vector<rough::FracturePair>& fractures, const Logger& log) {
-  if (is_benchmark(r.scene)) {
-    if (!fractures.empty()) throw UsageError("scene " + r.scene + " takes no fracture surfaces (it has flat walls)");
-    return build_benchmark(r, log);
+  if (is_benchmark(r.scene) && !fractures.empty())
+    throw UsageError("scene " + r.scene + " takes no fracture surfaces (it has flat walls)");
+  try {
+    return is_benchmark(r.scene) ? build_benchmark(r, log) : build_rough3(r, fractures, log);
+  } catch (const std::string& e) {  // the gmsh API throws its error messages as strings
+    throw SolverError("gmsh: " + e);
   }
-  return build_rough3(r, fractures, log);
 }
 
 namespace {

@@ -454,6 +454,40 @@ TEST(GmshReader, SkipsUnknownSectionsAndAcceptsCrlf) {
   expect_same(read_gmsh_bytes(crlf, "crlf.msh"), ref, 0.0);
 }
 
+// MSH 2.2 binary built byte by byte, in either byte order (the reader detects it from the int 1).
+std::string binary22(bool big_endian, double z) {
+  std::string s = "$MeshFormat\n2.2 1 8\n";
+  auto put = [&](const void* p, size_t n) {
+    std::string b(static_cast<const char*>(p), n);
+    if (big_endian) std::reverse(b.begin(), b.end());  // the test host is little-endian
+    s += b;
+  };
+  auto i32 = [&](std::int32_t v) { put(&v, 4); };
+  auto f64 = [&](double v) { put(&v, 8); };
+  i32(1);
+  s += "\n$EndMeshFormat\n$Nodes\n3\n";
+  const double xyz[3][3] = {{0, 0, z}, {2, 0, z}, {0, 1, z}};
+  for (int k = 0; k < 3; ++k) {
+    i32(k + 1);
+    for (double x : xyz[k]) f64(x);
+  }
+  s += "\n$EndNodes\n$Elements\n1\n";
+  for (std::int32_t v : {2, 1, 2, 7, 5, 7, 1, 2, 3}) i32(v);  // type 2, 1 element, 2 tags; tag 7, phys 5 ...
+  s += "\n$EndElements\n";
+  return s;
+}
+
+TEST(GmshReader, BinaryOfEitherByteOrder) {
+  const Mesh le = read_gmsh_bytes(binary22(false, 0), "le.msh");
+  const Mesh be = read_gmsh_bytes(binary22(true, 0), "be.msh");
+  expect_same(le, be, 0.0);
+  EXPECT_EQ(le.regions, (std::map<std::string, std::vector<Index>>{{"region_5", {0}}}));
+  EXPECT_NEAR(total(le, le.cells), 1.0, 1e-15);
+  const std::string msg = error_of([&] { read_gmsh_bytes(binary22(true, std::nan("")), "be.msh"); });
+  EXPECT_NE(msg.find("be.msh: byte "), std::string::npos) << msg;
+  EXPECT_NE(msg.find("not finite"), std::string::npos) << msg;
+}
+
 // ------------------------------------------------------------------------------------------------
 // Malformed inputs: InputError naming the file (and the line, where there is one).
 
