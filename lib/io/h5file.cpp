@@ -16,34 +16,21 @@ struct Silence {
   Silence() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 } silence_once;
 
-struct Handle {  // closes any HDF5 object id
+// Owns one HDF5 id and closes it with the matching H5*close function.
+template <herr_t (*Close)(hid_t)>
+struct Owned {
   hid_t id;
-  explicit Handle(hid_t i) : id(i) {}
-  ~Handle() {
-    if (id >= 0) H5Oclose(id);
+  explicit Owned(hid_t i) : id(i) {}
+  Owned(const Owned&) = delete;
+  ~Owned() {
+    if (id >= 0) Close(id);
   }
 };
-
-struct Space {
-  hid_t id;
-  explicit Space(hid_t i) : id(i) {}
-  ~Space() { if (id >= 0) H5Sclose(id); }
-};
-struct Type {
-  hid_t id;
-  explicit Type(hid_t i) : id(i) {}
-  ~Type() { if (id >= 0) H5Tclose(id); }
-};
-struct Attr {
-  hid_t id;
-  explicit Attr(hid_t i) : id(i) {}
-  ~Attr() { if (id >= 0) H5Aclose(id); }
-};
-struct Plist {
-  hid_t id;
-  explicit Plist(hid_t i) : id(i) {}
-  ~Plist() { if (id >= 0) H5Pclose(id); }
-};
+using Handle = Owned<H5Oclose>;  // groups, datasets, any object
+using Space = Owned<H5Sclose>;
+using Type = Owned<H5Tclose>;
+using Attr = Owned<H5Aclose>;
+using Plist = Owned<H5Pclose>;
 
 }  // namespace
 
