@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
   opts.positionals("FLUID SOLID", "the coarse fluid mesh and the solid mesh (.h5 or .msh)", 2, 2);
   opts.output(true);
   opts.option("levels", "N", "refinement levels below the coarse cells (required)");
-  opts.option("indicator-threshold", "T", "refine cells with a node whose indicator < T, 0 < T <= 1 (required)");
+  opts.option("indicator-threshold", "T", "refine cells with a node whose indicator < T, 0 < T <= 1 (required; 0.99\n"
+              "      catches every node whose support reaches into the void, 0.5 misses cells on the walls)");
   opts.option("solid-region", "NAME", "restrict the solid to a region");
   opts.option("indicator", "coverage|dual", "coverage: int_overlap phi_k / int phi_k in [0,1]; dual: T.1 of "
               "eq_indicator", "coverage");
@@ -105,8 +106,8 @@ int main(int argc, char** argv) {
     std::string cpl;
     for (size_t l = 0; l < res.cells_per_level.size(); ++l) cpl += (l ? "/" : "") + std::to_string(res.cells_per_level[l]);
     run.summary = "wrote " + opts.output_path() + ": " + std::to_string(res.mesh.num_points()) + " nodes vs " +
-                  std::to_string(res.uniform_nodes) + " uniform at h = " + num(res.finest_width) + " m (" +
-                  num(uniform / nodes, 3) + "x fewer), cells per level " + cpl + ", " +
+                  std::to_string(res.uniform_nodes) + " uniform at h = " + num(res.finest_width) + " m (ratio " +
+                  num(uniform / nodes, 3) + "), cells per level " + cpl + ", " +
                   std::to_string(res.mesh.constraints.size()) + " hanging nodes; indicator " + num(res.seconds_indicator, 3) +
                   " s, refinement " + num(res.seconds_refine, 3) + " s";
   });
