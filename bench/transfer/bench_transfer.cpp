@@ -6,8 +6,9 @@
 //
 // Measured per repetition (median of --reps reported): process CPU time and wall time of the
 // whole assemble_volume_transfer call (search + intersections + quadrature + B, D assembly),
-// plus the library's own split (stats.seconds_*). CPU time is the headline figure: the build
-// machine is shared, and the wall clock would also measure the neighbours. Memory: resident set
+// plus the library's own split (stats.seconds_*: wall clock, taken inside the library). CPU
+// time is the headline figure: the build machine is shared, and the wall clock would also
+// measure the neighbours. Memory: resident set
 // after the meshes are built (setup) and the process peak (getrusage ru_maxrss).
 // Accuracy: overlap = sum of B's entries (= sum of all intersection measures) against the exact
 // overlap; moment = sum_ki B_ki f(x_i) = int_overlap I_h f for f = |x|^2 on the background nodes.

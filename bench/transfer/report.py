@@ -117,7 +117,7 @@ def main(argv):
             ok &= met
             ti = top["intersection_s"]
             print("   goal >= %.0f tet-hex intersections/s (one core, whole assembly, %d dst cells): %s (%.0f/s; "
-                  "intersection phase alone %.0f candidate pairs/s, %.0f intersecting pairs/s)"
+                  "intersection phase alone, library wall-clock split: %.0f candidate pairs/s, %.0f intersecting pairs/s)"
                   % (GOAL_PAIRS_PER_S, top["dst_cells"], "met" if met else "MISSED", top["pairs_per_s"],
                      top["candidate_pairs"] / ti if ti > 0 else 0, top["intersecting_pairs"] / ti if ti > 0 else 0))
         for s in summary:

@@ -10,9 +10,10 @@
 #   BENCH_TRANSFER_3D   same, 3D (dst = 6 n^3 tetrahedra)   "6 12 18 26"; add 55 for 1e6 (~15 CPU min)
 #   BENCH_TRANSFER_SWEEP_2D / _3D  size of the deal.II quadrature sweep ("equal effort"), 71 / 12
 #   BENCH_REPS          repetitions (>= 3; cases below 2e4 destination cells use 2 REPS + 1)   3
-#   BENCH_JOBS          1: one run at a time; 2 (default when nproc >= 2): the fracfsi runs and the
-#                       deal.II runs in two concurrent lanes. Times are process CPU times of
-#                       single-threaded runs either way.
+#   BENCH_JOBS          1 (default): one run at a time. 2: the fracfsi runs and the deal.II runs in
+#                       two concurrent lanes (~40 % less wall time on 2 cores); times are still
+#                       CPU times of single-threaded runs, but the lanes share caches and memory
+#                       bandwidth (seen: fracfsi up to 30 % slower while deal.II's 2D 1e6 case ran).
 #   BENCH_QUICK=1       small sizes only (smoke test)
 #   BENCH_DEALII=0      skip the deal.II peer
 #   BENCH_INTERSECT=0   skip bench_intersect (the geometry kernel's own benchmark, same folder)
@@ -32,7 +33,7 @@ fi
 SW2D=${BENCH_TRANSFER_SWEEP_2D:-71}; SW3D=${BENCH_TRANSFER_SWEEP_3D:-12}
 REPS=${BENCH_REPS:-3}
 [ "$REPS" -ge 3 ] || REPS=3
-JOBS=${BENCH_JOBS:-$([ "$(nproc)" -ge 2 ] && echo 2 || echo 1)}
+JOBS=${BENCH_JOBS:-1}
 
 FRACFSI="$BUILD/bench/bench_transfer"
 [ -x "$FRACFSI" ] || { echo "transfer: $FRACFSI not built (cmake --build $BUILD --target bench_transfer)" >&2; exit 1; }

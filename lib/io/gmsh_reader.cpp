@@ -876,6 +876,68 @@ void orient_positive(const Points& p, CellBlock& b) {
   }
 }
 
+// gmsh orients a facet by its geometric entity (a z = 0 face of a box usually points into the
+// volume); fracfsi wants boundary facets outward (counter-clockwise seen from outside, as box.cpp
+// and fe/geometry.hpp assume). A facet on exactly one cell is flipped if it faces that cell's
+// centroid; facets on two cells (interfaces, fractures) or on none keep the file's order.
+void orient_facets_outward(Mesh& m) {
+  const Index np = m.num_points();
+  // node -> cells (CSR), cells as (block, row)
+  std::vector<Index> start(std::size_t(np) + 1, 0);
+  for (const auto& b : m.cells)
+    for (Index i = 0; i < b.conn.size(); ++i) ++start[std::size_t(b.conn.data()[i]) + 1];
+  for (std::size_t i = 0; i < std::size_t(np); ++i) start[i + 1] += start[i];
+  std::vector<std::pair<int, Index>> adj(std::size_t(start.back()));
+  std::vector<Index> fill(start.begin(), start.end() - 1);
+  for (int k = 0; k < int(m.cells.size()); ++k)
+    for (Index r = 0; r < m.cells[std::size_t(k)].size(); ++r)
+      for (Index a = 0; a < m.cells[std::size_t(k)].conn.cols(); ++a)
+        adj[std::size_t(fill[std::size_t(m.cells[std::size_t(k)].conn(r, a))]++)] = {k, r};
+  auto P = [&](Index n) { return Eigen::Vector3d(m.points.row(n).transpose()); };
+  for (auto& fb : m.facets) {
+    const Index nf = fb.conn.cols();
+    for (Index r = 0; r < fb.size(); ++r) {
+      Index* f = fb.conn.row(r).data();
+      int found = 0;
+      std::pair<int, Index> cell{-1, -1};
+      for (Index j = start[std::size_t(f[0])]; j < start[std::size_t(f[0]) + 1] && found < 2; ++j) {
+        const auto [k, cr] = adj[std::size_t(j)];
+        const auto& cb = m.cells[std::size_t(k)];
+        const Index* c = cb.conn.row(cr).data();
+        bool all = true;
+        for (Index a = 1; a < nf && all; ++a) all = std::find(c, c + cb.conn.cols(), f[a]) != c + cb.conn.cols();
+        if (all && (found == 0 || cell != std::make_pair(k, cr))) {
+          ++found;
+          cell = {k, cr};
+        }
+      }
+      if (found != 1) continue;
+      const auto& cb = m.cells[std::size_t(cell.first)];
+      Eigen::Vector3d cc = Eigen::Vector3d::Zero(), fc = Eigen::Vector3d::Zero();
+      for (Index a = 0; a < cb.conn.cols(); ++a) cc += P(cb.conn(cell.second, a));
+      for (Index a = 0; a < nf; ++a) fc += P(f[a]);
+      cc /= double(cb.conn.cols());
+      fc /= double(nf);
+      Eigen::Vector3d n;
+      if (fb.type == CellType::Line) {
+        const Eigen::Vector3d t = P(f[1]) - P(f[0]);
+        n = Eigen::Vector3d(t.y(), -t.x(), 0);
+      } else if (fb.type == CellType::Triangle) {
+        n = (P(f[1]) - P(f[0])).cross(P(f[2]) - P(f[0]));
+      } else {
+        n = (P(f[2]) - P(f[0])).cross(P(f[3]) - P(f[1]));
+      }
+      if (n.dot(fc - cc) >= 0) continue;
+      if (fb.type == CellType::Line)
+        std::swap(f[0], f[1]);
+      else if (fb.type == CellType::Triangle)
+        std::swap(f[1], f[2]);
+      else
+        std::swap(f[1], f[3]);
+    }
+  }
+}
+
 Mesh assemble(RawMesh& raw, const std::string& name, const Locator& where) {
   if (raw.elems.empty()) fail(name, "", "the mesh has no elements (expected 2D or 3D cells)");
   int dim = 0;
@@ -1055,6 +1117,7 @@ Mesh assemble(RawMesh& raw, const std::string& name, const Locator& where) {
   };
   const bool cells_grouped = build(dim, mesh.cells, mesh.regions, "region_");
   build(dim - 1, mesh.facets, mesh.boundaries, "boundary_");
+  orient_facets_outward(mesh);
   if (!cells_grouped) {
     std::vector<Index> all(std::size_t(mesh.num_cells()));
     for (Index c = 0; c < mesh.num_cells(); ++c) all[std::size_t(c)] = c;

@@ -23,8 +23,10 @@
 //    the plane z = 0 (|z| <= 1e-8 * x/y extent, then z is set to exactly 0); a surface mesh in 3D
 //    is an InputError.
 //  * Cells are oriented positively (mesh.hpp): triangles/quadrilaterals counter-clockwise,
-//    tetrahedra and hexahedra with positive volume; inverted cells are renumbered. Facets keep
-//    the file's node order.
+//    tetrahedra and hexahedra with positive volume; inverted cells are renumbered. Boundary facets
+//    (on exactly one cell) are oriented outward, counter-clockwise seen from outside as in box.cpp
+//    (gmsh orients them by their geometric entity, e.g. the z = 0 face of a box inward); facets on
+//    two cells (interfaces, fractures) or on none keep the file's node order.
 //  * Not supported (InputError): MSH 4.0 and 3.0, partitioned meshes ($PartitionedEntities),
 //    binary files whose size_t is not 8 bytes. Unknown sections ($NodeData, $Periodic, ...) are
 //    skipped.

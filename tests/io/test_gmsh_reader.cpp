@@ -68,6 +68,34 @@ double signed_measure(const Mesh& m, const CellBlock& b, Index r) {
   return 0.5 * s;
 }
 
+// Facets on exactly one cell whose right-hand-rule normal points into that cell.
+int inward_boundary_facets(const Mesh& m) {
+  auto P = [&](Index n) { return Eigen::Vector3d(m.points.row(n).transpose()); };
+  int inward = 0;
+  for (const auto& fb : m.facets)
+    for (Index r = 0; r < fb.size(); ++r) {
+      const CellBlock* cb = nullptr;
+      Index cell = -1;
+      int on = 0;
+      for (const auto& b : m.cells)
+        for (Index c = 0; c < b.size(); ++c) {
+          int shared = 0;
+          for (Index a = 0; a < fb.conn.cols(); ++a)
+            for (Index k = 0; k < b.conn.cols(); ++k) shared += b.conn(c, k) == fb.conn(r, a);
+          if (shared == fb.conn.cols()) ++on, cb = &b, cell = c;
+        }
+      if (on != 1) continue;
+      Eigen::Vector3d cc = Eigen::Vector3d::Zero(), fc = Eigen::Vector3d::Zero();
+      for (Index k = 0; k < cb->conn.cols(); ++k) cc += P(cb->conn(cell, k)) / double(cb->conn.cols());
+      for (Index a = 0; a < fb.conn.cols(); ++a) fc += P(fb.conn(r, a)) / double(fb.conn.cols());
+      const Eigen::Vector3d t = P(fb.conn(r, 1)) - P(fb.conn(r, 0));
+      const Eigen::Vector3d n =
+          fb.type == CellType::Line ? Eigen::Vector3d(t.y(), -t.x(), 0) : t.cross(P(fb.conn(r, 2)) - P(fb.conn(r, 1)));
+      inward += n.dot(fc - cc) < 0;
+    }
+  return inward;
+}
+
 double total(const Mesh& m, const std::vector<CellBlock>& blocks, const std::vector<Index>* ids = nullptr) {
   double s = 0;
   auto add = [&](Index id) {
@@ -226,6 +254,8 @@ TEST_P(ShippedMesh, CountsNamesAndMeasures) {
     EXPECT_TRUE(std::is_sorted(ids.begin(), ids.end()));
     EXPECT_NEAR(total(m, m.facets, &ids), want.second, 1e-12) << name;
   }
+  // boundary facets outward (gmsh writes the z = 0 face of the boxes inward)
+  EXPECT_EQ(inward_boundary_facets(m), 0);
   // every point is used by a cell (facets lie on cells here)
   std::vector<char> used(size_t(m.num_points()), 0);
   for (const auto& b : m.cells)
@@ -241,7 +271,7 @@ TEST_P(ShippedMesh, SameAsGmshApi) {
   expect_same(read_gmsh(path()), read_gmsh_with_api(path()), 0.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Io, ShippedMesh, ::testing::Combine(::testing::Range(0, 4), ::testing::Range(0, 4)),
+INSTANTIATE_TEST_SUITE_P(Msh, ShippedMesh, ::testing::Combine(::testing::Range(0, 4), ::testing::Range(0, 4)),
                          [](const ::testing::TestParamInfo<std::tuple<int, int>>& i) {
                            return cases()[size_t(std::get<0>(i.param))].stem + "_" + kEncodings[std::get<1>(i.param)];
                          });
@@ -338,6 +368,12 @@ TEST(GmshReader, SparseTagsUnusedNodesAndGroups) {
   EXPECT_EQ(m.facets[0].type, CellType::Line);
   EXPECT_EQ(m.regions, (std::map<std::string, std::vector<Index>>{{"fluid", {0, 1}}, {"region_8", {0, 1}}}));
   EXPECT_EQ(m.boundaries, (std::map<std::string, std::vector<Index>>{{"no slip", {0}}}));
+  // the boundary line is oriented outward (counter-clockwise around the domain) even if the file
+  // lists it the other way
+  Connectivity line(1, 2);
+  line << 0, 1;
+  EXPECT_EQ(m.facets[0].conn, line);
+  EXPECT_EQ(read_gmsh_bytes(replace(kSmall41, "3 10 20\n", "3 20 10\n"), "flipped.msh").facets[0].conn, line);
 }
 
 TEST(GmshReader, NoPhysicalGroupsGiveDomain) {
