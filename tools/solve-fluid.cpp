@@ -9,6 +9,7 @@
 
 #include "cli/tool.hpp"
 #include "fluid/block_ilu_gmres.hpp"
+#include "fluid/fluid_options.hpp"
 #include "fluid/fluid_output.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "io/mesh_io.hpp"
@@ -18,14 +19,6 @@
 using namespace fracfsi;
 
 namespace {
-
-std::vector<std::string> names(const Options& o, const std::string& opt) {
-  std::vector<std::string> out;
-  for (const auto& v : o.get_all(opt))
-    for (const auto& n : Options::split(v, ','))
-      if (!n.empty()) out.push_back(n);
-  return out;
-}
 
 std::string num(double v) {
   std::ostringstream s;
@@ -46,111 +39,46 @@ int main(int argc, char** argv) {
                "pressure (and lambda_fsi), /results/flow_rate/*, /results/force/*, residual histories.");
   opts.positionals("FLUID_MESH", "fluid mesh (.h5 or .msh): quadrilaterals/hexahedra or triangles/tetrahedra", 1, 1);
   opts.output(true);
-  opts.option("density", "RHO", "fluid density, kg/m^3", "1000");
-  opts.option("viscosity", "MU", "dynamic viscosity, Pa s", "1e-3");
-  opts.option("no-slip", "NAME[,NAME...]", "v = 0 on these boundaries (wins at shared nodes)", "", true);
-  opts.option("free-slip", "NAME[,NAME...]", "v . n = 0 and no tangential traction", "", true);
-  opts.option("velocity", "NAME=UX,UY[,UZ]", "constant prescribed velocity, m/s", "", true);
-  opts.option("parabolic-inflow", "NAME=UMAX", "fully developed profile across NAME with peak UMAX (m/s), inward", "",
-              true);
-  opts.option("pressure", "NAME=P", "traction -p n on NAME (Pa); e.g. --pressure left=1 --pressure right=0", "", true);
+  declare_fluid_options(opts);
   opts.option("solid", "SOLID_MESH", "immersed solid mesh (P1/Q1); needs --transfer or assembles T_fsi itself");
   opts.option("solid-velocity", "FIELD", "point field of SOLID_MESH with the solid velocity (default: at rest)");
   opts.option("solid-region", "NAME", "only these regions of the solid (the force is reported per region)", "", true);
   opts.option("transfer", "T.h5", "assemble-transfer output (SOLID -> FLUID_MESH) with operators B, D, T");
-  opts.option("coupling", "KIND", "augmented (penalty + Uzawa multiplier), penalty, multiplier (exact)", "augmented");
-  opts.option("penalty", "EPS", "relative penalty eps: kappa_k = (mu int|grad phi_k|^2 + rho/dt int phi_k) / eps",
-              "1e-4");
-  opts.option("indicator-threshold", "T", "fluid nodes with T_fsi 1 > T are coupled (eq_indicator)", "0.1");
   opts.option("solid-output", "FILE.h5", "also write the solid mesh with the field fluid_force = B^T lambda (N)");
   opts.flag("steady", "steady solve (the default)");
   opts.option("time-step", "DT", "BDF2 time step, s (BDF1 on the first step unless --initial has velocity_old)");
   opts.option("steps", "N", "number of time steps", "1");
-  opts.flag("stokes", "drop the convection term (Stokes flow)");
-  opts.option("picard", "N", "Picard iterations before Newton", "0");
   opts.option("initial", "STATE.h5", "initial state: fields velocity, [velocity_old], [pressure] on FLUID_MESH");
-  opts.option("flux-plane", "NAME=POINT,NORMAL", "report the flow rate through a plane, e.g. mid=0.5,0,1,0", "", true);
   opts.option("body-force", "FX,FY[,FZ]", "constant force density, N/m^3", "");
-  opts.option("tolerance", "TOL", "nonlinear: residual reduction relative to the first residual", "1e-9");
-  opts.option("max-iterations", "N", "nonlinear iterations per solve (per Uzawa round)", "50");
-  opts.option("linear-solver", "KIND", "auto (umfpack in 2D and up to 100000 nodes in 3D, gmres-bilu0 above), "
-              "umfpack, gmres-bilu0, bicgstab, gmres", "auto");
-  opts.option("linear-tolerance", "TOL", "iterative linear solvers: relative residual", "1e-8");
-  opts.option("quadrature-order", "N", "polynomial degree integrated exactly", "3");
   opts.epilog("Results: /results/flow_rate/<boundary|plane> (outward positive, m^3/s in 3D, m^2/s in 2D),\n"
               "/results/force/<solid region> (N, force of the fluid on the solid), /results/residual_history/*.\n"
               "Exit 1 names the cause when a solve fails (no NaN is ever written).");
   return run_tool(argc, argv, opts, [&](Run& run) {
-    // 1. Parse options.
-    FluidParameters prm;
-    prm.density = opts.get_double("density");
-    prm.viscosity = opts.get_double("viscosity");
-    prm.stokes = opts.has("stokes");
-    prm.picard_iterations = int(opts.get_int("picard"));
-    prm.tolerance = opts.get_double("tolerance");
-    prm.max_iterations = int(opts.get_int("max-iterations"));
-    prm.linear_solver = opts.get("linear-solver");
-    prm.linear_tolerance = opts.get_double("linear-tolerance");
-    prm.quadrature_order = int(opts.get_int("quadrature-order"));
+    // 1. Parse the time stepping (the rest needs the mesh).
     if (opts.has("time-step") && opts.has("steady")) throw UsageError("give either --steady or --time-step, not both");
+    if (!opts.has("time-step") && opts.has("steps")) throw UsageError("option '--steps' needs --time-step");
+    if (opts.has("transfer") && !opts.has("solid")) throw UsageError("option '--transfer' needs --solid");
+
+    // 2. Read the mesh; material, boundary conditions, solver settings.
+    const std::string fluid_path = run.input(opts.inputs()[0]);
+    const Mesh fluid = read_mesh(fluid_path);
+    if (fluid.dim != 2 && fluid.dim != 3) throw InputError(fluid_path + ": mesh must be 2D or 3D");
+    FluidSetup setup = fluid_setup_from_options(opts, fluid, fluid_path);
+    FluidParameters& prm = setup.prm;
+    const FluidBoundaryConditions& bc = setup.bc;
+    const std::vector<FluxPlane>& planes = setup.planes;
     if (opts.has("time-step")) {
       prm.scheme = TimeScheme::BDF2;
       prm.time_step = opts.get_double("time-step");
       prm.steps = int(opts.get_int("steps"));
       if (!(prm.time_step > 0)) throw UsageError("option '--time-step': must be positive");
       if (prm.steps < 1) throw UsageError("option '--steps': must be >= 1");
-    } else if (opts.has("steps")) {
-      throw UsageError("option '--steps' needs --time-step");
-    }
-    if (!(prm.density > 0)) throw UsageError("option '--density': must be positive");
-    if (!(prm.viscosity > 0)) throw UsageError("option '--viscosity': must be positive (dynamic viscosity, Pa s)");
-    if (prm.max_iterations < 1) throw UsageError("option '--max-iterations': must be >= 1");
-    FluidBoundaryConditions bc;
-    bc.no_slip = names(opts, "no-slip");
-    bc.free_slip = names(opts, "free-slip");
-    for (const auto& v : opts.get_all("pressure")) {
-      auto [n, p] = Options::name_numbers("pressure", v);
-      if (p.size() != 1) throw UsageError("option '--pressure': expected NAME=P, got '" + v + "'");
-      bc.pressure[n] = p[0];
-    }
-    for (const auto& v : opts.get_all("parabolic-inflow")) {
-      auto [n, p] = Options::name_numbers("parabolic-inflow", v);
-      if (p.size() != 1) throw UsageError("option '--parabolic-inflow': expected NAME=UMAX, got '" + v + "'");
-      bc.parabolic_inflow[n] = p[0];
-    }
-    const std::string kind = opts.get("coupling");
-    if (kind != "augmented" && kind != "penalty" && kind != "multiplier")
-      throw UsageError("option '--coupling': expected augmented, penalty or multiplier, got '" + kind + "'");
-    if (opts.has("transfer") && !opts.has("solid")) throw UsageError("option '--transfer' needs --solid");
-    make_fluid_linear_solver(prm.linear_solver, 2, 0, {});  // validates the kind (UsageError)
-
-    // 2. Read meshes (and the initial state).
-    const std::string fluid_path = run.input(opts.inputs()[0]);
-    const Mesh fluid = read_mesh(fluid_path);
-    if (fluid.dim != 2 && fluid.dim != 3) throw InputError(fluid_path + ": mesh must be 2D or 3D");
-    for (const auto& v : opts.get_all("velocity")) {
-      auto [n, u] = Options::name_numbers("velocity", v);
-      if (int(u.size()) != fluid.dim)
-        throw UsageError("option '--velocity': expected NAME=" + std::string(fluid.dim == 2 ? "UX,UY" : "UX,UY,UZ") +
-                         ", got '" + v + "'");
-      bc.velocity[n] = Eigen::Vector3d(u[0], u[1], fluid.dim == 3 ? u[2] : 0.0);
     }
     if (opts.has("body-force")) {
       const auto f = opts.get_numbers("body-force", fluid.dim);
       const Eigen::Vector3d F(f[0], f[1], fluid.dim == 3 ? f[2] : 0.0);
       prm.body_force = [F](const Eigen::Vector3d&, double) { return F; };
     }
-    std::vector<FluxPlane> planes;
-    for (const auto& v : opts.get_all("flux-plane")) planes.push_back(parse_flux_plane("flux-plane", v, fluid.dim));
-    auto check_boundaries = [&](const std::vector<std::string>& list) {
-      for (const auto& n : list) boundary_facets(fluid, n, fluid_path);
-    };
-    check_boundaries(bc.no_slip);
-    check_boundaries(bc.free_slip);
-    for (const auto& [n, v] : bc.velocity) boundary_facets(fluid, n, fluid_path);
-    for (const auto& [n, v] : bc.parabolic_inflow) boundary_facets(fluid, n, fluid_path);
-    for (const auto& [n, v] : bc.pressure) boundary_facets(fluid, n, fluid_path);
-
     FluidSolver solver(fluid, prm, bc);
 
     // 3. The immersed solid and T_fsi (eq_coupling_weak).
@@ -162,12 +90,9 @@ int main(int argc, char** argv) {
                                                    std::to_string(fluid.dim) + "D");
       FsiCouplingInput in;
       in.solid = &solid;
-      in.kind = kind == "augmented" ? CouplingKind::Augmented
-                : kind == "penalty" ? CouplingKind::Penalty
-                                    : CouplingKind::Multiplier;
-      in.penalty = opts.get_double("penalty");
-      in.threshold = opts.get_double("indicator-threshold");
-      if (!(in.penalty > 0)) throw UsageError("option '--penalty': must be positive (relative eps, docs/fluid.md)");
+      in.kind = setup.coupling;
+      in.penalty = setup.penalty;
+      in.threshold = setup.threshold;
       const std::vector<std::string> regions = opts.get_all("solid-region");
       for (const auto& r : regions) in.regions[r] = region_cells(solid, r, solid_path);
       if (regions.empty())

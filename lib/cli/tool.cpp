@@ -47,6 +47,12 @@ int run_tool(int argc, char** argv, Options& opts, const std::function<void(Run&
   } catch (const std::exception& e) {
     std::cerr << tool << ": failed: " << e.what() << "\n";
     return 1;
+  } catch (const std::string& e) {  // gmsh's API throws its messages as strings
+    std::cerr << tool << ": failed: " << e << "\n";
+    return 1;
+  } catch (...) {
+    std::cerr << tool << ": failed: unknown exception\n";
+    return 1;
   }
 }
 

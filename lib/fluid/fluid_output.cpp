@@ -45,37 +45,38 @@ FluidSummary fluid_summary(const FluidSolver& s, const std::vector<FluxPlane>& p
   return sum;
 }
 
-void write_fluid_output(h5::File& f, const FluidSolver& s, const FluidRunLog& log, const FluidSummary& sum) {
+void write_fluid_output(h5::File& f, const FluidSolver& s, const FluidRunLog& log, const FluidSummary& sum,
+                        const std::string& root) {
   const int d = s.dim();
-  write_field(f, point_field("velocity", s.velocity(), "m/s"));
-  write_field(f, point_field("velocity_old", s.velocity_old(), "m/s"));
-  write_field(f, point_field("pressure", s.pressure(), "Pa"));
+  write_field(f, point_field("velocity", s.velocity(), "m/s"), root);
+  write_field(f, point_field("velocity_old", s.velocity_old(), "m/s"), root);
+  write_field(f, point_field("pressure", s.pressure(), "Pa"), root);
   if (s.has_coupling()) {
-    write_field(f, point_field("lambda_fsi", s.fsi_multiplier(), d == 3 ? "N/m^3" : "N/m^2"));
+    write_field(f, point_field("lambda_fsi", s.fsi_multiplier(), d == 3 ? "N/m^3" : "N/m^2"), root);
     Eigen::MatrixXd ind = Eigen::MatrixXd::Zero(s.mesh().num_points(), 1);
     for (Index k : s.coupling()->nodes) ind(k, 0) = 1;
-    write_field(f, point_field("fsi_indicator", ind, "1"));
-    write_field(f, point_field("fsi_transfer_ones", s.coupling()->t_one, "1"));
+    write_field(f, point_field("fsi_indicator", ind, "1"), root);
+    write_field(f, point_field("fsi_transfer_ones", s.coupling()->t_one, "1"), root);
     const Eigen::MatrixXd fs = s.solid_nodal_force();
-    write_result(f, "solid_nodal_force", std::vector<double>(fs.data(), fs.data() + fs.size()), "N");
+    write_result(f, "solid_nodal_force", std::vector<double>(fs.data(), fs.data() + fs.size()), "N", root);
     for (const auto& [name, F] : sum.forces)
-      write_result(f, "force/" + name, std::vector<double>(F.data(), F.data() + d), "N");
-    write_result(f, "fsi/constraint_violation", {log.constraint_violation}, "1");
-    write_result(f, "fsi/uzawa_updates", {double(log.uzawa_updates)}, "1");
-    write_result(f, "fsi/indicated_nodes", {double(s.coupling()->nodes.size())}, "1");
+      write_result(f, "force/" + name, std::vector<double>(F.data(), F.data() + d), "N", root);
+    write_result(f, "fsi/constraint_violation", {log.constraint_violation}, "1", root);
+    write_result(f, "fsi/uzawa_updates", {double(log.uzawa_updates)}, "1", root);
+    write_result(f, "fsi/indicated_nodes", {double(s.coupling()->nodes.size())}, "1", root);
   }
-  for (const auto& [name, q] : sum.flow_rates) write_result(f, "flow_rate/" + name, {q}, d == 3 ? "m^3/s" : "m^2/s");
-  write_result(f, "residual_history/nonlinear", log.nonlinear_residuals, "1");
-  write_result(f, "residual_history/linear", log.linear_residuals, "1");
-  write_result(f, "linear_iterations", log.linear_iterations, "1");
-  write_result(f, "nonlinear_iterations", log.step_iterations, "1");
-  write_result(f, "divergence_l2", {sum.divergence_l2}, d == 3 ? "m^1.5/s" : "m/s");
-  write_result(f, "velocity_gradient_l2", {sum.gradient_l2}, d == 3 ? "m^1.5/s" : "m/s");
-  write_result(f, "time", {s.time()}, "s");
-  write_result(f, "time_step", {s.parameters().time_step}, "s");
-  write_result(f, "seconds_assembly", {log.seconds_assembly}, "s");
-  write_result(f, "seconds_linear_solve", {log.seconds_linear}, "s");
-  f.set_attr("/results/linear_iterations", "method", log.linear_method);
+  for (const auto& [name, q] : sum.flow_rates) write_result(f, "flow_rate/" + name, {q}, d == 3 ? "m^3/s" : "m^2/s", root);
+  write_result(f, "residual_history/nonlinear", log.nonlinear_residuals, "1", root);
+  write_result(f, "residual_history/linear", log.linear_residuals, "1", root);
+  write_result(f, "linear_iterations", log.linear_iterations, "1", root);
+  write_result(f, "nonlinear_iterations", log.step_iterations, "1", root);
+  write_result(f, "divergence_l2", {sum.divergence_l2}, d == 3 ? "m^1.5/s" : "m/s", root);
+  write_result(f, "velocity_gradient_l2", {sum.gradient_l2}, d == 3 ? "m^1.5/s" : "m/s", root);
+  write_result(f, "time", {s.time()}, "s", root);
+  write_result(f, "time_step", {s.parameters().time_step}, "s", root);
+  write_result(f, "seconds_assembly", {log.seconds_assembly}, "s", root);
+  write_result(f, "seconds_linear_solve", {log.seconds_linear}, "s", root);
+  f.set_attr(root + "/results/linear_iterations", "method", log.linear_method);
 }
 
 void write_solid_force(h5::File& f, const FluidSolver& s) {

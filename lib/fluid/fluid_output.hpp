@@ -37,7 +37,9 @@ struct FluidSummary {
 FluidSummary fluid_summary(const FluidSolver& s, const std::vector<FluxPlane>& planes);
 
 // Writes fields and results (not the mesh) into f.
-void write_fluid_output(h5::File& f, const FluidSolver& s, const FluidRunLog& log, const FluidSummary& sum);
+// root: "" or a group such as "/fluid" (mesh_io.hpp).
+void write_fluid_output(h5::File& f, const FluidSolver& s, const FluidRunLog& log, const FluidSummary& sum,
+                        const std::string& root = "");
 
 // Writes the solid mesh with the point field `fluid_force` (B^T lambda, N) into f.
 void write_solid_force(h5::File& f, const FluidSolver& s);

@@ -76,15 +76,16 @@ std::map<std::string, std::vector<Index>> read_sets(const h5::File& f, const std
 
 }  // namespace
 
-void write_mesh(h5::File& f, const Mesh& m) {
-  f.make_groups("/mesh");
-  f.set_attr("/mesh", "dim", std::int64_t(m.dim));
-  f.write("/mesh/points", m.points.data(), m.points.rows(), 3);
-  write_blocks(f, "/mesh/cells", m.cells, first_set_tag(m.regions, m.num_cells()), "region");
+void write_mesh(h5::File& f, const Mesh& m, const std::string& root) {
+  const std::string g = root + "/mesh";
+  f.make_groups(g);
+  f.set_attr(g, "dim", std::int64_t(m.dim));
+  f.write(g + "/points", m.points.data(), m.points.rows(), 3);
+  write_blocks(f, g + "/cells", m.cells, first_set_tag(m.regions, m.num_cells()), "region");
   if (!m.facets.empty())
-    write_blocks(f, "/mesh/facets", m.facets, first_set_tag(m.boundaries, m.num_facets()), "boundary");
-  write_sets(f, "/mesh/regions", m.regions);
-  write_sets(f, "/mesh/boundaries", m.boundaries);
+    write_blocks(f, g + "/facets", m.facets, first_set_tag(m.boundaries, m.num_facets()), "boundary");
+  write_sets(f, g + "/regions", m.regions);
+  write_sets(f, g + "/boundaries", m.boundaries);
   if (!m.constraints.empty()) {
     std::vector<std::int64_t> node, offsets{0}, masters;
     std::vector<double> weights;
@@ -94,37 +95,38 @@ void write_mesh(h5::File& f, const Mesh& m) {
       weights.insert(weights.end(), c.weights.begin(), c.weights.end());
       offsets.push_back(std::int64_t(masters.size()));
     }
-    f.write("/mesh/constraints/node", node);
-    f.write("/mesh/constraints/offsets", offsets);
-    f.write("/mesh/constraints/masters", masters);
-    f.write("/mesh/constraints/weights", weights);
+    f.write(g + "/constraints/node", node);
+    f.write(g + "/constraints/offsets", offsets);
+    f.write(g + "/constraints/masters", masters);
+    f.write(g + "/constraints/weights", weights);
   }
 }
 
-Mesh read_mesh_h5(const h5::File& f) {
-  if (!f.is_group("/mesh")) throw InputError(f.where("/mesh") + "missing group (not a fracfsi mesh file)");
+Mesh read_mesh_h5(const h5::File& f, const std::string& root) {
+  const std::string g = root + "/mesh";
+  if (!f.is_group(g)) throw InputError(f.where(g) + "missing group (not a fracfsi mesh file)");
   Mesh m;
-  if (!f.has_attr("/mesh", "dim")) throw InputError(f.where("/mesh") + "missing attribute 'dim'");
-  m.dim = int(f.attr_double("/mesh", "dim"));
+  if (!f.has_attr(g, "dim")) throw InputError(f.where(g) + "missing attribute 'dim'");
+  m.dim = int(f.attr_double(g, "dim"));
   std::int64_t rows, cols;
-  if (!f.is_float("/mesh/points")) throw InputError(f.where("/mesh/points") + "wrong dtype, expected float64");
-  auto p = f.read_double("/mesh/points", rows, cols);
-  if (f.shape("/mesh/points").size() != 2 || cols != 3)
-    throw InputError(f.where("/mesh/points") + "wrong shape, expected (N, 3)");
+  if (!f.is_float(g + "/points")) throw InputError(f.where(g + "/points") + "wrong dtype, expected float64");
+  auto p = f.read_double(g + "/points", rows, cols);
+  if (f.shape(g + "/points").size() != 2 || cols != 3)
+    throw InputError(f.where(g + "/points") + "wrong shape, expected (N, 3)");
   m.points = Eigen::Map<Points>(p.data(), rows, 3);
-  if (!f.is_group("/mesh/cells")) throw InputError(f.where("/mesh/cells") + "missing group");
-  m.cells = read_blocks(f, "/mesh/cells");
-  if (f.is_group("/mesh/facets")) m.facets = read_blocks(f, "/mesh/facets");
-  if (f.is_group("/mesh/regions")) m.regions = read_sets(f, "/mesh/regions");
-  if (f.is_group("/mesh/boundaries")) m.boundaries = read_sets(f, "/mesh/boundaries");
-  if (f.is_group("/mesh/constraints")) {
-    auto node = f.read_int("/mesh/constraints/node"), off = f.read_int("/mesh/constraints/offsets");
-    auto mas = f.read_int("/mesh/constraints/masters");
-    auto w = f.read_double("/mesh/constraints/weights");
+  if (!f.is_group(g + "/cells")) throw InputError(f.where(g + "/cells") + "missing group");
+  m.cells = read_blocks(f, g + "/cells");
+  if (f.is_group(g + "/facets")) m.facets = read_blocks(f, g + "/facets");
+  if (f.is_group(g + "/regions")) m.regions = read_sets(f, g + "/regions");
+  if (f.is_group(g + "/boundaries")) m.boundaries = read_sets(f, g + "/boundaries");
+  if (f.is_group(g + "/constraints")) {
+    auto node = f.read_int(g + "/constraints/node"), off = f.read_int(g + "/constraints/offsets");
+    auto mas = f.read_int(g + "/constraints/masters");
+    auto w = f.read_double(g + "/constraints/weights");
     if (off.size() != node.size() + 1 || mas.size() != w.size() || (off.size() && off.back() != std::int64_t(mas.size())))
-      throw InputError(f.where("/mesh/constraints") + "inconsistent sizes of node/offsets/masters/weights");
+      throw InputError(f.where(g + "/constraints") + "inconsistent sizes of node/offsets/masters/weights");
     for (size_t k = 0; k < node.size(); ++k) {
-      if (off[k] < 0 || off[k] > off[k + 1]) throw InputError(f.where("/mesh/constraints/offsets") + "not monotone");
+      if (off[k] < 0 || off[k] > off[k + 1]) throw InputError(f.where(g + "/constraints/offsets") + "not monotone");
       NodeConstraint c;
       c.node = node[k];
       c.masters.assign(mas.begin() + off[k], mas.begin() + off[k + 1]);
@@ -150,26 +152,28 @@ Mesh read_mesh(const std::string& path) {
                    "convert others with `meshio convert IN OUT.msh`)");
 }
 
-void write_field(h5::File& f, const Field& fld) {
+void write_field(h5::File& f, const Field& fld, const std::string& root) {
   for (Index r = 0; r < fld.values.rows(); ++r)
     for (Index c = 0; c < fld.values.cols(); ++c)
       if (!std::isfinite(fld.values(r, c)))
         throw SolverError("field '" + fld.name + "' holds a non-finite value (NaN or Inf) at row " + std::to_string(r) +
                           "; refusing to write it");
-  const std::string ds = "/fields/" + fld.name;
+  const std::string ds = root + "/fields/" + fld.name;
   f.write(ds, fld.values.data(), fld.values.rows(), fld.values.cols() == 1 ? 0 : fld.values.cols());
   f.set_attr(ds, "location", std::string(fld.location == Location::Point ? "point" : "cell"));
   f.set_attr(ds, "units", fld.units);
   f.set_attr(ds, "components", std::int64_t(fld.values.cols()));
 }
 
-std::vector<std::string> field_names(const h5::File& f) { return f.children("/fields"); }
+std::vector<std::string> field_names(const h5::File& f, const std::string& root) {
+  return f.is_group(root + "/fields") ? f.children(root + "/fields") : std::vector<std::string>{};
+}
 
-Field read_field(const h5::File& f, const std::string& name, const Mesh& m) {
-  const std::string ds = "/fields/" + name;
+Field read_field(const h5::File& f, const std::string& name, const Mesh& m, const std::string& root) {
+  const std::string ds = root + "/fields/" + name;
   if (!f.exists(ds)) {
     std::string known;
-    for (const auto& n : field_names(f)) known += (known.empty() ? "" : ", ") + n;
+    for (const auto& n : field_names(f, root)) known += (known.empty() ? "" : ", ") + n;
     throw InputError(f.where(ds) + "no such field (fields: " + (known.empty() ? "none" : known) + ")");
   }
   if (!f.is_float(ds)) throw InputError(f.where(ds) + "wrong dtype, expected float64");

@@ -11,13 +11,16 @@
 
 namespace fracfsi {
 
-void write_mesh(h5::File& f, const Mesh& m);
-Mesh read_mesh_h5(const h5::File& f);            // validated
+// `root` places the layout under a group: "" (the file's mesh: /mesh, /fields) or e.g. "/fluid"
+// (/fluid/mesh, /fluid/fields: a second mesh in one file, as in fsi-step's state files).
+void write_mesh(h5::File& f, const Mesh& m, const std::string& root = "");
+Mesh read_mesh_h5(const h5::File& f, const std::string& root = "");  // validated
 Mesh read_mesh(const std::string& path);         // .h5 or .msh, validated; InputError otherwise
 
-void write_field(h5::File& f, const Field& fld);
-Field read_field(const h5::File& f, const std::string& name, const Mesh& m);  // checks size vs mesh
-std::vector<std::string> field_names(const h5::File& f);
+void write_field(h5::File& f, const Field& fld, const std::string& root = "");
+Field read_field(const h5::File& f, const std::string& name, const Mesh& m,
+                 const std::string& root = "");  // checks size vs mesh
+std::vector<std::string> field_names(const h5::File& f, const std::string& root = "");
 
 // Looks up a region/boundary by name; InputError listing the known names if absent.
 const std::vector<Index>& region_cells(const Mesh& m, const std::string& name, const std::string& source);

@@ -52,10 +52,11 @@ CsrMatrix read_operator(const h5::File& f, const std::string& name) {
 
 std::vector<std::string> operator_names(const h5::File& f) { return f.children("/operators"); }
 
-void write_result(h5::File& f, const std::string& name, const std::vector<double>& v, const std::string& units) {
+void write_result(h5::File& f, const std::string& name, const std::vector<double>& v, const std::string& units,
+                  const std::string& root) {
   for (double x : v)
     if (!std::isfinite(x)) throw SolverError("result '" + name + "' is NaN or Inf; refusing to write it");
-  const std::string ds = "/results/" + name;
+  const std::string ds = root + "/results/" + name;
   f.write(ds, v);
   f.set_attr(ds, "units", units);
 }

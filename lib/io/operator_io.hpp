@@ -24,6 +24,8 @@ CsrMatrix read_operator(const h5::File& f, const std::string& name);   // valida
 std::vector<std::string> operator_names(const h5::File& f);
 
 // /results/<name>: small result vectors or scalars with units (forces, flow rates, histories).
-void write_result(h5::File& f, const std::string& name, const std::vector<double>& v, const std::string& units);
+// ROOT/results/NAME with attribute units (root: see mesh_io.hpp).
+void write_result(h5::File& f, const std::string& name, const std::vector<double>& v, const std::string& units,
+                  const std::string& root = "");
 
 }  // namespace fracfsi

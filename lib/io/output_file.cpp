@@ -10,6 +10,10 @@
 namespace fracfsi {
 
 namespace {
+std::string sidecar_for(const std::string& path, const std::string& suffix) {
+  const std::string x = xdmf_path_for(path);
+  return x.substr(0, x.size() - 5) + suffix + ".xdmf";
+}
 std::string temp_name(const std::string& path) { return path + ".tmp" + std::to_string(getpid()); }
 // Errors name the output as given (-o), not the temporary file.
 h5::File create_temp(const std::string& path, const std::string& tmp) {
@@ -33,12 +37,20 @@ OutputFile::~OutputFile() {
   // commit() may have written the temporary sidecars before failing (e.g. the rename)
   std::remove(temp_name(xdmf_path_for(path_)).c_str());
   std::remove(temp_name(xdmf_boundaries_path_for(path_)).c_str());
+  for (const auto& [root, suffix] : extra_) std::remove(temp_name(sidecar_for(path_, suffix)).c_str());
 }
+
+void OutputFile::add_sidecar(const std::string& root, const std::string& suffix) { extra_.emplace_back(root, suffix); }
 
 void OutputFile::commit(const Provenance& p) {
   write_provenance(file_, p);
   const std::string x = xdmf_path_for(path_), xb = xdmf_boundaries_path_for(path_);
   const auto written = write_xdmf(file_, path_, temp_name(x), temp_name(xb));
+  std::vector<std::string> extra;
+  for (const auto& [root, suffix] : extra_) {
+    const std::string xs = sidecar_for(path_, suffix);
+    if (!write_xdmf(file_, path_, temp_name(xs), "", root).empty()) extra.push_back(xs);
+  }
   file_.close();
   if (std::rename(tmp_.c_str(), path_.c_str()) != 0) throw InputError(path_ + ": cannot rename output into place");
   committed_ = true;
@@ -47,6 +59,8 @@ void OutputFile::commit(const Provenance& p) {
     if (std::rename(w.c_str(), final_name.c_str()) != 0) throw InputError(final_name + ": cannot write sidecar");
   }
   if (written.size() < 2) std::remove(xb.c_str());  // no stale sidecar from an earlier run
+  for (const auto& xs : extra)
+    if (std::rename(temp_name(xs).c_str(), xs.c_str()) != 0) throw InputError(xs + ": cannot write sidecar");
 }
 
 }  // namespace fracfsi

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "io/h5file.hpp"
 #include "io/provenance.hpp"
@@ -17,11 +19,15 @@ class OutputFile {
 
   h5::File& h5() { return file_; }
   const std::string& path() const { return path_; }
+  // A further mesh in the file under ROOT/mesh (mesh_io.hpp): commit() also writes NAME<suffix>.xdmf
+  // for it (e.g. root "/fluid", suffix "_fluid": state.h5 -> state_fluid.xdmf).
+  void add_sidecar(const std::string& root, const std::string& suffix);
   // Writes provenance, closes, writes the sidecars and renames everything into place.
   void commit(const Provenance& p);
 
  private:
   std::string path_, tmp_;
+  std::vector<std::pair<std::string, std::string>> extra_;  // (root, suffix)
   h5::File file_;
   bool committed_ = false;
 };

@@ -57,13 +57,13 @@ std::string attribute_type(std::int64_t comps) {
   }
 }
 
-// One Uniform grid per block of `group` (/mesh/cells or /mesh/facets); `with_fields` adds /fields.
-std::string grids(const h5::File& f, const std::string& h5name, const std::string& group, const char* tag,
-                  bool with_fields, const std::string& indent) {
+// One Uniform grid per block of `group` (ROOT/mesh/cells or ROOT/mesh/facets); `with_fields` adds ROOT/fields.
+std::string grids(const h5::File& f, const std::string& h5name, const std::string& root, const std::string& group,
+                  const char* tag, bool with_fields, const std::string& indent) {
   std::ostringstream o;
   auto blocks = f.children(group);
   std::vector<std::string> fields;
-  if (with_fields) fields = f.children("/fields");
+  if (with_fields && f.is_group(root + "/fields")) fields = f.children(root + "/fields");
   const bool single = blocks.size() == 1;
   for (const auto& b : blocks) {
     const std::string g = group + "/" + b;
@@ -73,12 +73,12 @@ std::string grids(const h5::File& f, const std::string& h5name, const std::strin
     o << indent << "<Grid Name=\"" << b << "\" GridType=\"Uniform\">\n"
       << indent << "  <Topology TopologyType=\"" << xdmf_topology(b) << "\" NumberOfElements=\"" << n << "\""
       << (b == "line" ? " NodesPerElement=\"2\"" : "") << ">" << item(f, h5name, conn) << "</Topology>\n"
-      << indent << "  <Geometry GeometryType=\"XYZ\">" << item(f, h5name, "/mesh/points") << "</Geometry>\n";
+      << indent << "  <Geometry GeometryType=\"XYZ\">" << item(f, h5name, root + "/mesh/points") << "</Geometry>\n";
     if (f.exists(g + "/" + tag))
       o << indent << "  <Attribute Name=\"" << tag << "\" AttributeType=\"Scalar\" Center=\"Cell\">"
         << item(f, h5name, g + "/" + tag) << "</Attribute>\n";
     for (const auto& name : fields) {
-      const std::string ds = "/fields/" + name;
+      const std::string ds = root + "/fields/" + name;
       auto s = f.shape(ds);
       const std::int64_t comps = s.size() > 1 ? s[1] : 1;
       const bool cell = f.has_attr(ds, "location") && f.attr_string(ds, "location") == "cell";
@@ -91,11 +91,11 @@ std::string grids(const h5::File& f, const std::string& h5name, const std::strin
   return o.str();
 }
 
-std::string domain_grid(const h5::File& f, const std::string& h5name, const std::string& group, const char* tag,
-                        bool with_fields, const std::string& indent) {
-  if (f.children(group).size() == 1) return grids(f, h5name, group, tag, with_fields, indent);
+std::string domain_grid(const h5::File& f, const std::string& h5name, const std::string& root,
+                        const std::string& group, const char* tag, bool with_fields, const std::string& indent) {
+  if (f.children(group).size() == 1) return grids(f, h5name, root, group, tag, with_fields, indent);
   return indent + "<Grid Name=\"mesh\" GridType=\"Collection\" CollectionType=\"Spatial\">\n" +
-         grids(f, h5name, group, tag, with_fields, indent + "  ") + indent + "</Grid>\n";
+         grids(f, h5name, root, group, tag, with_fields, indent + "  ") + indent + "</Grid>\n";
 }
 
 std::string basename(const std::string& p) {
@@ -127,27 +127,28 @@ std::string xdmf_boundaries_path_for(const std::string& h5_path) {
 }
 
 std::vector<std::string> write_xdmf(const h5::File& f, const std::string& h5_name, const std::string& cells_path,
-                                    const std::string& facets_path) {
+                                    const std::string& facets_path, const std::string& root) {
   std::vector<std::string> written;
-  if (!f.is_group("/mesh/cells")) return written;
+  if (!f.is_group(root + "/mesh/cells")) return written;
   const std::string ref = basename(h5_name);
-  write_text(cells_path, kHead + domain_grid(f, ref, "/mesh/cells", "region", true, "    ") + kTail);
+  write_text(cells_path, kHead + domain_grid(f, ref, root, root + "/mesh/cells", "region", true, "    ") + kTail);
   written.push_back(cells_path);
-  if (f.is_group("/mesh/facets") && !f.children("/mesh/facets").empty()) {
-    write_text(facets_path, kHead + domain_grid(f, ref, "/mesh/facets", "boundary", false, "    ") + kTail);
+  if (!facets_path.empty() && f.is_group(root + "/mesh/facets") && !f.children(root + "/mesh/facets").empty()) {
+    write_text(facets_path, kHead + domain_grid(f, ref, root, root + "/mesh/facets", "boundary", false, "    ") + kTail);
     written.push_back(facets_path);
   }
   return written;
 }
 
-void write_xdmf_series(const std::vector<std::pair<double, std::string>>& steps, const std::string& xdmf_path) {
+void write_xdmf_series(const std::vector<std::pair<double, std::string>>& steps, const std::string& xdmf_path,
+                       const std::string& root) {
   std::ostringstream o;
   o << kHead << "    <Grid Name=\"series\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (const auto& [t, path] : steps) {
     auto f = h5::File::open_read(path);
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.17g", t);
-    std::string g = domain_grid(f, basename(path), "/mesh/cells", "region", true, "      ");
+    std::string g = domain_grid(f, basename(path), root, root + "/mesh/cells", "region", true, "      ");
     // the time of a step goes inside its (outermost) grid
     auto close = g.find(">\n");
     g.insert(close + 2, std::string("        <Time Value=\"") + buf + "\"/>\n");

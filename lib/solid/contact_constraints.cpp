@@ -24,59 +24,87 @@ ContactSystem make_contact_system(const Mesh& mesh, const std::vector<ContactPai
   const int d = mesh.dim;
   ContactSystem cs;
   cs.pairs = pairs;
-  std::map<Index, int> nonmortar_pair, mortar_pair;  // node -> pair
+  // 1. The rows of every pair. A node that is non-mortar in several pairs (a fracture face split into
+  //    parts facing different bodies) gets one merged row: D_kk, B_k., D_kk g_k and D_kk n_k are
+  //    integrals over the node's support and add up over the parts (the dual basis is facet-local).
+  std::vector<ContactNode> rows;
+  std::map<Index, std::size_t> row_of;  // non-mortar node -> rows
   for (std::size_t p = 0; p < pairs.size(); ++p) {
     const MortarOperator& op = ops[p];
-    const Index rows = Index(op.nonmortar_nodes.size());
+    const Index n = Index(op.nonmortar_nodes.size());
     Index found = 0;
-    for (Index k = 0; k < rows; ++k) found += op.projected.empty() || op.projected[k];
+    for (Index k = 0; k < n; ++k) found += op.projected.empty() || op.projected[k];
     if (found == 0)
       throw SolverError("contact pair '" + pairs[p].name() + "': the projection of the non-mortar boundary '" +
                         pairs[p].nonmortar + "' found no facet of the mortar boundary '" + pairs[p].mortar +
                         "' (are the boundaries facing each other within the search distance?)");
-    for (Index k = 0; k < rows; ++k) {
-      if (!op.projected.empty() && !op.projected[k]) continue;
+    for (Index k = 0; k < n; ++k) {
       ContactNode c;
       c.pair = int(p);
       c.node = op.nonmortar_nodes[k];
       c.normal = op.normals.row(k).transpose();
-      c.normal.normalize();
       c.gap = op.gap[k];
       c.weight = op.D[k];
+      if (!op.projected.empty() && !op.projected[k]) c.weight = 0;  // no image: contributes its measure only
       for (CsrMatrix::InnerIterator it(op.T, k); it; ++it)
         if (it.value() != 0) {
           c.mortar_nodes.push_back(op.mortar_nodes[it.col()]);
           c.T.push_back(it.value());
         }
-      if (c.mortar_nodes.empty()) continue;
-      // Rows whose support is projected only in part have sum_i T_ki != 1: they do not reproduce rigid
-      // translations, and their dual-weighted gap (psi_k changes sign) is meaningless. Such nodes lie at the
-      // rim of the mortar image; they carry no constraint.
-      double row_sum = 0;
-      for (double t : c.T) row_sum += t;
-      if (std::abs(row_sum - 1) > 1e-3) {
-        cs.partial.push_back(c.node);
+      auto [pos, fresh] = row_of.emplace(c.node, rows.size());
+      if (fresh) {
+        c.normal *= op.D[k];
+        c.gap *= c.weight;
+        for (double& t : c.T) t *= c.weight;
+        c.weight = op.D[k];
+        rows.push_back(std::move(c));
         continue;
       }
-      auto [pos, fresh] = nonmortar_pair.emplace(c.node, int(p));
-      if (!fresh)
-        throw InputError("contact pairs '" + pairs[pos->second].name() + "' and '" + pairs[p].name() +
-                         "' share the non-mortar node " + std::to_string(c.node) +
-                         " (a node may carry one contact constraint only)");
-      for (Index m : c.mortar_nodes) mortar_pair.emplace(m, int(p));
-      // the component solved for when active: most aligned with n_k among the free ones
-      double best = 0;
-      for (int comp = 0; comp < d; ++comp)
-        if (!bc.values().count(c.node * d + comp) && std::abs(c.normal[comp]) > best) {
-          best = std::abs(c.normal[comp]);
-          c.component = comp;
+      ContactNode& r = rows[pos->second];  // merge (sums of D-weighted quantities)
+      r.normal += op.D[k] * c.normal;
+      r.gap += c.weight * c.gap;
+      for (std::size_t a = 0; a < c.T.size(); ++a) {
+        const auto at = std::find(r.mortar_nodes.begin(), r.mortar_nodes.end(), c.mortar_nodes[a]);
+        if (at == r.mortar_nodes.end()) {
+          r.mortar_nodes.push_back(c.mortar_nodes[a]);
+          r.T.push_back(c.weight * c.T[a]);
+        } else {
+          r.T[std::size_t(at - r.mortar_nodes.begin())] += c.weight * c.T[a];
         }
-      if (best < 1e-6) {
-        cs.dropped.push_back(c.node);
-        continue;
       }
-      cs.nodes.push_back(std::move(c));
+      r.weight += op.D[k];
+      ++cs.merged;
     }
+  }
+  // 2. Normalise; drop rim rows and rows without a free component aligned with the normal.
+  std::map<Index, int> mortar_pair;  // node -> pair
+  for (ContactNode& c : rows) {
+    if (c.mortar_nodes.empty() || !(c.weight > 0)) continue;
+    c.gap /= c.weight;
+    for (double& t : c.T) t /= c.weight;
+    c.normal.normalize();
+    // Rows whose support is projected only in part have sum_i T_ki != 1: they do not reproduce rigid
+    // translations, and their dual-weighted gap (psi_k changes sign) is meaningless. Such nodes lie at the
+    // rim of the mortar image; they carry no constraint.
+    double row_sum = 0;
+    for (double t : c.T) row_sum += t;
+    if (std::abs(row_sum - 1) > 1e-3) {
+      cs.partial.push_back(c.node);
+      continue;
+    }
+    for (Index m : c.mortar_nodes) mortar_pair.emplace(m, c.pair);
+    // the component solved for when active: most aligned with n_k among the free ones
+    double best = 0;
+    for (int comp = 0; comp < d; ++comp)
+      if (!bc.values().count(c.node * d + comp) && std::abs(c.normal[comp]) > best) {
+        best = std::abs(c.normal[comp]);
+        c.component = comp;
+      }
+    if (best < 1e-6) {
+      cs.dropped.push_back(c.node);
+      continue;
+    }
+    cs.nodes.push_back(std::move(c));
   }
   for (const ContactNode& c : cs.nodes) {
     auto it = mortar_pair.find(c.node);

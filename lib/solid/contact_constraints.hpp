@@ -41,10 +41,13 @@ struct ContactSystem {
   std::vector<ContactNode> nodes;
   std::vector<Index> dropped;                 // non-mortar nodes whose normal component is prescribed
   std::vector<Index> partial;                 // non-mortar nodes whose support is only partly projected
+  Index merged = 0;                           // rows merged from several pairs (node non-mortar in each)
 };
 
-// Collects the rows of the mortar operators (ops[p] for pairs[p]). SolverError if a pair's projection
-// found nothing; InputError if a node is non-mortar in two pairs, or non-mortar in one and mortar in another.
+// Collects the rows of the mortar operators (ops[p] for pairs[p]). A node non-mortar in several pairs
+// gets one merged row (the pairs' D_kk, B_k., D g, D n added; reported under its first pair).
+// SolverError if a pair's projection found nothing; InputError if a node is non-mortar in one pair and
+// mortar in another.
 ContactSystem make_contact_system(const Mesh& mesh, const std::vector<ContactPair>& pairs,
                                   const std::vector<MortarOperator>& ops, const DirichletBC& bc);
 

@@ -230,6 +230,49 @@ SceneResult build_benchmark(const SceneRequest& r, const Logger& log) {
   return res;
 }
 
+// The top and bottom bodies' fracture faces face the wedge left of x_tip and each other right of
+// it: their parts get names of their own (..._branch, ..._main; the whole faces keep theirs), so
+// that each contact pair of docs/geometry.md projects onto the one surface in front of it.
+void split_at_wedge_tip(Mesh& m, double x_tip) {
+  for (const char* face : {"top_body_fracture", "bottom_body_fracture"}) {
+    std::vector<Index> branch, main;
+    for (Index f : m.boundaries.at(face)) {
+      const auto [b, r] = m.locate_facet(f);
+      double x = 0;
+      const auto& conn = m.facets[b].conn;
+      for (Index a = 0; a < conn.cols(); ++a) x += m.points(conn(r, a), 0);
+      (x / double(conn.cols()) < x_tip ? branch : main).push_back(f);
+    }
+    m.boundaries[std::string(face) + "_branch"] = std::move(branch);
+    m.boundaries[std::string(face) + "_main"] = std::move(main);
+  }
+}
+
+// The box sides per body (BODY_left, ...): the bodies share no nodes, so a facet's body is its
+// first node's. Lets a scene hold one body (the wedge) without holding the others.
+void split_sides_by_body(Mesh& m) {
+  std::vector<int> body(std::size_t(m.num_points()), -1);
+  std::vector<std::string> names;
+  for (const auto& [name, cells] : m.regions) {
+    for (Index c : cells) {
+      const auto [b, r] = m.locate_cell(c);
+      for (Index a = 0; a < m.cells[b].conn.cols(); ++a) body[std::size_t(m.cells[b].conn(r, a))] = int(names.size());
+    }
+    names.push_back(name);
+  }
+  for (const char* side : {"left", "right", "front", "back", "top", "bottom"}) {
+    auto it = m.boundaries.find(side);
+    if (it == m.boundaries.end()) continue;
+    std::map<int, std::vector<Index>> parts;
+    for (Index f : it->second) {
+      const auto [b, r] = m.locate_facet(f);
+      parts[body[std::size_t(m.facets[b].conn(r, 0))]].push_back(f);
+    }
+    for (auto& [k, facets] : parts)
+      if (k >= 0) m.boundaries[names[std::size_t(k)] + "_" + side] = std::move(facets);
+  }
+}
+
 SceneResult build_rough3(const SceneRequest& r, const std::vector<rough::FracturePair>& fr, const Logger& log) {
   SceneResult res;
   res.scene = r.scene;
@@ -261,6 +304,8 @@ SceneResult build_rough3(const SceneRequest& r, const std::vector<rough::Fractur
   res.solid = mesh_body_surfaces(gmsh, bodies, r.sizes);
   const double t_vol = seconds_since(t0);
   check_named(res.solid, "solid mesh");
+  split_at_wedge_tip(res.solid, lay.x_tip);
+  split_sides_by_body(res.solid);
   std::vector<std::string> names;
   for (const auto& b : bodies) names.push_back(b.name);
   add_region_reports(res, res.solid, names, "m^3");

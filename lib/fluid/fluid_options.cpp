@@ -1,0 +1,107 @@
+#include "fluid/fluid_options.hpp"
+
+#include "base/error.hpp"
+#include "fluid/block_ilu_gmres.hpp"
+#include "io/mesh_io.hpp"
+
+namespace fracfsi {
+
+std::vector<std::string> name_list(const Options& o, const std::string& option) {
+  std::vector<std::string> out;
+  for (const auto& v : o.get_all(option))
+    for (const auto& n : Options::split(v, ','))
+      if (!n.empty()) out.push_back(n);
+  return out;
+}
+
+void declare_fluid_options(Options& o, const std::string& prefix) {
+  o.option("density", "RHO", "fluid density, kg/m^3", "1000");
+  o.option("viscosity", "MU", "dynamic viscosity, Pa s", "1e-3");
+  o.option("no-slip", "NAME[,NAME...]", "v = 0 on these boundaries (wins at shared nodes)", "", true);
+  o.option("free-slip", "NAME[,NAME...]", "v . n = 0 and no tangential traction", "", true);
+  o.option("velocity", "NAME=UX,UY[,UZ]", "constant prescribed velocity, m/s", "", true);
+  o.option("parabolic-inflow", "NAME=UMAX", "fully developed profile across NAME with peak UMAX (m/s), inward", "",
+           true);
+  o.option("pressure", "NAME=P", "traction -p n on NAME (Pa); e.g. --pressure left=1 --pressure right=0", "", true);
+  o.option("flux-plane", "NAME=POINT,NORMAL", "report the flow rate through a plane, e.g. mid=0.5,0,1,0", "", true);
+  o.option("coupling", "KIND", "augmented (penalty + Uzawa multiplier), penalty, multiplier (exact)", "augmented");
+  o.option("penalty", "EPS", "relative penalty eps: kappa_k = (mu int|grad phi_k|^2 + rho/dt int phi_k) / eps",
+           "1e-4");
+  o.option("indicator-threshold", "T", "fluid nodes with T_fsi 1 > T are coupled (eq_indicator)", "0.1");
+  o.option("solid-stabilization", "KIND",
+           "fictitious domain, cells inside the solid: fluid (the fluid's tau_M) or reaction (tau_M with the "
+           "penalty's reaction: no PSPG mass flux through the solid; with --coupling multiplier or penalty)",
+           "fluid");
+  o.flag("stokes", "drop the convection term (Stokes flow)");
+  o.option("picard", "N", "Picard iterations before Newton", "0");
+  o.option(prefix + "tolerance", "TOL", "fluid nonlinear solve: residual reduction relative to the first residual",
+           "1e-9");
+  o.option(prefix + "max-iterations", "N", "fluid nonlinear iterations per solve (per Uzawa round)", "50");
+  o.option("linear-solver", "KIND", "auto (umfpack in 2D and up to 100000 nodes in 3D, gmres-bilu0 above), "
+           "umfpack, gmres-bilu0, bicgstab, gmres", "auto");
+  o.option("linear-tolerance", "TOL", "iterative linear solvers: relative residual", "1e-8");
+  o.option("quadrature-order", "N", "polynomial degree integrated exactly", "3");
+}
+
+FluidSetup fluid_setup_from_options(const Options& o, const Mesh& fluid, const std::string& source,
+                                    const std::string& prefix) {
+  FluidSetup s;
+  FluidParameters& prm = s.prm;
+  prm.density = o.get_double("density");
+  prm.viscosity = o.get_double("viscosity");
+  prm.stokes = o.has("stokes");
+  const std::string solid_stab = o.get("solid-stabilization");
+  if (solid_stab != "fluid" && solid_stab != "reaction")
+    throw UsageError("option '--solid-stabilization': expected fluid or reaction, got '" + solid_stab + "'");
+  prm.solid_reaction = solid_stab == "reaction";
+  prm.picard_iterations = int(o.get_int("picard"));
+  prm.tolerance = o.get_double(prefix + "tolerance");
+  prm.max_iterations = int(o.get_int(prefix + "max-iterations"));
+  prm.linear_solver = o.get("linear-solver");
+  prm.linear_tolerance = o.get_double("linear-tolerance");
+  prm.quadrature_order = int(o.get_int("quadrature-order"));
+  if (!(prm.density > 0)) throw UsageError("option '--density': must be positive");
+  if (!(prm.viscosity > 0)) throw UsageError("option '--viscosity': must be positive (dynamic viscosity, Pa s)");
+  if (prm.max_iterations < 1) throw UsageError("option '--" + prefix + "max-iterations': must be >= 1");
+  make_fluid_linear_solver(prm.linear_solver, 2, 0, {});  // validates the kind (UsageError)
+
+  FluidBoundaryConditions& bc = s.bc;
+  bc.no_slip = name_list(o, "no-slip");
+  bc.free_slip = name_list(o, "free-slip");
+  for (const auto& v : o.get_all("pressure")) {
+    auto [n, p] = Options::name_numbers("pressure", v);
+    if (p.size() != 1) throw UsageError("option '--pressure': expected NAME=P, got '" + v + "'");
+    bc.pressure[n] = p[0];
+  }
+  for (const auto& v : o.get_all("parabolic-inflow")) {
+    auto [n, p] = Options::name_numbers("parabolic-inflow", v);
+    if (p.size() != 1) throw UsageError("option '--parabolic-inflow': expected NAME=UMAX, got '" + v + "'");
+    bc.parabolic_inflow[n] = p[0];
+  }
+  for (const auto& v : o.get_all("velocity")) {
+    auto [n, u] = Options::name_numbers("velocity", v);
+    if (int(u.size()) != fluid.dim)
+      throw UsageError("option '--velocity': expected NAME=" + std::string(fluid.dim == 2 ? "UX,UY" : "UX,UY,UZ") +
+                       ", got '" + v + "'");
+    bc.velocity[n] = Eigen::Vector3d(u[0], u[1], fluid.dim == 3 ? u[2] : 0.0);
+  }
+  for (const auto& v : o.get_all("flux-plane")) s.planes.push_back(parse_flux_plane("flux-plane", v, fluid.dim));
+  for (const auto* list : {&bc.no_slip, &bc.free_slip})
+    for (const auto& n : *list) boundary_facets(fluid, n, source);
+  for (const auto& [n, v] : bc.velocity) boundary_facets(fluid, n, source);
+  for (const auto& [n, v] : bc.parabolic_inflow) boundary_facets(fluid, n, source);
+  for (const auto& [n, v] : bc.pressure) boundary_facets(fluid, n, source);
+
+  const std::string kind = o.get("coupling");
+  if (kind != "augmented" && kind != "penalty" && kind != "multiplier")
+    throw UsageError("option '--coupling': expected augmented, penalty or multiplier, got '" + kind + "'");
+  s.coupling = kind == "augmented" ? CouplingKind::Augmented
+               : kind == "penalty" ? CouplingKind::Penalty
+                                   : CouplingKind::Multiplier;
+  s.penalty = o.get_double("penalty");
+  s.threshold = o.get_double("indicator-threshold");
+  if (!(s.penalty > 0)) throw UsageError("option '--penalty': must be positive (relative eps, docs/fluid.md)");
+  return s;
+}
+
+}  // namespace fracfsi

@@ -1,0 +1,241 @@
+#include "fsi/staggered_solver.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "base/error.hpp"
+#include "io/mesh_io.hpp"
+#include "io/operator_io.hpp"
+#include "solid/mortar_pairs.hpp"
+#include "transfer/transfer.hpp"
+
+namespace fracfsi {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// |a - b| / |a| (Frobenius), 0 when both vanish, 1 when only a does not.
+double relative_step(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  const double na = a.norm(), nd = (a - b).norm();
+  if (na == 0) return nd == 0 ? 0.0 : 1.0;
+  return nd / na;
+}
+
+Field point_field(const std::string& name, const Eigen::MatrixXd& v, const std::string& units) {
+  Field f;
+  f.name = name;
+  f.location = Location::Point;
+  f.units = units;
+  f.values = v;
+  return f;
+}
+
+}  // namespace
+
+StaggeredSolver::StaggeredSolver(const FsiState& initial, solid::SolidSetup solid, FluidSetup fluid,
+                                 StaggeredParameters prm)
+    : state_(initial), solid_(std::move(solid)), fluid_(std::move(fluid)), prm_(prm) {}
+
+// --- setup ------------------------------------------------------------------------------------
+void StaggeredSolver::setup() {
+  const int d = state_.solid.dim;
+  u_start_ = state_.displacement;
+  if (!prm_.rigid)
+    mortar_ = solid::assemble_contact_operators(state_.solid, solid_.pairs, "solid", solid_.search_distance);
+  if (prm_.time_step > 0) {
+    fluid_.prm.scheme = TimeScheme::BDF2;
+    fluid_.prm.time_step = prm_.time_step;
+    fluid_.prm.steps = 1;
+    decisions.emplace_back("time", "one BDF2 step of the fluid, dt = " + std::to_string(prm_.time_step) +
+                                       " s; solid velocity (u - u_n)/dt");
+  } else {
+    fluid_.prm.scheme = TimeScheme::Steady;
+    decisions.emplace_back("time", "quasi-static: steady fluid around the solid at rest in its deformed position "
+                                   "(the paper's solid velocities are negligible)");
+  }
+  if (prm_.rigid) decisions.emplace_back("solid", "rigid: no solid solve, the displacement is kept");
+  if (!prm_.fluid) decisions.emplace_back("fluid", "none: dry contact, no fluid force");
+  if (state_.fluid_force.rows() != state_.solid.num_points()) state_.fluid_force = Eigen::MatrixXd::Zero(state_.solid.num_points(), d);
+}
+
+// --- one solid solve (rows S of eq_discrete_system) -------------------------------------------
+void StaggeredSolver::solve_solid() {
+  solid::LoadCase loads = solid_.loads;
+  loads.nodal_force = state_.fluid_force;  // B^T y_lambda of the previous fluid iterate
+  auto problem = std::make_unique<solid::ContactProblem>(state_.solid);
+  problem->setup(solid_.materials, loads, solid_.pairs, mortar_);
+  problem->assemble();
+  problem->solve(solid_.newton);
+  state_.displacement = problem->displacement();
+  contact_ = std::move(problem);
+}
+
+// --- one fluid solve (rows F and C) -----------------------------------------------------------
+void StaggeredSolver::solve_fluid() {
+  const int d = state_.solid.dim;
+  // The immersed solid in its current configuration.
+  deformed_ = state_.solid;
+  deformed_.points.leftCols(d) += state_.displacement;
+  FsiCouplingInput in;
+  in.solid = &deformed_;
+  in.kind = fluid_.coupling;
+  in.penalty = fluid_.penalty;
+  in.threshold = fluid_.threshold;
+  for (const auto& [r, cells] : deformed_.regions) in.regions[r] = cells;
+  in.transfer = assemble_volume_transfer(deformed_, state_.fluid, TransferOptions{});
+  if (prm_.time_step > 0) in.solid_velocity = (state_.displacement - u_start_) / prm_.time_step;
+  auto solver = std::make_unique<FluidSolver>(state_.fluid, fluid_.prm, fluid_.bc);
+  solver->set_coupling(std::move(in));
+  solver->setup();
+  // Start from the last iterate (steady) or from the step's history (BDF2).
+  const bool have_v = state_.velocity.rows() == state_.fluid.num_points();
+  const bool have_old = state_.velocity_old.rows() == state_.fluid.num_points();
+  const bool have_p = state_.pressure.size() == state_.fluid.num_points();
+  NonlinearReport rep;
+  if (prm_.time_step > 0) {
+    const Eigen::MatrixXd v0 = have_v ? state_.velocity : Eigen::MatrixXd::Zero(state_.fluid.num_points(), d);
+    solver->set_initial(v0, have_old ? &state_.velocity_old : nullptr, have_p ? &state_.pressure : nullptr, state_.time);
+    rep = solver->advance();
+  } else {
+    if (have_v) solver->set_initial(state_.velocity, nullptr, have_p ? &state_.pressure : nullptr);
+    rep = solver->solve_steady();
+  }
+  fluid_log_ = FluidRunLog{};
+  fluid_log_.add(rep, solver->time());
+  fluid_summary_ = fracfsi::fluid_summary(*solver, fluid_.planes);
+  state_.fluid_force = solver->solid_nodal_force();
+  fluid_solver_ = std::move(solver);
+}
+
+// --- the coupling iteration -------------------------------------------------------------------
+bool StaggeredSolver::solve(const std::function<void(const CouplingIterate&)>& log) {
+  // The step starts from the previous step's fluid (history kept for BDF2).
+  const Eigen::MatrixXd v_step = state_.velocity, v_old_step = state_.velocity_old;
+  const Eigen::VectorXd p_step = state_.pressure;
+  Eigen::MatrixXd u_prev = state_.displacement, v_prev = state_.velocity;
+  for (int l = 1; l <= prm_.max_iterations; ++l) {
+    const auto t0 = std::chrono::steady_clock::now();
+    CouplingIterate it;
+    it.iteration = l;
+    // 1.-2. Fluid force to the solid; contact problem.
+    if (!prm_.rigid) {
+      solve_solid();
+      it.solid_newton = contact_->solution().iterations;
+      for (char a : contact_->solution().active) it.active += a;
+    }
+    // Converged when the solid moved by <= tol and the fluid iterate, computed around the solid of
+    // the previous iterate, had itself moved by <= tol: a further fluid solve would see the same solid.
+    it.step_solid = prm_.rigid ? 0 : relative_step(state_.displacement, u_prev);
+    if (l > 1 && prm_.fluid && !prm_.rigid && it.step_solid <= prm_.tolerance &&
+        history_.back().step_fluid <= prm_.tolerance) {
+      it.seconds = seconds_since(t0);
+      history_.push_back(it);
+      if (log) log(it);
+      finish_step();
+      return true;
+    }
+    // 3.-4. Solid velocity and configuration to the fluid; constrained fluid problem.
+    if (prm_.fluid) {
+      if (prm_.time_step > 0) {  // every iteration restarts the BDF2 step from its history
+        state_.velocity = v_step;
+        state_.velocity_old = v_old_step;
+        state_.pressure = p_step;
+      }
+      solve_fluid();
+      it.fluid_newton = fluid_log_.step_iterations.empty() ? 0 : int(fluid_log_.step_iterations.back());
+      state_.velocity = fluid_solver_->velocity();
+      state_.pressure = fluid_solver_->pressure();
+      if (prm_.time_step > 0) state_.velocity_old = v_step;
+    }
+    // 5. Relative step lengths.
+    it.step_fluid = prm_.fluid && v_prev.rows() == state_.velocity.rows() ? relative_step(state_.velocity, v_prev)
+                    : prm_.fluid                                         ? 1.0
+                                                                         : 0.0;
+    it.seconds = seconds_since(t0);
+    history_.push_back(it);
+    if (log) log(it);
+    u_prev = state_.displacement;
+    v_prev = state_.velocity;
+    // One-way problems need one pass; the first coupled iterate only sees the old fluid force.
+    const bool one_way = prm_.rigid || !prm_.fluid;
+    if (one_way || (l > 1 && std::max(it.step_solid, it.step_fluid) <= prm_.tolerance)) {
+      finish_step();
+      return true;
+    }
+  }
+  return false;
+}
+
+void StaggeredSolver::finish_step() {
+  state_.step += 1;
+  state_.load = prm_.load;
+  if (prm_.time_step > 0) {
+    state_.time += prm_.time_step;
+    state_.time_step = prm_.time_step;
+  }
+}
+
+// --- aperture statistics per fracture plane -------------------------------------------------------
+std::vector<PlaneStats> StaggeredSolver::plane_stats() const {
+  std::vector<PlaneStats> out;
+  if (!contact_) return out;
+  const auto& cs = contact_->contact();
+  const auto& sol = contact_->solution();
+  out.resize(cs.pairs.size());
+  for (std::size_t p = 0; p < cs.pairs.size(); ++p) out[p].name = cs.pairs[p].name();
+  const Eigen::VectorXd gap = contact_->deformed_gap();
+  for (std::size_t k = 0; k < cs.nodes.size(); ++k) {
+    const auto& c = cs.nodes[k];
+    PlaneStats& s = out[std::size_t(c.pair)];
+    s.area += c.weight;
+    s.mean_aperture += c.weight * std::max(gap[c.node], 0.0);
+    if (sol.active[k]) s.contact_fraction += c.weight;
+    s.max_penetration = std::max(s.max_penetration, -gap[c.node]);
+  }
+  for (auto& s : out)
+    if (s.area > 0) {
+      s.mean_aperture /= s.area;
+      s.contact_fraction /= s.area;
+    }
+  return out;
+}
+
+// --- output -----------------------------------------------------------------------------------
+void StaggeredSolver::output(h5::File& f) const {
+  const int d = state_.solid.dim;
+  // the solid: contact results (displacement, contact_pressure, active, gap, von_mises, /results)
+  if (contact_) contact_->output(f);
+  write_fsi_state(f, state_, /*displacement=*/!contact_);
+  write_field(f, point_field("displacement_old", u_start_, "m"));
+  if (fluid_solver_) write_fluid_output(f, *fluid_solver_, fluid_log_, fluid_summary_, "/fluid");
+  // the coupling iteration
+  std::vector<double> ss, sf, sn, fn, act, secs;
+  for (const auto& it : history_) {
+    ss.push_back(it.step_solid), sf.push_back(it.step_fluid), sn.push_back(it.solid_newton);
+    fn.push_back(it.fluid_newton), act.push_back(double(it.active)), secs.push_back(it.seconds);
+  }
+  write_result(f, "coupling/iterations", {double(history_.size())}, "1");
+  write_result(f, "coupling/step_solid", ss, "1");
+  write_result(f, "coupling/step_fluid", sf, "1");
+  write_result(f, "coupling/solid_newton_iterations", sn, "1");
+  write_result(f, "coupling/fluid_newton_iterations", fn, "1");
+  write_result(f, "coupling/active_nodes", act, "1");
+  write_result(f, "coupling/seconds", secs, "s");
+  write_result(f, "load", {prm_.load}, "1");
+  const char* area_units = d == 3 ? "m^2" : "m";
+  for (const PlaneStats& p : plane_stats()) {
+    write_result(f, "plane/" + p.name + "/mean_aperture", {p.mean_aperture}, "m");
+    write_result(f, "plane/" + p.name + "/contact_fraction", {p.contact_fraction}, "1");
+    write_result(f, "plane/" + p.name + "/area", {p.area}, area_units);
+    write_result(f, "plane/" + p.name + "/max_penetration", {p.max_penetration}, "m");
+  }
+  Eigen::MatrixXd force = state_.fluid_force;
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  total.head(d) = force.colwise().sum().transpose();
+  write_result(f, "fluid_force_total", std::vector<double>(total.data(), total.data() + d), "N");
+}
+
+}  // namespace fracfsi

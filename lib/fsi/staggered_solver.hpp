@@ -1,0 +1,94 @@
+// One load (or time) step of the coupled problem by the staggered block Gauss-Seidel iteration of
+// the paper (Sec. "Algorithm and Discretization", its flowchart; eq_discrete_system):
+//   l = 1, 2, ...:
+//     1. the fluid force of iterate l-1 on the solid, f_s = B^T y_lambda (row S's right-hand side);
+//     2. the contact problem (A_s u = f + f_s, u2 - T_C u1 <= g) by semismooth Newton (solid/);
+//     3. the solid's velocity (u - u_n)/dt (0 when quasi-static) and its deformed configuration
+//        x + u, onto which T_fsi is assembled anew (transfer/);
+//     4. the constrained fluid problem (rows F and C) by Newton with the augmented Lagrangian (fluid/);
+//     5. stop when the relative step length max(|u_l - u_l-1| / |u_l|, |v_l - v_l-1| / |v_l|) <= tol
+//        (or, before step 3, when the solid moved by <= tol after a fluid step <= tol: the fluid would
+//        be solved around the same solid again).
+// The solid is quasi-static (the paper's choice); the fluid is steady, or one BDF2 step of dt.
+// Rhythm of a deal.II tutorial: setup(), solve() (assemble inside each iteration), output().
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fluid/fluid_options.hpp"
+#include "fluid/fluid_output.hpp"
+#include "fluid/fluid_solver.hpp"
+#include "fsi/fsi_state.hpp"
+#include "io/h5file.hpp"
+#include "solid/contact_problem.hpp"
+#include "solid/solid_options.hpp"
+
+namespace fracfsi {
+
+struct StaggeredParameters {
+  double tolerance = 1e-9;   // relative step length (the paper's 1e-9)
+  int max_iterations = 20;   // coupling iterations
+  double time_step = 0;      // > 0: the fluid takes one BDF2 step and sees the solid velocity (u - u_n)/dt
+  bool rigid = false;        // no solid solve: the solid keeps its displacement
+  bool fluid = true;         // false: no fluid solve (dry contact, no fluid force)
+  double load = 0;           // the load parameter of this step (recorded for closure curves)
+};
+
+struct CouplingIterate {
+  int iteration = 0;
+  double step_solid = 0, step_fluid = 0;  // relative step lengths
+  int solid_newton = 0, fluid_newton = 0;
+  Index active = 0;                       // contact nodes in contact
+  double seconds = 0;
+};
+
+// Per contact pair (fracture plane): aperture statistics at the constrained non-mortar nodes.
+struct PlaneStats {
+  std::string name;
+  double area = 0;              // sum of D_kk (m^2; m in 2D)
+  double mean_aperture = 0;     // D-weighted mean of max(deformed gap, 0), m
+  double contact_fraction = 0;  // active D_kk / all D_kk
+  double max_penetration = 0;   // max(n . [u] - g), m (<= 0 up to rounding)
+};
+
+class StaggeredSolver {
+ public:
+  StaggeredSolver(const FsiState& initial, solid::SolidSetup solid, FluidSetup fluid, StaggeredParameters prm);
+
+  void setup();  // mortar operators (reference configuration: linearised contact), fluid checks
+  // Returns true when converged; `log` sees every iteration. Throws SolverError from the sub-solvers.
+  bool solve(const std::function<void(const CouplingIterate&)>& log = {});
+  // The state after the step (solid in /, fluid in /fluid; docs/fsi.md).
+  void output(h5::File& f) const;
+
+  const std::vector<CouplingIterate>& history() const { return history_; }
+  std::vector<PlaneStats> plane_stats() const;
+  const FluidSummary& fluid_summary() const { return fluid_summary_; }
+  const solid::ContactProblem* contact() const { return contact_.get(); }
+  const FsiState& state() const { return state_; }
+  std::vector<std::pair<std::string, std::string>> decisions;  // what was modelled, for Run::decide
+
+ private:
+  void solve_solid();
+  void solve_fluid();
+  void finish_step();
+
+  FsiState state_;  // step start: displacement_old, fluid history; updated in place
+  solid::SolidSetup solid_;
+  FluidSetup fluid_;
+  StaggeredParameters prm_;
+  std::vector<MortarOperator> mortar_;
+  std::unique_ptr<solid::ContactProblem> contact_;
+  Mesh deformed_;                            // solid at x + u (the fluid's immersed body)
+  std::unique_ptr<FluidSolver> fluid_solver_;
+  FluidRunLog fluid_log_;
+  FluidSummary fluid_summary_;
+  Eigen::MatrixXd u_start_;                  // displacement at the step start
+  std::vector<CouplingIterate> history_;
+};
+
+}  // namespace fracfsi

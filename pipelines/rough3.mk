@@ -1,0 +1,132 @@
+# The paper's rough intersection scene (Sec. "Intersecting Fracture with rough surface topology"):
+# three bodies with synthetic rough faces, the top and bottom displaced toward each other in STEPS
+# load steps, fluid driven by a pressure drop from left to right, one fsi-step per load step.
+#
+#   make -f pipelines/rough3.mk                      # CI size (about a minute on 2 cores)
+#   make -f pipelines/rough3.mk SIZE=study -j2       # the paper's sizes (docs/fsi.md: time, memory)
+#   make -f pipelines/rough3.mk OUT=/tmp/r STEPS=5 CLOSURE=4e-4 DP=1
+#
+# Each step's state depends on the previous one (pattern rule, secondary expansion), so any step
+# can be re-run or restarted. Outputs in $(OUT): step_NNN.h5 (+ .xdmf, _fluid.xdmf), the series
+# solid_series.xdmf / fluid_series.xdmf (ParaView: one time series over the load), summary.json and
+# the figures (scripts/rough3_report.py). docs/fsi.md lists every variable.
+.DELETE_ON_ERROR:
+.SECONDEXPANSION:
+.PHONY: all figures clean
+
+SIZE   ?= ci
+BUILD  ?= build
+BIN    ?= $(BUILD)/bin
+OUT    ?= results/rough3
+PYTHON ?= /usr/bin/python3
+
+ifeq ($(SIZE),study)
+  # The paper: 100 mm x 100 mm surfaces, D = 2.5, isotropic, sigma 1 mm, LT = LM = 10 mm; domain 96 x 44 x 44 mm^3;
+  # 1 MPa from left to right; top and bottom displaced toward each other by 0 ... 0.6 mm.
+  SURFACE      ?= 0.1,0.1
+  GRID         ?= 256,256
+  SIGMA        ?= 1e-3
+  TRANSITION   ?= 0.01
+  MISMATCH     ?= 0.01
+  APERTURE     ?= 1e-3
+  BOX          ?= 0.096,0.044,0.044
+  H_FRACTURE   ?= 1e-3
+  H_FAR        ?= 4e-3
+  FLUID_CELLS  ?= 48,22,22
+  LEVELS       ?= 2
+  STEPS        ?= 6
+  CLOSURE      ?= 6e-4
+  DP           ?= 1e6
+  FLOW         ?=
+else
+  # CI: a 12 x 6 x 6 mm^3 cut of the scene with the same statistics scaled; 0.1 Pa keeps Re ~ 0.4 (Stokes).
+  SURFACE      ?= 0.012,0.006
+  GRID         ?= 25,13
+  SIGMA        ?= 1.5e-4
+  TRANSITION   ?= 1e-3
+  MISMATCH     ?= 2e-3
+  APERTURE     ?= 6e-4
+  BOX          ?= 0.012,0.006,0.006
+  H_FRACTURE   ?= 5e-4
+  H_FAR        ?= 1.5e-3
+  FLUID_CELLS  ?= 16,8,8
+  LEVELS       ?= 1
+  STEPS        ?= 2
+  CLOSURE      ?= 4e-4
+  DP           ?= 0.1
+  FLOW         ?= --stokes
+endif
+FRACTAL      ?= 2.5
+ANISOTROPY   ?= 1
+SEED         ?= 2019
+YOUNG        ?= 1e10
+POISSON      ?= 0.33
+DENSITY      ?= 1000
+VISCOSITY    ?= 1e-3
+PENALTY      ?= 1e-8
+COUPLING     ?= penalty
+THRESHOLD    ?= 0.5
+REFINE_THRESHOLD ?= 0.99
+TOLERANCE    ?= 1e-9
+MAX_ITERATIONS ?= 20
+
+# The solid: top and bottom displaced toward each other, rollers on the sides, the wedge held at its
+# left end in z (the loading is symmetric); contact pairs of docs/geometry.md (rough3).
+SOLID_BC = --displace left=0,free,free --displace right=0,free,free \
+           --displace front=free,0,free --displace back=free,0,free --displace wedge_left=0,free,0
+CONTACT  = --contact wedge_upper_fracture:top_body_fracture_branch \
+           --contact bottom_body_fracture_main:top_body_fracture_main \
+           --contact bottom_body_fracture_branch:wedge_lower_fracture
+FLUID_BC = --pressure left=$(DP) --pressure right=0 --no-slip top,bottom,front,back
+FSI = $(BIN)/fsi-step --quiet $(SOLID_BC) $(CONTACT) $(FLUID_BC) $(FLOW) \
+      --young $(YOUNG) --poisson $(POISSON) --density $(DENSITY) --viscosity $(VISCOSITY) \
+      --coupling $(COUPLING) --penalty $(PENALTY) --indicator-threshold $(THRESHOLD) \
+      --tolerance $(TOLERANCE) --max-iterations $(MAX_ITERATIONS)
+
+pad       = $(shell printf '%03d' $(1))
+STEP_IDS := $(foreach n,$(shell seq 0 $(STEPS)),$(call pad,$(n)))
+STATES   := $(foreach n,$(STEP_IDS),$(OUT)/step_$(n).h5)
+prev_step = $(call pad,$(shell expr $(1) - 1))
+# closure per side of step N (m)
+load_of   = $(shell awk 'BEGIN { printf "%.6g", $(CLOSURE) * $(1) / $(STEPS) }')
+
+all: $(OUT)/summary.json
+
+# 1. Three synthetic fractures sharing their upper surface (matched at long wavelengths).
+$(OUT)/fracture_%.h5: | $(OUT)
+	$(BIN)/synth-fracture --quiet --size $(SURFACE) --grid $(GRID) --fractal-dimension $(FRACTAL) \
+	  --anisotropy $(ANISOTROPY) --roughness-std $(SIGMA) --transition-length $(TRANSITION) \
+	  --mismatch-length $(MISMATCH) --mean-aperture $(APERTURE) --seed $(SEED) \
+	  --lower-seed $(if $(filter main,$*),1,$(if $(filter upper,$*),2,3)) -o $@
+
+# 2. The closed, meshed bodies.
+$(OUT)/solid.h5: $(OUT)/fracture_main.h5 $(OUT)/fracture_upper.h5 $(OUT)/fracture_lower.h5
+	$(BIN)/surf2solid --quiet --scene rough3 --size $(BOX) --h-fracture $(H_FRACTURE) --h-far $(H_FAR) $^ -o $@
+
+# 3. The fluid box, refined where the solid's indicator says fracture (eq_indicator).
+$(OUT)/fluid_box.h5: | $(OUT)
+	$(BIN)/box-mesh --quiet --size $(BOX) --cells $(FLUID_CELLS) -o $@
+$(OUT)/fluid.h5: $(OUT)/fluid_box.h5 $(OUT)/solid.h5
+	$(BIN)/refine-by-indicator --quiet $^ --levels $(LEVELS) --indicator-threshold $(REFINE_THRESHOLD) -o $@
+
+# 4. Load steps: step 0 is the unloaded scene, step N starts from step N-1.
+$(OUT)/step_000.h5: $(OUT)/solid.h5 $(OUT)/fluid.h5
+	$(FSI) $< --fluid-mesh $(OUT)/fluid.h5 --displace top=free,free,0 --displace bottom=free,free,0 --load 0 -o $@ \
+	  > $(@:.h5=.log)
+$(OUT)/step_%.h5: $$(OUT)/step_$$(call prev_step,$$*).h5
+	$(FSI) $< --load $(call load_of,$*) \
+	  --displace top=free,free,-$(call load_of,$*) --displace bottom=free,free,$(call load_of,$*) -o $@ > $(@:.h5=.log)
+
+# 5. The series (one time series in ParaView, time = load), summary.json and figures.
+$(OUT)/solid_series.xdmf: $(STATES)
+	$(BIN)/xdmf-series --quiet $^ --time load -o $@
+$(OUT)/fluid_series.xdmf: $(STATES)
+	$(BIN)/xdmf-series --quiet $^ --time load --root /fluid -o $@
+$(OUT)/summary.json: $(STATES) $(OUT)/solid_series.xdmf $(OUT)/fluid_series.xdmf scripts/rough3_report.py
+	$(PYTHON) scripts/rough3_report.py $(OUT) --steps $(STEPS) -o $@
+
+$(OUT):
+	mkdir -p $@
+
+clean:
+	rm -rf $(OUT)

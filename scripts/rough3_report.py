@@ -1,0 +1,197 @@
+#!/usr/bin/python3
+"""The rough intersection scene's report (pipelines/rough3.mk): summary.json and the figures.
+
+    rough3_report.py OUT_DIR --steps N -o OUT_DIR/summary.json [--no-figures]
+
+Reads OUT_DIR/step_000.h5 ... step_N.h5 (fsi-step state files, docs/fsi.md) and writes
+  summary.json      per load step: load, mean aperture and contact-area fraction per fracture plane,
+                    total flow rate, coupling iterations, maximal penetration, time; node counts
+  closure.png       mean aperture, contact area and flow rate against the load (closure curves)
+  planes_NNN.png    per step, the paper's three-plane figure: flow rate per unit width summed over z
+                    and the aperture field of each fracture plane (contact in black)
+The planes: (1) the upper branch (top body over the wedge), (2) the lower branch (wedge over the
+bottom body), (3) the main fracture; each is the non-mortar side of its contact pair.
+"""
+import argparse
+import json
+import os
+import sys
+
+import h5py
+import numpy as np
+
+PLANES = [  # (label, non-mortar boundary, contact pair)
+    ("1 upper branch", "top_body_fracture_branch", "wedge_upper_fracture:top_body_fracture_branch"),
+    ("2 lower branch", "wedge_lower_fracture", "bottom_body_fracture_branch:wedge_lower_fracture"),
+    ("3 main", "top_body_fracture_main", "bottom_body_fracture_main:top_body_fracture_main"),
+]
+
+
+def boundary_nodes(f, root, name):
+    """Nodes of the facets of a named boundary."""
+    ids = f[root + "mesh/boundaries/" + name][:]
+    conn, offset = [], []
+    for t, g in f[root + "mesh/facets"].items():
+        conn.append((g.attrs["offset"], g["connectivity"][:]))
+    nodes = []
+    for off, c in conn:
+        sel = ids[(ids >= off) & (ids < off + len(c))] - off
+        nodes.append(c[sel].ravel())
+    return np.unique(np.concatenate(nodes))
+
+
+def result(f, name, default=np.nan):
+    key = "results/" + name
+    return f[key][()] if key in f else default
+
+
+def step_record(path):
+    with h5py.File(path, "r") as f:
+        rec = {"file": os.path.basename(path), "step": int(os.path.basename(path)[5:8]),
+               "load": float(f["state"].attrs["load"]),
+               "coupling_iterations": int(result(f, "coupling/iterations")[0]),
+               "time_s": float(f.attrs["wall_time_s"]), "peak_rss_bytes": int(f.attrs["peak_rss_bytes"]),
+               "planes": {}}
+        area_total = aperture_area = contact_area = 0.0
+        for label, _, pair in PLANES:
+            g = "results/plane/" + pair
+            if g not in f:
+                continue
+            a, ap, cf, pen = (float(f[g + "/" + k][0]) for k in ("area", "mean_aperture", "contact_fraction", "max_penetration"))
+            rec["planes"][label] = {"pair": pair, "area_m2": a, "mean_aperture_m": ap, "contact_fraction": cf,
+                                    "max_penetration_m": pen}
+            area_total += a
+            aperture_area += a * ap
+            contact_area += a * cf
+        rec["mean_aperture_m"] = aperture_area / area_total if area_total else 0.0
+        rec["contact_fraction"] = contact_area / area_total if area_total else 0.0
+        rec["max_penetration_m"] = max([p["max_penetration_m"] for p in rec["planes"].values()] + [0.0])
+        rec["flow_rate_m3_s"] = float(f["fluid/results/flow_rate/right"][0]) if "fluid/results/flow_rate/right" in f else 0.0
+        rec["solid_nodes"] = int(f["mesh/points"].shape[0])
+        rec["fluid_nodes"] = int(f["fluid/mesh/points"].shape[0])
+    return rec
+
+
+def plane_maps(path, png):
+    """Flow rate per unit width (|v_xy| integrated over z) and aperture of each plane."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from scipy.spatial import cKDTree
+
+    with h5py.File(path, "r") as f:
+        xs = f["mesh/points"][:]
+        gap = f["fields/gap"][:]
+        active = f["fields/active"][:]
+        disp = f["fields/displacement"][:]
+        xf = f["fluid/mesh/points"][:]
+        v = f["fluid/fields/velocity"][:]
+        ind = f["fluid/fields/fsi_indicator"][:] if "fluid/fields/fsi_indicator" in f else np.zeros(len(xf))
+        nodes = [boundary_nodes(f, "", b) for _, b, _ in PLANES]
+        load = float(f["state"].attrs["load"])
+    # every open fluid node belongs to the plane of the nearest non-mortar node (deformed positions)
+    pos = [xs[n] + np.pad(disp[n], ((0, 0), (0, 3 - disp.shape[1]))) for n in nodes]
+    tree = cKDTree(np.vstack(pos))
+    label = np.concatenate([np.full(len(n), k) for k, n in enumerate(nodes)])
+    open_ = np.ravel(ind) < 0.5
+    _, near = tree.query(xf)
+    plane_of = np.where(open_, label[near], -1)
+    speed = np.hypot(v[:, 0], v[:, 1])
+    fig, ax = plt.subplots(2, 3, figsize=(13, 6), constrained_layout=True)
+    for k, (name, _, _) in enumerate(PLANES):
+        # q(x, y) = int |v_xy| dz over the plane's nodes of each (x, y) column (trapezoidal rule)
+        sel = np.where(plane_of == k)[0]
+        q = {}
+        if len(sel):
+            key = np.round(xf[sel, :2] / 1e-9).astype(np.int64)
+            order = np.lexsort((xf[sel, 2], key[:, 1], key[:, 0]))
+            s, kk = sel[order], key[order]
+            brk = np.flatnonzero(np.any(np.diff(kk, axis=0) != 0, axis=1)) + 1
+            for grp in np.split(np.arange(len(s)), brk):
+                z, sp = xf[s[grp], 2], speed[s[grp]]
+                q[tuple(xf[s[grp[0]], :2])] = np.trapz(sp, z) if len(grp) > 1 else 0.0
+        if q:
+            pts = np.array(list(q.keys()))
+            vals = np.array(list(q.values()))
+            c = ax[0, k].tricontourf(pts[:, 0] * 1e3, pts[:, 1] * 1e3, vals, levels=20, cmap="viridis")
+            fig.colorbar(c, ax=ax[0, k], label="flow rate per width (m$^2$/s)")
+        ax[0, k].set_title("plane %s: flow summed over z" % name)
+        n = nodes[k]
+        n = n[(gap[n] != 0) | (active[n] > 0)]  # constrained nodes only (rim nodes carry no gap)
+        c = ax[1, k].tricontourf(xs[n, 0] * 1e3, xs[n, 1] * 1e3, np.maximum(gap[n], 0) * 1e3, levels=20, cmap="gray")
+        fig.colorbar(c, ax=ax[1, k], label="aperture (mm)")
+        ax[1, k].set_title("plane %s: aperture (black: contact)" % name)
+        for a in ax[:, k]:
+            a.set_aspect("equal")
+            a.set_xlabel("x (mm)")
+            a.set_ylabel("y (mm)")
+    fig.suptitle("rough intersection, load %.3g mm per side" % (load * 1e3))
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+
+
+def closure_plot(steps, png):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    load = np.array([s["load"] for s in steps]) * 1e3
+    fig, ax = plt.subplots(1, 3, figsize=(13, 3.8), constrained_layout=True)
+    for label, _, _ in PLANES:
+        ap = [s["planes"].get(label, {}).get("mean_aperture_m", np.nan) * 1e3 for s in steps]
+        cf = [s["planes"].get(label, {}).get("contact_fraction", np.nan) for s in steps]
+        ax[0].plot(load, ap, "o-", label="plane " + label)
+        ax[1].plot(load, cf, "o-", label="plane " + label)
+    ax[0].plot(load, [s["mean_aperture_m"] * 1e3 for s in steps], "k--", label="all")
+    ax[1].plot(load, [s["contact_fraction"] for s in steps], "k--", label="all")
+    ax[2].plot(load, [s["flow_rate_m3_s"] for s in steps], "ko-")
+    ax[0].set_ylabel("mean aperture (mm)")
+    ax[1].set_ylabel("contact area fraction")
+    ax[2].set_ylabel("total flow rate (m$^3$/s)")
+    for a in ax:
+        a.set_xlabel("closure per side (mm)")
+        a.grid(alpha=0.3)
+    ax[0].legend()
+    fig.savefig(png, dpi=110)
+    plt.close(fig)
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("out_dir")
+    ap.add_argument("--steps", type=int, required=True)
+    ap.add_argument("-o", "--output", required=True)
+    ap.add_argument("--no-figures", action="store_true")
+    a = ap.parse_args(argv)
+    paths = [os.path.join(a.out_dir, "step_%03d.h5" % n) for n in range(a.steps + 1)]
+    for p in paths:
+        if not os.path.exists(p):
+            print("rough3_report.py: error: %s: missing step file" % p, file=sys.stderr)
+            return 2
+    steps = [step_record(p) for p in paths]
+    figures = []
+    if not a.no_figures:
+        closure = os.path.join(a.out_dir, "closure.png")
+        closure_plot(steps, closure)
+        figures.append(closure)
+        for p in paths:
+            png = p.replace("step_", "planes_").replace(".h5", ".png")
+            plane_maps(p, png)
+            figures.append(png)
+    summary = {"scene": "rough3", "steps": steps, "figures": [os.path.basename(x) for x in figures],
+               "series": ["solid_series.xdmf", "fluid_series.xdmf"],
+               "total_time_s": sum(s["time_s"] for s in steps)}
+    tmp = a.output + ".tmp%d" % os.getpid()
+    with open(tmp, "w") as f:
+        json.dump(summary, f, indent=1)
+    os.replace(tmp, a.output)
+    for s in steps:
+        print("rough3: step %d load %.3g mm: mean aperture %.4g mm, contact %.3f, Q %.4g m^3/s, %d coupling iterations, %.1f s"
+              % (s["step"], s["load"] * 1e3, s["mean_aperture_m"] * 1e3, s["contact_fraction"], s["flow_rate_m3_s"],
+                 s["coupling_iterations"], s["time_s"]))
+    print("rough3: wrote %s and %d figures in %s" % (a.output, len(figures), a.out_dir))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

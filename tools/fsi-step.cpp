@@ -1,0 +1,122 @@
+// fsi-step: one load (or time) step of the coupled hydro-mechanical problem by the staggered block
+// Gauss-Seidel iteration of the paper (Sec. "Algorithm and Discretization", eq_discrete_system):
+// fluid force -> contact problem -> solid configuration and velocity -> constrained fluid, until the
+// relative step length is <= --tolerance. docs/fsi.md.
+//   fsi-step solid.h5 --fluid-mesh fluid.h5 -o step_001.h5 --displace top=free,free,-1e-4 ... (first step)
+//   fsi-step step_001.h5 -o step_002.h5 --displace top=free,free,-2e-4 ...                     (restart)
+#include <cstdio>
+
+#include "cli/tool.hpp"
+#include "fsi/staggered_solver.hpp"
+#include "io/output_file.hpp"
+
+using namespace fracfsi;
+
+namespace {
+
+std::string vec_text(const Eigen::Vector3d& v, int dim) {
+  char buf[96];
+  if (dim == 2) std::snprintf(buf, sizeof buf, "(%.4g, %.4g)", v[0], v[1]);
+  else std::snprintf(buf, sizeof buf, "(%.4g, %.4g, %.4g)", v[0], v[1], v[2]);
+  return buf;
+}
+
+// STATE_OUT.h5 -> STATE_OUT.unconverged.h5: where a failed step keeps its last iterate.
+std::string unconverged_path(const std::string& out) {
+  const auto dot = out.find_last_of('.'), slash = out.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return out + ".unconverged.h5";
+  return out.substr(0, dot) + ".unconverged" + out.substr(dot);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opts("fsi-step", "STATE_IN.h5 -o STATE_OUT.h5 [--fluid-mesh FLUID.h5] [options]",
+               "One load or time step of the coupled problem (block Gauss-Seidel): the fluid force B^T lambda goes to\n"
+               "the solid, the contact problem is solved (semismooth Newton, dual mortar), T_fsi is assembled on the\n"
+               "deformed solid and the constrained fluid is solved (Newton, augmented Lagrangian); repeated until the\n"
+               "relative step length of displacement and velocity is <= --tolerance. STATE_IN is a state file of an\n"
+               "earlier step or, on the first step, the solid mesh (with --fluid-mesh). STATE_OUT holds the solid\n"
+               "(mesh, displacement, contact fields, fluid_force) and the fluid under /fluid (velocity, BDF2 history,\n"
+               "pressure), with sidecars STATE_OUT.xdmf (solid) and STATE_OUT_fluid.xdmf (fluid).");
+  opts.positionals("STATE_IN", "state file of the previous step, or the solid mesh on the first step", 1, 1);
+  opts.output(true);
+  opts.option("fluid-mesh", "FLUID.h5", "first step only: the fluid mesh (quadrilaterals/hexahedra, may be refined)");
+  opts.option("tolerance", "TOL", "coupling: relative step length to stop at", "1e-9");
+  opts.option("max-iterations", "N", "coupling iterations before the step fails (exit 1)", "20");
+  opts.option("load", "VALUE", "load parameter of this step, recorded for closure curves (e.g. the closure in m)", "0");
+  opts.option("time-step", "DT", "one BDF2 step of DT s (solid velocity (u - u_n)/DT); default: quasi-static, steady");
+  opts.flag("rigid", "no solid solve: the solid keeps its displacement (a rigid immersed body)");
+  opts.flag("dry", "no fluid solve (contact only, no fluid force)");
+  solid::declare_solid_options(opts, "contact-");
+  declare_fluid_options(opts, "fluid-");
+  opts.epilog("Solid and fluid options mean what they mean in solve-contact and solve-fluid; their solver limits are\n"
+              "--contact-max-iterations, --fluid-tolerance, --fluid-max-iterations here. A step that does not converge\n"
+              "exits 1 and keeps its last iterate in STATE_OUT.unconverged.h5. Layout and algorithm: docs/fsi.md.");
+  return run_tool(argc, argv, opts, [&](Run& run) {
+    // 1. Read the state (or the first step's solid and fluid meshes).
+    const std::string in_path = run.input(opts.inputs().at(0));
+    const std::string fluid_path = opts.has("fluid-mesh") ? run.input(opts.get("fluid-mesh")) : std::string();
+    const FsiState state = read_fsi_state(in_path, fluid_path);
+    const int dim = state.solid.dim;
+    // 2. The solid's and the fluid's problems, and the coupling.
+    solid::SolidSetup solid = solid::solid_setup_from_options(opts, state.solid, in_path, "contact-");
+    FluidSetup fluid = fluid_setup_from_options(opts, state.fluid, fluid_path.empty() ? in_path : fluid_path, "fluid-");
+    StaggeredParameters prm;
+    prm.tolerance = opts.get_double("tolerance");
+    prm.max_iterations = int(opts.get_int("max-iterations"));
+    prm.load = opts.get_double("load");
+    prm.rigid = opts.has("rigid");
+    prm.fluid = !opts.has("dry");
+    if (opts.has("time-step")) prm.time_step = opts.get_double("time-step");
+    if (!(prm.tolerance > 0)) throw UsageError("option '--tolerance': must be positive");
+    if (prm.max_iterations < 1) throw UsageError("option '--max-iterations': must be >= 1");
+    if (opts.has("time-step") && !(prm.time_step > 0)) throw UsageError("option '--time-step': must be positive");
+    if (!prm.rigid && solid.loads.displace.empty())
+      throw UsageError("the solid needs --displace conditions (or --rigid for an immersed rigid body)");
+    // 3. Set up and iterate.
+    StaggeredSolver step(state, std::move(solid), std::move(fluid), prm);
+    step.setup();
+    for (const auto& [what, choice] : step.decisions) run.decide(what, choice);
+    run.log("step " + std::to_string(state.step + 1) + ": solid " + std::to_string(state.solid.num_points()) +
+            " nodes, fluid " + std::to_string(state.fluid.num_points()) + " nodes");
+    const bool converged = step.solve([&](const CouplingIterate& it) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "coupling %d: step solid %.3e fluid %.3e, contact %d Newton (%ld active), fluid %d Newton, %.2f s",
+                    it.iteration, it.step_solid, it.step_fluid, it.solid_newton, long(it.active), it.fluid_newton,
+                    it.seconds);
+      run.log(buf);
+    });
+    // 4. Write the state (a failed step: its last iterate, under a name that says so).
+    const std::string out_path = converged ? opts.output_path() : unconverged_path(opts.output_path());
+    OutputFile out(out_path);
+    out.add_sidecar("/fluid", "_fluid");
+    step.output(out.h5());
+    out.commit(run.prov);
+    const auto& last = step.history().back();
+    if (!converged)
+      throw SolverError("the coupling did not converge in " + std::to_string(prm.max_iterations) +
+                        " iterations (last relative steps: solid " + std::to_string(last.step_solid) + ", fluid " +
+                        std::to_string(last.step_fluid) + "); last iterate kept in " + out_path);
+    // 5. One line: iterations, flow, contact.
+    std::string s = "step " + std::to_string(step.state().step) + ": " + std::to_string(step.history().size()) +
+                    " coupling iterations";
+    for (const auto& [name, q] : step.fluid_summary().flow_rates)
+      if (name == "right" || name == "outlet") {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, ", Q[%s] = %.4g", name.c_str(), q);
+        s += buf;
+      }
+    for (const PlaneStats& p : step.plane_stats()) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, ", %s: aperture %.4g m, contact %.3g", p.name.c_str(), p.mean_aperture,
+                    p.contact_fraction);
+      s += buf;
+    }
+    Eigen::Vector3d F = Eigen::Vector3d::Zero();
+    F.head(dim) = step.state().fluid_force.colwise().sum().transpose();
+    if (prm.fluid) s += ", fluid force " + vec_text(F, dim) + " N";
+    run.summary = s;
+  });
+}
