@@ -72,6 +72,19 @@ def step_record(path):
     return rec
 
 
+def field_plot(fig, ax, x, y, z, cmap, label):
+    """Filled contours of scattered values; a scatter plot where they do not span a triangulation."""
+    c = None
+    if len(x) >= 3:
+        try:
+            c = ax.tricontourf(x, y, z, levels=20, cmap=cmap)
+        except (RuntimeError, ValueError):
+            c = None
+    if c is None:
+        c = ax.scatter(x, y, c=z, s=12, cmap=cmap)
+    fig.colorbar(c, ax=ax, label=label)
+
+
 def plane_maps(path, png):
     """Flow rate per unit width (|v_xy| integrated over z) and aperture of each plane."""
     import matplotlib
@@ -113,13 +126,11 @@ def plane_maps(path, png):
         if q:
             pts = np.array(list(q.keys()))
             vals = np.array(list(q.values()))
-            c = ax[0, k].tricontourf(pts[:, 0] * 1e3, pts[:, 1] * 1e3, vals, levels=20, cmap="viridis")
-            fig.colorbar(c, ax=ax[0, k], label="flow rate per width (m$^2$/s)")
+            field_plot(fig, ax[0, k], pts[:, 0] * 1e3, pts[:, 1] * 1e3, vals, "viridis", "flow rate per width (m$^2$/s)")
         ax[0, k].set_title("plane %s: flow summed over z" % name)
         n = nodes[k]
         n = n[(gap[n] != 0) | (active[n] > 0)]  # constrained nodes only (rim nodes carry no gap)
-        c = ax[1, k].tricontourf(xs[n, 0] * 1e3, xs[n, 1] * 1e3, np.maximum(gap[n], 0) * 1e3, levels=20, cmap="gray")
-        fig.colorbar(c, ax=ax[1, k], label="aperture (mm)")
+        field_plot(fig, ax[1, k], xs[n, 0] * 1e3, xs[n, 1] * 1e3, np.maximum(gap[n], 0) * 1e3, "gray", "aperture (mm)")
         ax[1, k].set_title("plane %s: aperture (black: contact)" % name)
         for a in ax[:, k]:
             a.set_aspect("equal")
