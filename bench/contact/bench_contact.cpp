@@ -4,9 +4,11 @@
 // is a disc inside the face and the active set is found in several steps. For each size: nodes, dofs, contact nodes, mortar assembly,
 // stiffness assembly, time per Newton step, total, iterations and peak memory (one process per size,
 // so that the peak RSS is that size's).
-//   build/bench/bench_contact              # sizes n = 6 10 16 24 34 44 (450 .. 93 000 nodes)
+// CSV on stdout (header first); bench/contact/run.sh runs it with one BLAS thread and writes the table.
+//   build/bench/bench_contact              # sizes n = 8 12 18 26 44 (905 .. 93 000 nodes)
 //   build/bench/bench_contact 10 20        # chosen sizes
 //   build/bench/bench_contact --size 20    # one size, one line
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -46,14 +48,24 @@ int one(int n) {
   pb.setup(MaterialMap(m, Material{}), loads, pairs, ops);
   pb.assemble();
   const double t3 = now();
-  pb.solve(NewtonOptions{});
+  pb.solve(NewtonOptions{}, [](int it, const NewtonStep& s) {
+    if (std::getenv("BENCH_CONTACT_STEPS"))
+      std::fprintf(stderr, "  step %d: %ld active, +%ld -%ld (extrapolated %ld), assembly %.3f s, factor %.3f s (%d), solve %.3f s "
+                   "(%d CG), factor nnz %.3g\n", it, long(s.active), long(s.entered), long(s.left), long(s.extrapolated),
+                   s.assembly_seconds, s.factor_seconds, s.factorizations, s.solve_seconds, s.linear_iterations,
+                   s.factor_nonzeros);
+  });
   const double t4 = now();
   const auto& h = pb.solution().history;
   double step = 0;
   for (const auto& s : h) step += s.seconds;
-  std::printf("%6ld %8ld %7zu %9.3f %9.3f %10.3f %5d %9.3f %10.1f\n", long(m.num_points()), long(m.num_points() * 3),
+  int factorizations = 0, cg = 0;
+  double factor_nnz = 0;
+  for (const auto& s : h) factorizations += s.factorizations, cg += s.linear_iterations,
+                          factor_nnz = std::max(factor_nnz, s.factor_nonzeros);
+  std::printf("%ld,%ld,%zu,%.3f,%.3f,%.3f,%d,%d,%d,%.4g,%.3f,%.1f\n", long(m.num_points()), long(m.num_points() * 3),
               pb.contact().nodes.size(), t2 - t1, t3 - t2, step / double(h.size()), pb.solution().iterations,
-              t4 - t0, double(peak_rss_bytes()) / (1024.0 * 1024.0));
+              factorizations, cg, factor_nnz, t4 - t0, double(peak_rss_bytes()) / (1024.0 * 1024.0));
   std::fflush(stdout);
   return 0;
 }
@@ -64,10 +76,9 @@ int main(int argc, char** argv) {
   if (argc == 3 && std::string(argv[1]) == "--size") return one(std::atoi(argv[2]));
   std::vector<int> sizes;
   for (int i = 1; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
-  if (sizes.empty()) sizes = {6, 10, 16, 24, 34, 44};
-  std::printf("# solid contact, 3D P1 bent block on a block, non-matching interface (n / n+1 cells per side)\n");
-  std::printf("# %5s %8s %7s %9s %9s %10s %5s %9s %10s\n", "nodes", "dofs", "contact", "mortar_s", "assem_s",
-              "s/newton", "its", "total_s", "peak_MiB");
+  if (sizes.empty()) sizes = {8, 12, 18, 26, 44};
+  std::printf("nodes,dofs,contact_nodes,mortar_s,assembly_s,s_per_newton_step,newton_steps,factorizations,cg_iterations,"
+              "factor_nnz,total_s,peak_MiB\n");
   std::fflush(stdout);
   int rc = 0;
   for (int n : sizes) {

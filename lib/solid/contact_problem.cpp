@@ -60,8 +60,24 @@ void ContactProblem::check_supports(const std::vector<char>& active) const {
   check_rigid_motions(mesh_, bodies_, rows, has_dirichlet, has_contact);
 }
 
+void ContactProblem::set_initial_displacement(const Eigen::MatrixXd& u) {
+  if (u.size() == 0) {
+    initial_u_.resize(0);
+    return;
+  }
+  if (u.rows() != mesh_.num_points() || u.cols() != dim_)
+    throw std::invalid_argument("ContactProblem::set_initial_displacement: expected " +
+                                std::to_string(mesh_.num_points()) + " x " + std::to_string(dim_) + ", got " +
+                                std::to_string(u.rows()) + " x " + std::to_string(u.cols()));
+  initial_u_.resize(u.rows() * dim_);
+  for (Index p = 0; p < u.rows(); ++p)
+    for (int c = 0; c < dim_; ++c) initial_u_[p * dim_ + c] = u(p, c);
+}
+
 void ContactProblem::solve(const NewtonOptions& opt, const StepLog& log) {
-  solution_ = solve_contact(K_, f_, bc_, contact_, dim_, opt, {},
+  std::vector<char> initial;
+  if (initial_u_.size() > 0) initial = active_set_from_displacement(contact_, dim_, initial_u_);
+  solution_ = solve_contact(K_, f_, bc_, contact_, dim_, opt, initial,
                             [this](const std::vector<char>& a) { check_supports(a); }, log);
   postprocess();
 }

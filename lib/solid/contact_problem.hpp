@@ -46,6 +46,14 @@ class ContactProblem {
   void setup(const MaterialMap& materials, const LoadCase& loads, const std::vector<ContactPair>& pairs,
              const std::vector<MortarOperator>& mortar);
   void assemble();
+  // Warm start (load steps): u is num_points x dim, e.g. displacement() of the previous load step.
+  // The next solve() starts the semismooth Newton from it: the initial active set is the set of contact
+  // nodes whose deformed gap g_k - n_k . [u]_k is <= 0 (to 1e-9 of max(|g|, |u|); without it: g_k <= 0).
+  // Each Newton step is an exact linear solve, so u enters only through that set: the solution does not
+  // depend on it, the iteration count does (a converged previous step with a small load change typically
+  // needs 2 steps). May be called before or after setup()/assemble(); an empty matrix clears it.
+  // std::invalid_argument if the shape is not num_points x dim.
+  void set_initial_displacement(const Eigen::MatrixXd& u);
   void solve(const NewtonOptions& opt, const StepLog& log = {});
   // /fields/{displacement, contact_pressure, active, gap, von_mises} and /results/... (docs/contact.md).
   void output(h5::File& f) const;
@@ -76,6 +84,7 @@ class ContactProblem {
   SparseMatrix K_;
   Vector f_;
   ContactSolution solution_;
+  Vector initial_u_;                             // set_initial_displacement (dof-ordered); empty: none
   std::vector<PairResult> pairs_;
   std::vector<Reaction> reactions_;
 };

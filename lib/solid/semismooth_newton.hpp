@@ -26,6 +26,17 @@ struct NewtonOptions {
   std::string linear_solver = "cholmod";
   // relative hysteresis of the active-set test |C_k| <= tol * c_k * max|u|: such nodes keep their state
   double tolerance = 1e-12;
+  // release extrapolation of the shrinking phase (see above); false: the plain primal-dual active set method
+  bool extrapolate = true;
+  // steps of iterative refinement (translation-shifted residual) after each solve
+  int refinement_steps = 2;
+  // Steps after the first solve try conjugate gradients preconditioned by the last Cholesky factor (the
+  // active set changes the reduced matrix only near the contact surface, and the previous step's solution
+  // is the start); a step whose CG correction needs more than max_cg_iterations, or longer than half the
+  // last factorisation took, refactorises. The accuracy is the same either way (same refinement stopping
+  // test). false: factorise every step.
+  bool reuse_factorization = true;
+  int max_cg_iterations = 200;
 };
 
 struct NewtonStep {
@@ -33,6 +44,13 @@ struct NewtonStep {
   Index entered = 0, left = 0;  // nodes that became active / inactive after it
   Index unknowns = 0;         // size of the reduced SPD system
   double seconds = 0;         // wall time of the step (assembly of Q^T K Q, factorisation, solve)
+  double assembly_seconds = 0;  // building Q and Q^T K Q
+  double factor_seconds = 0;    // factorisation (with the symbolic analysis in the first step)
+  double solve_seconds = 0;     // triangular solves and iterative refinement
+  double factor_nonzeros = 0;   // entries of the Cholesky factor (cholmod; 0 for other solvers)
+  Index extrapolated = 0;       // nodes released by the extrapolation after this step
+  int factorizations = 0;       // 1 if the step factorised, 0 if it reused the previous factor
+  int linear_iterations = 0;    // preconditioned CG iterations of the step (1 per refinement with its own factor)
 };
 
 struct ContactSolution {
@@ -54,5 +72,11 @@ using StepLog = std::function<void(int iteration, const NewtonStep& step)>;
 ContactSolution solve_contact(const SparseMatrix& K, const Vector& f, const DirichletBC& bc, const ContactSystem& cs,
                               int dim, const NewtonOptions& opt, std::vector<char> initial = {},
                               const ActiveSetCheck& check = {}, const StepLog& log = {});
+
+// The initial active set from a displacement u0 (dof = node * dim + component; e.g. the previous load
+// step's solution): node k is active where its deformed gap g_k - n_k . [u0]_k <= tol, tol = 1e-9 times
+// the largest of |g|, |u0| (so the nodes that were active in u0, where that gap is 0 up to rounding, stay
+// active).
+std::vector<char> active_set_from_displacement(const ContactSystem& cs, int dim, const Vector& u0);
 
 }  // namespace fracfsi::solid

@@ -29,7 +29,7 @@ struct Outcome {
   double h;
 };
 
-Outcome run(const Case& s) {
+Outcome run(const Case& s, const Eigen::MatrixXd* initial = nullptr, Eigen::MatrixXd* displacement = nullptr) {
   const Mesh m = test::two_blocks(s.dim, s.n_lower, s.n_upper, s.gap);
   MaterialMap mat(m, Material{s.E_lower, s.nu});
   mat.set_young(m, "upper", s.E_upper, "test");
@@ -50,7 +50,9 @@ Outcome run(const Case& s) {
   ContactProblem pb(m);
   pb.setup(mat, loads, pairs, {matching_mortar(m, "lower_top", "upper_bottom")});
   pb.assemble();
+  if (initial) pb.set_initial_displacement(*initial);
   pb.solve(NewtonOptions{});
+  if (displacement) *displacement = pb.displacement();
   Outcome o;
   o.pair = pb.pair_results()[0];
   o.iterations = pb.solution().iterations;
@@ -107,7 +109,36 @@ TEST(ContactMatching, GapClosesThenForceGrowsLinearly) {
     } else {
       EXPECT_NEAR(o.pair.force[1], p, 1e-8 * std::max(p, 1.0));
     }
+    EXPECT_LT(o.max_penetration_active, 1e-10 * o.h) << "delta " << s.delta;
   }
+}
+
+TEST(ContactMatching, WarmStartFromThePreviousLoadStep) {
+  // load steps delta = 1.5, 2, 3 gap on an open gap: each warm-started from the previous displacement
+  // (set_initial_displacement) gives the cold-start solution in fewer or as many steps
+  Case s;
+  s.gap = 1e-4;
+  Eigen::MatrixXd prev;
+  s.delta = 1.5 * s.gap;
+  run(s, nullptr, &prev);
+  for (double f : {2.0, 3.0}) {
+    s.delta = f * s.gap;
+    Eigen::MatrixXd u_cold, u_warm;
+    const Outcome cold = run(s, nullptr, &u_cold);
+    const Outcome warm = run(s, &prev, &u_warm);
+    std::printf("load step delta = %g gap: %d Newton iterations cold, %d warm\n", f, cold.iterations, warm.iterations);
+    EXPECT_LE(warm.iterations, cold.iterations);
+    EXPECT_LE(warm.iterations, 2);
+    EXPECT_EQ(warm.pair.active, warm.pair.nodes);
+    EXPECT_LT((u_warm - u_cold).cwiseAbs().maxCoeff(), 1e-12 * u_cold.cwiseAbs().maxCoeff());
+    EXPECT_NEAR(warm.pair.force[1], closed_form(s), 1e-8 * closed_form(s));
+    EXPECT_LT(warm.max_penetration_active, 1e-10 * warm.h);
+    prev = u_warm;
+  }
+  // a wrong shape is a programming error
+  const Mesh m = test::two_blocks(2, 4, 4);
+  ContactProblem pb(m);
+  EXPECT_THROW(pb.set_initial_displacement(Eigen::MatrixXd::Zero(3, 2)), std::invalid_argument);
 }
 
 TEST(ContactMatching, Extremes) {
@@ -116,11 +147,13 @@ TEST(ContactMatching, Extremes) {
   Outcome o = run(s);
   EXPECT_NEAR(o.pressure_max, closed_form(s), 1e-8 * closed_form(s)) << "nu = 0.49";
   EXPECT_NEAR(o.pressure_min, closed_form(s), 1e-8 * closed_form(s)) << "nu = 0.49";
+  EXPECT_LT(o.max_penetration_active, 1e-10 * o.h) << "nu = 0.49";
   s = Case{};
   s.E_upper = 1e16;  // stiffness ratio 1e6
   o = run(s);
   EXPECT_NEAR(o.pressure_max, closed_form(s), 1e-8 * closed_form(s)) << "ratio 1e6";
   EXPECT_NEAR(o.pressure_min, closed_form(s), 1e-8 * closed_form(s)) << "ratio 1e6";
+  EXPECT_LT(o.max_penetration_active, 1e-10 * o.h) << "ratio 1e6";
   for (double g : {1e-9, 1e-5, 1e-1}) {
     s = Case{};
     s.gap = g;
@@ -134,6 +167,7 @@ TEST(ContactMatching, Extremes) {
   s.delta = 1e-2;  // 1e4 x the gap, beyond any linearisation
   o = run(s);
   EXPECT_NEAR(o.pair.force[1], closed_form(s), 1e-8 * closed_form(s)) << "far beyond closure";
+  EXPECT_LT(o.max_penetration_active, 1e-10 * o.h) << "far beyond closure";
 }
 
 TEST(ContactMatching, FloatingBodyIsNamed) {
