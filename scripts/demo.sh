@@ -1,25 +1,29 @@
 #!/usr/bin/env bash
-# `make demo`: the main job on bundled data. Until the 2D benchmark pipeline lands it meshes the
-# benchmark's fluid box, imports a bundled gmsh mesh, writes both and describes them.
+# `make demo`: the paper's 2D benchmark at its CI size, end to end (pipelines/benchmark2d.mk):
+# solid and body-fitted channel meshes (surf2solid), the fluid box refined at the channels
+# (box-mesh, refine-by-indicator), T_fsi (assemble-transfer), the fictitious-domain and the
+# body-fitted Navier-Stokes runs (solve-fluid), their comparison (summary.json) and figures.
 set -euo pipefail
 BUILD=${1:-build}
-BIN=$BUILD/bin
-OUT=$BUILD/demo
-mkdir -p "$OUT"
+OUT=${2:-$BUILD/demo/benchmark2d}
+JOBS=${JOBS:-2}
+here=$(cd "$(dirname "$0")/.." && pwd)
+cd "$here"
 
-# 1. The fluid box of the paper's 2D benchmark: 10 mm x 5 mm, quadrilaterals.
-"$BIN/box-mesh" --size 0.01,0.005 --cells 80,40 -o "$OUT/fluid.h5"
+make -f pipelines/benchmark2d.mk -j"$JOBS" SIZE=ci OUT="$OUT" BIN="$BUILD/bin"
 
-# 2. A gmsh mesh with physical groups (data/meshes), imported into the HDF5 layout.
-"$BIN/mesh-convert" data/meshes/channel2d_tri_v41.msh -o "$OUT/channel.h5"
-
-# 3. A rigid plate (triangles) immersed in the fluid and the transfer operator T_fsi between them,
-#    with the projected indicator T.1 (eq_indicator).
-"$BIN/box-mesh" --size 0.006,0.001 --origin 0.002,0.002 --cells 24,4 --simplex -o "$OUT/plate.h5"
-"$BIN/assemble-transfer" "$OUT/plate.h5" "$OUT/fluid.h5" --field ones -o "$OUT/transfer.h5"
-
-# 4. Describe what was written.
-"$BIN/fracfsi-info" "$OUT/fluid.h5" "$OUT/channel.h5" "$OUT/transfer.h5"
-
-echo "demo: files in $OUT: $(cd "$OUT" && ls *.h5 *.xdmf | tr '\n' ' ')"
-echo "demo: open $OUT/fluid.xdmf in ParaView, or see docs/hdf5-layout.md for Python"
+/usr/bin/python3 - "$OUT/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+f, u = s["flow_rate"], s["flow_rate"]["units"]
+print(f"demo: 2D benchmark, FD {s['nodes']['fd_fluid']} nodes ({s['nodes']['fd_cells_across_aperture']:.0f} cells "
+      f"across the 0.3 mm channels), body-fitted {s['nodes']['bf_fluid']} nodes")
+for k in ("outlet", "main", "upper", "lower"):
+    print(f"demo:   Q[{k}] FD {f[k]['fd']:.4g} BF {f[k]['bf']:.4g} {u} ({100 * f[k]['rel_diff']:+.2f} %)")
+print(f"demo:   velocity L2 difference in the channels {100 * s['velocity_l2']['rel_diff_projected']:.2f} %; "
+      f"times FD {s['times']['fd_total']:.1f} s, BF {s['times']['bf_total']:.1f} s")
+PY
+echo "demo: summary   $OUT/summary.json"
+echo "demo: figures   $OUT/velocity_fd_vs_bf.png $OUT/profiles.png"
+echo "demo: ParaView  $OUT/fd.xdmf (FD velocity, pressure), $OUT/bf.xdmf (body-fitted), $OUT/solid.xdmf"
+echo "demo: rerun     make -f pipelines/benchmark2d.mk OUT=$OUT BIN=$BUILD/bin (SIZE=study: docs/pipelines.md)"

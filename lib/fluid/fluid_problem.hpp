@@ -46,6 +46,10 @@ struct FluidParameters {
   double linear_tolerance = 1e-8;      // iterative solvers: relative residual
   int quadrature_order = 3;
   bool viscous_reconstruction = false;  // consistent r_M via projected grad v, lagged (ns_element.hpp)
+  // Fictitious domain: on cells whose nodes are all coupled, tau_M includes the reaction of a relative
+  // penalty 1e-4 (Brinkman-consistent), so that PSPG moves no mass through the solid (fluid_solver.cpp).
+  // With --coupling multiplier or penalty; the augmented coupling's Uzawa iteration stagnates with it.
+  bool solid_reaction = false;
 };
 
 enum class CouplingKind { Augmented, Penalty, Multiplier };

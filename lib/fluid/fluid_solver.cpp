@@ -16,6 +16,9 @@
 
 namespace fracfsi {
 
+// Relative penalty whose reaction enters tau_M on cells inside the solid (assemble()).
+constexpr double kSolidReactionEps = 1e-4;
+
 namespace {
 
 std::string fmt(double v) {
@@ -106,6 +109,10 @@ void FluidSolver::setup() {
       decide("fsi penalty", "eps = " + fmt(coupling_->in.penalty) +
                                 " relative to each node's viscous + inertial diagonal, mu int|grad phi_k|^2 + rho/dt int "
                                 "phi_k (docs/fluid.md)");
+    if (prm_.solid_reaction)
+      decide("fsi stabilisation", "tau_M of cells whose nodes are all coupled includes the reaction kappa_k / (rho m_k) "
+                                  "of a relative penalty 1e-4 (Brinkman-consistent), so that PSPG carries no Darcy flux "
+                                  "(tau_M / rho) grad p through the solid (--solid-stabilization reaction)");
     if (coupling_->nodes.empty())
       decide("fsi overlap", "no fluid node passes the indicator: the solid does not constrain the flow");
   }
@@ -212,6 +219,22 @@ void FluidSolver::assemble(const Vector& x, bool matrix, bool picard, bool with_
       if (G.size()) {
         st.grad_proj.resize(nn, d * d);
         for (int a = 0; a < nn; ++a) st.grad_proj.row(a) = G.row(ev.node(a));
+      }
+      s.reaction = 0;
+      if (prm_.solid_reaction && coupling_ && !coupling_->nodes.empty()) {
+        // --solid-stabilization reaction: on a cell whose nodes are all tied to the solid, the reaction
+        // kappa_k / (rho m_k) of a relative penalty kSolidReactionEps enters tau_M (Brinkman-consistent),
+        // so that PSPG's (tau_M / rho) grad q . grad p moves no mass through the solid (with the
+        // fluid's tau_M it carries a Darcy-like flux through coarse solid cells, from the inlet side
+        // to the outlet side, that doubled the 2D benchmark's outlet flow rate).
+        double sigma = 0;
+        for (int a = 0; a < nn && sigma >= 0; ++a) {
+          const Index k = ev.node(a);
+          if (coupling_->index_of[size_t(k)] < 0 || !(mass_diag_[k] > 0)) sigma = -1;
+          else sigma += (prm_.viscosity * viscous_diag_[k] + (dt_ > 0 ? prm_.density / dt_ : 0.0) * mass_diag_[k]) /
+                        (kSolidReactionEps * prm_.density * mass_diag_[k]) / nn;
+        }
+        if (sigma > 0) s.reaction = sigma;
       }
       ns_element(ev, s, st, Fe, matrix ? &Ke : nullptr);
       element_dofs(*set.block, r, c, dofs);

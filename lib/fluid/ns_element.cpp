@@ -43,7 +43,7 @@ void ns_element(const ElementValues& ev, const NsElementSettings& s, const NsEle
     adv3.head(d) = adv;
     const Eigen::MatrixXd Jinv = jacobian_inverse(ev.jacobian(q));
     const Eigen::Matrix3d G = element_metric(Jinv, d);
-    const Tau tau = stabilization_tau(G, adv3, nu, s.dt, d);
+    const Tau tau = stabilization_tau(G, adv3, nu, s.dt, d, s.reaction);
     const double tM = tau.momentum, tC = tau.continuity;
     ugN = dN * adv;
     // d tau_M / d v_bj = -tau_M^3 (G v)_j N_b, d tau_C = -(tau_C / tau_M) d tau_M (exact Newton).

@@ -36,6 +36,10 @@ struct NsElementSettings {
   double a0 = 0, a1 = 0, a2 = 0; // BDF coefficients
   const SpaceTimeVector* force = nullptr;
   double time = 0;
+  // sigma (1/s) of a reaction rho sigma v in tau_M (stabilization.hpp); > 0 on fictitious-domain
+  // cells whose nodes are all tied to the solid, where the velocity is prescribed: there PSPG's
+  // (tau_M / rho) grad q . grad p would otherwise carry a spurious Darcy flux through the solid.
+  double reaction = 0;
 };
 
 // Nodal values of one element: velocities nn x d, pressures nn, old velocities (transient).

@@ -12,12 +12,14 @@ Eigen::Matrix3d element_metric(const Eigen::MatrixXd& invJ, int dim) {
   return G;
 }
 
-Tau stabilization_tau(const Eigen::Matrix3d& G, const Eigen::Vector3d& u, double nu, double dt, int dim) {
+Tau stabilization_tau(const Eigen::Matrix3d& G, const Eigen::Vector3d& u, double nu, double dt, int dim,
+                      double reaction) {
   Tau t;
   const Eigen::Vector3d ud = dim == 2 ? Eigen::Vector3d(u.x(), u.y(), 0) : u;
   const double transient = dt > 0 ? 4.0 / (dt * dt) : 0.0;
   const double viscous = kStabilizationCI * nu * nu * G.squaredNorm();
-  const double s = transient + ud.dot(G * ud) + viscous;
+  const double react = std::isfinite(reaction) && reaction > 0 ? reaction * reaction : 0.0;
+  const double s = transient + ud.dot(G * ud) + viscous + react;
   if (!std::isfinite(s) || !(s > 0)) return t;
   t.momentum = 1.0 / std::sqrt(s);
   if (viscous > 0) t.momentum = std::min(t.momentum, 1.0 / std::sqrt(viscous));

@@ -29,7 +29,11 @@ struct Tau {
 // simplex): invJ is cell_dim x sdim (dxi/dx); the factor for [-1,1] is applied inside.
 Eigen::Matrix3d element_metric(const Eigen::MatrixXd& invJ, int dim);
 
-// dt <= 0 means steady (no 4/dt^2 term).
-Tau stabilization_tau(const Eigen::Matrix3d& G, const Eigen::Vector3d& u, double nu, double dt, int dim);
+// dt <= 0 means steady (no 4/dt^2 term). reaction sigma (1/s) adds sigma^2 under the root, the
+// Brinkman/Darcy-type reaction term of stabilised methods for rho sigma v (Codina 2001, CMAME
+// 190:1579-1599; Badia & Codina 2009, SINUM 47:1971-2000): the fictitious-domain penalty on cells
+// whose nodes are all tied to the solid (fluid_solver.cpp).
+Tau stabilization_tau(const Eigen::Matrix3d& G, const Eigen::Vector3d& u, double nu, double dt, int dim,
+                      double reaction = 0);
 
 }  // namespace fracfsi

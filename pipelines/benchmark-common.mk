@@ -1,0 +1,132 @@
+# Rules shared by pipelines/benchmark2d.mk and pipelines/benchmark3d.mk (docs/pipelines.md).
+# The including file sets the scene variables (SCENE, DIM, SIZE_ARG, APERTURE, ..., COARSE_CELLS,
+# LEVELS, H_FLUID, FD_NO_SLIP, BF_NO_SLIP, FLUX_PLANES, CONV_RUNS); everything below is generic.
+#
+# Steps (one file per step, each written by one tool, so `make -j2` runs independent steps
+# side by side and an interrupted run resumes where it stopped):
+#   solid.h5 + channels.h5   surf2solid --scene $(SCENE) --fluid-mesh   (solid; body-fitted channels)
+#   coarse.h5                box-mesh, the fluid box
+#   fluid.h5                 refine-by-indicator coarse.h5 solid.h5     (refined where the solid is not)
+#   transfer.h5              assemble-transfer solid.h5 fluid.h5        (T_fsi, indicator T.1)
+#   fd.h5                    solve-fluid fluid.h5 --solid ... (FD run: rigid solid at rest)
+#   bf.h5                    solve-fluid channels.h5 (body-fitted run)
+#   fd_on_channels.h5        assemble-transfer fd.h5 channels.h5 --field velocity --multiplier l2
+#   summary.json             scripts/compare_benchmark.py
+#   figures.stamp            scripts/plot_benchmark.py (velocity_fd_vs_bf.png, profiles.png)
+# and, when CONV_RUNS is not empty, conv/<NX>x<NY>[x<NZ>]_L<levels>/fd.h5: the FD run on other
+# coarse meshes / levels for the convergence table in summary.json.
+
+.DELETE_ON_ERROR:
+.SUFFIXES:
+
+BIN    ?= build/bin
+PYTHON ?= /usr/bin/python3
+SRC    := $(patsubst %/,%,$(dir $(lastword $(filter %benchmark-common.mk,$(MAKEFILE_LIST)))))/..
+
+# Materials (the paper: water, nu = 1e-6 m^2/s).
+DENSITY   ?= 1000
+VISCOSITY ?= 1e-3
+# Pressure drop: P_IN on the left / the branch mouths, P_OUT on the right / the outlet (Pa).
+P_IN  ?= 1
+P_OUT ?= 0
+# Selective refinement of the fluid box (docs/refinement.md).
+REFINE_THRESHOLD ?= 0.99
+INDICATOR        ?= coverage
+# Fictitious-domain coupling (docs/fluid.md): multiplier = exact v = 0 on the indicated nodes.
+COUPLING            ?= multiplier
+# reaction: tau_M inside the solid with the penalty's reaction, no PSPG mass flux through the solid
+SOLID_STABILIZATION ?= reaction
+PENALTY             ?= 1e-4
+INDICATOR_THRESHOLD ?= 0.1
+LINEAR_SOLVER       ?= auto
+QUIET               ?= --quiet
+
+SCENE_OPTS = --scene $(SCENE) --size $(SIZE_ARG) --aperture $(APERTURE) --intersection-x $(XI) \
+             --branch-angles $(ANGLES) --h-fracture $(H_FRACTURE) --h-far $(H_FAR) --h-fluid $(H_FLUID)
+FLUID_OPTS = --density $(DENSITY) --viscosity $(VISCOSITY) --linear-solver $(LINEAR_SOLVER) \
+             $(foreach p,$(FLUX_PLANES),--flux-plane $(p))
+FD_OPTS    = --coupling $(COUPLING) --solid-stabilization $(SOLID_STABILIZATION) --penalty $(PENALTY) --indicator-threshold $(INDICATOR_THRESHOLD) \
+             --pressure left=$(P_IN) --pressure right=$(P_OUT) --no-slip $(FD_NO_SLIP)
+BF_OPTS    = --pressure inlet=$(P_IN) --pressure outlet=$(P_OUT) --no-slip $(BF_NO_SLIP)
+
+CONV_FILES = $(foreach r,$(CONV_RUNS),$(OUT)/conv/$(r)/fd.h5)
+FIGURES    = $(OUT)/velocity_fd_vs_bf.png $(OUT)/profiles.png
+
+.PHONY: all summary figures convergence clean
+all: $(OUT)/summary.json $(OUT)/figures.stamp
+summary: $(OUT)/summary.json
+figures: $(OUT)/figures.stamp
+convergence: $(CONV_FILES)
+
+$(OUT)/.dir:
+	mkdir -p $(OUT) && touch $@
+
+# One surf2solid run writes both meshes (grouped target: made once under -j).
+$(OUT)/solid.h5 $(OUT)/channels.h5 &: | $(OUT)/.dir
+	$(BIN)/surf2solid $(SCENE_OPTS) $(QUIET) -o $(OUT)/solid.h5 --fluid-mesh $(OUT)/channels.h5
+
+$(OUT)/coarse.h5: | $(OUT)/.dir
+	$(BIN)/box-mesh --size $(SIZE_ARG) --cells $(COARSE_CELLS) $(QUIET) -o $@
+
+$(OUT)/fluid.h5: $(OUT)/coarse.h5 $(OUT)/solid.h5
+	$(BIN)/refine-by-indicator $^ --levels $(LEVELS) --indicator-threshold $(REFINE_THRESHOLD) \
+	  --indicator $(INDICATOR) $(QUIET) -o $@
+
+$(OUT)/transfer.h5: $(OUT)/solid.h5 $(OUT)/fluid.h5
+	$(BIN)/assemble-transfer $^ --field ones $(QUIET) -o $@
+
+# FD run: the rigid solid at rest (zero velocity on the overlap), pressure drop left -> right,
+# no-slip on the lateral box sides.
+$(OUT)/fd.h5: $(OUT)/fluid.h5 $(OUT)/solid.h5 $(OUT)/transfer.h5
+	$(BIN)/solve-fluid $(OUT)/fluid.h5 --solid $(OUT)/solid.h5 --transfer $(OUT)/transfer.h5 \
+	  $(FD_OPTS) $(FLUID_OPTS) $(QUIET) -o $@
+
+# Body-fitted run on the channels alone, same pressures, no-slip walls.
+$(OUT)/bf.h5: $(OUT)/channels.h5
+	$(BIN)/solve-fluid $< $(BF_OPTS) $(FLUID_OPTS) $(QUIET) -o $@
+
+# BF_EXTRAPOLATE=yes: a second body-fitted run at 2 H_FLUID, for the Richardson extrapolation of
+# the body-fitted flow rates (the 3D P1 channel mesh converges slowly: docs/pipelines.md).
+ifeq ($(BF_EXTRAPOLATE),yes)
+BF_COARSE = $(OUT)/bf_coarse.h5
+H_FLUID_COARSE = $(shell awk 'BEGIN{printf "%.10g", 2*$(H_FLUID)}')
+$(OUT)/channels_coarse.h5: | $(OUT)/.dir
+	$(BIN)/surf2solid $(subst --h-fluid $(H_FLUID),--h-fluid $(H_FLUID_COARSE),$(SCENE_OPTS)) $(QUIET) \
+	  -o $(OUT)/solid_for_coarse_channels.h5 --fluid-mesh $@
+$(OUT)/bf_coarse.h5: $(OUT)/channels_coarse.h5
+	$(BIN)/solve-fluid $< $(BF_OPTS) $(FLUID_OPTS) $(QUIET) -o $@
+endif
+
+# L2 projection of the FD velocity onto the body-fitted mesh (D = its mass matrix).
+$(OUT)/fd_on_channels.h5: $(OUT)/fd.h5 $(OUT)/channels.h5
+	$(BIN)/assemble-transfer $^ --multiplier l2 --field velocity $(QUIET) -o $@
+
+# Convergence runs: conv/<cells>_L<levels>/ with <cells> = NXxNY[xNZ].
+conv_cells  = $(subst x,$(comma),$(firstword $(subst _L, ,$(1))))
+conv_levels = $(lastword $(subst _L, ,$(1)))
+comma := ,
+$(OUT)/conv/%/coarse.h5: | $(OUT)/.dir
+	mkdir -p $(@D)
+	$(BIN)/box-mesh --size $(SIZE_ARG) --cells $(call conv_cells,$*) $(QUIET) -o $@
+$(OUT)/conv/%/fluid.h5: $(OUT)/conv/%/coarse.h5 $(OUT)/solid.h5
+	$(BIN)/refine-by-indicator $^ --levels $(call conv_levels,$*) --indicator-threshold $(REFINE_THRESHOLD) \
+	  --indicator $(INDICATOR) $(QUIET) -o $@
+$(OUT)/conv/%/transfer.h5: $(OUT)/solid.h5 $(OUT)/conv/%/fluid.h5
+	$(BIN)/assemble-transfer $^ $(QUIET) -o $@
+$(OUT)/conv/%/fd.h5: $(OUT)/conv/%/fluid.h5 $(OUT)/solid.h5 $(OUT)/conv/%/transfer.h5
+	$(BIN)/solve-fluid $< --solid $(OUT)/solid.h5 --transfer $(OUT)/conv/$*/transfer.h5 \
+	  $(FD_OPTS) $(FLUID_OPTS) $(QUIET) -o $@
+.PRECIOUS: $(OUT)/conv/%/coarse.h5 $(OUT)/conv/%/fluid.h5 $(OUT)/conv/%/transfer.h5 $(OUT)/conv/%/fd.h5
+
+$(OUT)/summary.json: $(SRC)/scripts/compare_benchmark.py $(OUT)/solid.h5 $(OUT)/channels.h5 $(OUT)/fluid.h5 \
+                     $(OUT)/transfer.h5 $(OUT)/fd.h5 $(OUT)/bf.h5 $(OUT)/fd_on_channels.h5 $(BF_COARSE) $(CONV_FILES)
+	$(PYTHON) $(SRC)/scripts/compare_benchmark.py --scene $(SCENE) --dir $(OUT) --size $(SIZE) \
+	  --notes "coupling=$(COUPLING) solid_stabilization=$(SOLID_STABILIZATION) penalty=$(PENALTY) indicator_threshold=$(INDICATOR_THRESHOLD) refine_threshold=$(REFINE_THRESHOLD) coarse=$(COARSE_CELLS) levels=$(LEVELS) h_fluid=$(H_FLUID) rho=$(DENSITY) mu=$(VISCOSITY) p_in=$(P_IN) p_out=$(P_OUT)" \
+	  $(foreach f,$(CONV_FILES),--conv $(f)) -o $@
+
+$(OUT)/figures.stamp: $(SRC)/scripts/plot_benchmark.py $(OUT)/summary.json
+	MPLBACKEND=Agg $(PYTHON) $(SRC)/scripts/plot_benchmark.py --dir $(OUT)
+	touch $@
+
+clean:
+	rm -rf $(OUT)
