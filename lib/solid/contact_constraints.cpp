@@ -116,6 +116,21 @@ ContactSystem make_contact_system(const Mesh& mesh, const std::vector<ContactPai
   return cs;
 }
 
+std::vector<std::pair<std::string, std::string>> contact_decisions(const ContactSystem& cs) {
+  std::vector<std::pair<std::string, std::string>> d;
+  if (!cs.dropped.empty())
+    d.emplace_back("contact at prescribed nodes", std::to_string(cs.dropped.size()) +
+                   " non-mortar nodes whose normal displacement is prescribed carry no contact constraint");
+  if (!cs.partial.empty())
+    d.emplace_back("contact at the rim", std::to_string(cs.partial.size()) +
+                   " non-mortar nodes whose support projects only partly onto the mortar side (|sum_i T_ki - 1| > 1e-3) "
+                   "carry no contact constraint");
+  if (cs.merged > 0)
+    d.emplace_back("contact rows merged", std::to_string(cs.merged) +
+                   " non-mortar nodes shared by several pairs carry one merged constraint (docs/contact.md)");
+  return d;
+}
+
 namespace {
 
 // Outward unit normal of a boundary facet: facet_normal, flipped away from the adjacent cell.

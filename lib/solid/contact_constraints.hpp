@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fe/dirichlet.hpp"
@@ -50,6 +51,10 @@ struct ContactSystem {
 // mortar in another.
 ContactSystem make_contact_system(const Mesh& mesh, const std::vector<ContactPair>& pairs,
                                   const std::vector<MortarOperator>& ops, const DirichletBC& bc);
+
+// What the contact system leaves out or merges, as (what, choice) model decisions for Run::decide:
+// nodes with a prescribed normal displacement, rim nodes, rows merged across pairs.
+std::vector<std::pair<std::string, std::string>> contact_decisions(const ContactSystem& cs);
 
 // Mortar operator of a conforming interface: nonmortar node k coincides with a mortar node, T = I
 // (a permutation), D_kk = nodal area, normals = area-weighted outward facet normals of the non-mortar
