@@ -24,7 +24,21 @@ def main():
     check_outputs(out, ["solid", "channels", "coarse", "fluid", "transfer", "fd", "bf", "fd_on_channels"])
     for png in ("velocity_fd_vs_bf.png", "profiles.png"):
         assert os.path.getsize(os.path.join(out, png)) > 10000, png
+    python_lines_of_the_layout_doc(out)
     print("test_benchmark2d: ok")
+
+
+def python_lines_of_the_layout_doc(out):
+    """The Python block of docs/hdf5-layout.md runs as written on make demo's files (these)."""
+    src = os.environ.get("FRACFSI_SOURCE", ".")
+    text = open(os.path.join(src, "docs/hdf5-layout.md")).read()
+    block = text.split("```python\n", 1)[1].split("```", 1)[0]
+    assert "build/demo/benchmark2d/" in block
+    env = {}
+    exec(block.replace("build/demo/benchmark2d/", out.rstrip("/") + "/"), env)
+    assert env["T"].shape[0] == env["points"].shape[0] and env["u"].shape[0] == env["points"].shape[0]
+    assert len(env["m"].points) == env["points"].shape[0]
+    print("docs/hdf5-layout.md: its Python lines load fd.h5, transfer.h5 and fd.xdmf")
 
 
 if __name__ == "__main__":
