@@ -7,7 +7,9 @@
 #include <cstdio>
 
 #include "cli/tool.hpp"
+#include "fsi/model_decisions.hpp"
 #include "fsi/staggered_solver.hpp"
+#include "io/operator_io.hpp"
 #include "io/output_file.hpp"
 
 using namespace fracfsi;
@@ -46,13 +48,18 @@ int main(int argc, char** argv) {
   opts.option("max-iterations", "N", "coupling iterations before the step fails (exit 1)", "20");
   opts.option("load", "VALUE", "load parameter of this step, recorded for closure curves (e.g. the closure in m)", "0");
   opts.option("time-step", "DT", "one BDF2 step of DT s (solid velocity (u - u_n)/DT); default: quasi-static, steady");
-  opts.flag("rigid", "no solid solve: the solid keeps its displacement (a rigid immersed body)");
+  opts.flag("rigid", "no solid solve: the solid keeps its displacement (a rigid immersed body); = --model-solid rigid");
   opts.flag("dry", "no fluid solve (contact only, no fluid force)");
   solid::declare_solid_options(opts, "contact-");
+  declare_solid_model_options(opts);
   declare_fluid_options(opts, "fluid-");
+  declare_flow_model_options(opts);
   opts.epilog("Solid and fluid options mean what they mean in solve-contact and solve-fluid; their solver limits are\n"
               "--contact-max-iterations, --fluid-tolerance, --fluid-max-iterations here. A step that does not converge\n"
-              "exits 1 and keeps its last iterate in STATE_OUT.unconverged.h5. Layout and algorithm: docs/fsi.md.");
+              "exits 1 and keeps its last iterate in STATE_OUT.unconverged.h5. Model decisions (solid rigid or elastic,\n"
+              "contact or none, Stokes or Navier-Stokes, steady or BDF2) are printed, recorded in the provenance\n"
+              "attribute model_decisions and in /results/model/*, and overridden by --model-solid, --model-contact,\n"
+              "--flow, --time-step (docs/scene-file.md). Layout and algorithm: docs/fsi.md.");
   return run_tool(argc, argv, opts, [&](Run& run) {
     // 1. Read the state (or the first step's solid and fluid meshes).
     const std::string in_path = run.input(opts.inputs().at(0));
@@ -66,18 +73,30 @@ int main(int argc, char** argv) {
     prm.tolerance = opts.get_double("tolerance");
     prm.max_iterations = int(opts.get_int("max-iterations"));
     prm.load = opts.get_double("load");
-    prm.rigid = opts.has("rigid");
     prm.fluid = !opts.has("dry");
     if (opts.has("time-step")) prm.time_step = opts.get_double("time-step");
     if (!(prm.tolerance > 0)) throw UsageError("option '--tolerance': must be positive");
     if (prm.max_iterations < 1) throw UsageError("option '--max-iterations': must be >= 1");
     if (opts.has("time-step") && !(prm.time_step > 0)) throw UsageError("option '--time-step': must be positive");
+    // 3. What the scene requires (docs/scene-file.md, "Model decisions"): each printed and recorded.
+    const ReynoldsEstimate re =
+        estimate_reynolds(state.fluid, fluid.prm, fluid.bc, channel_width_option(opts), &state.solid);
+    std::vector<Decision> decisions;
+    if (prm.fluid) decisions.push_back(decide_flow_model(opts, fluid, re));
+    const RigidEstimate rigid_est = estimate_rigid(state.solid, solid, state.fluid, re, prm.fluid);
+    Decision solid_decision;
+    prm.rigid = decide_solid_model(opts, rigid_est, solid_decision);
+    decisions.push_back(solid_decision);
+    decisions.push_back(decide_contact_model(opts, solid, prm.rigid));
+    if (prm.fluid) decisions.push_back(decide_time_model(prm.time_step, true));
     if (!prm.rigid && solid.loads.displace.empty())
-      throw UsageError("the solid needs --displace conditions (or --rigid for an immersed rigid body)");
-    // 3. Set up and iterate.
+      throw UsageError("the solid needs --displace conditions (or --rigid / --model-solid rigid for an immersed rigid body)");
+    for (const auto& [what, choice] : decisions) run.decide(what, choice);
+    // 4. Set up and iterate.
     StaggeredSolver step(state, std::move(solid), std::move(fluid), prm);
     step.setup();
     for (const auto& [what, choice] : step.decisions) run.decide(what, choice);
+    const std::size_t decided = step.decisions.size();
     run.log("step " + std::to_string(state.step + 1) + ": solid " + std::to_string(state.solid.num_points()) +
             " nodes, fluid " + std::to_string(state.fluid.num_points()) + " nodes");
     const bool converged = step.solve([&](const CouplingIterate& it) {
@@ -88,18 +107,26 @@ int main(int argc, char** argv) {
                     it.seconds);
       run.log(buf);
     });
-    // 4. Write the state (a failed step: its last iterate, under a name that says so).
+    for (std::size_t k = decided; k < step.decisions.size(); ++k) run.decide(step.decisions[k].first, step.decisions[k].second);
+    // 5. Write the state (a failed step: its last iterate, under a name that says so).
     const std::string out_path = converged ? opts.output_path() : unconverged_path(opts.output_path());
     OutputFile out(out_path);
     out.add_sidecar("/fluid", "_fluid");
     step.output(out.h5());
+    write_result(out.h5(), "model/reynolds_estimate", {re.reynolds}, "1");
+    write_result(out.h5(), "model/stokes_below", {opts.get_double("stokes-below")}, "1");
+    write_result(out.h5(), "model/stokes", {prm.fluid && step.fluid_setup().prm.stokes ? 1.0 : 0.0}, "1");
+    write_result(out.h5(), "model/rigid", {prm.rigid ? 1.0 : 0.0}, "1");
+    write_result(out.h5(), "model/rigid_displacement_ratio", {rigid_est.ratio}, "1");
+    write_result(out.h5(), "model/rigid_below", {opts.get_double("rigid-below")}, "1");
+    write_result(out.h5(), "model/contact_pairs", {double(step.solid_setup().pairs.size())}, "1");
     out.commit(run.prov);
     const auto& last = step.history().back();
     if (!converged)
       throw SolverError("the coupling did not converge in " + std::to_string(prm.max_iterations) +
                         " iterations (last relative steps: solid " + std::to_string(last.step_solid) + ", fluid " +
                         std::to_string(last.step_fluid) + "); last iterate kept in " + out_path);
-    // 5. One line: iterations, flow, contact.
+    // 6. One line: iterations, flow, contact.
     std::string s = "step " + std::to_string(step.state().step) + ": " + std::to_string(step.history().size()) +
                     " coupling iterations";
     for (const auto& [name, q] : step.fluid_summary().flow_rates)

@@ -12,7 +12,9 @@
 #include "fluid/fluid_options.hpp"
 #include "fluid/fluid_output.hpp"
 #include "fluid/fluid_solver.hpp"
+#include "fsi/model_decisions.hpp"
 #include "io/mesh_io.hpp"
+#include "io/operator_io.hpp"
 #include "io/output_file.hpp"
 #include "transfer/transfer_io.hpp"
 
@@ -40,18 +42,22 @@ int main(int argc, char** argv) {
   opts.positionals("FLUID_MESH", "fluid mesh (.h5 or .msh): quadrilaterals/hexahedra or triangles/tetrahedra", 1, 1);
   opts.output(true);
   declare_fluid_options(opts);
+  declare_flow_model_options(opts);
   opts.option("solid", "SOLID_MESH", "immersed solid mesh (P1/Q1); needs --transfer or assembles T_fsi itself");
   opts.option("solid-velocity", "FIELD", "point field of SOLID_MESH with the solid velocity (default: at rest)");
   opts.option("solid-region", "NAME", "only these regions of the solid (the force is reported per region)", "", true);
   opts.option("transfer", "T.h5", "assemble-transfer output (SOLID -> FLUID_MESH) with operators B, D, T");
   opts.option("solid-output", "FILE.h5", "also write the solid mesh with the field fluid_force = B^T lambda (N)");
-  opts.flag("steady", "steady solve (the default)");
+  opts.flag("steady", "steady solve (the default: every boundary condition is constant in time)");
   opts.option("time-step", "DT", "BDF2 time step, s (BDF1 on the first step unless --initial has velocity_old)");
   opts.option("steps", "N", "number of time steps", "1");
   opts.option("initial", "STATE.h5", "initial state: fields velocity, [velocity_old], [pressure] on FLUID_MESH");
   opts.option("body-force", "FX,FY[,FZ]", "constant force density, N/m^3", "");
   opts.epilog("Results: /results/flow_rate/<boundary|plane> (outward positive, m^3/s in 3D, m^2/s in 2D),\n"
               "/results/force/<solid region> (N, force of the fluid on the solid), /results/residual_history/*.\n"
+              "Model decisions (Stokes or Navier-Stokes from the Reynolds estimate, steady or BDF2) are printed,\n"
+              "recorded in the provenance attribute model_decisions and in /results/model/*, and overridden by\n"
+              "--flow and --time-step (docs/scene-file.md).\n"
               "Exit 1 names the cause when a solve fails (no NaN is ever written).");
   return run_tool(argc, argv, opts, [&](Run& run) {
     // 1. Parse the time stepping (the rest needs the mesh).
@@ -79,15 +85,35 @@ int main(int argc, char** argv) {
       const Eigen::Vector3d F(f[0], f[1], fluid.dim == 3 ? f[2] : 0.0);
       prm.body_force = [F](const Eigen::Vector3d&, double) { return F; };
     }
-    FluidSolver solver(fluid, prm, bc);
-
-    // 3. The immersed solid and T_fsi (eq_coupling_weak).
+    // 3. The immersed solid (read first: the Reynolds estimate sees its volume and velocity).
     Mesh solid;
+    std::string solid_path;
+    Eigen::MatrixXd solid_velocity;
     if (opts.has("solid")) {
-      const std::string solid_path = run.input(opts.get("solid"));
+      solid_path = run.input(opts.get("solid"));
       solid = read_mesh(solid_path);
       if (solid.dim != fluid.dim) throw InputError(solid_path + ": solid is " + std::to_string(solid.dim) + "D, fluid " +
                                                    std::to_string(fluid.dim) + "D");
+      if (opts.has("solid-velocity")) {
+        const Field f = read_field(h5::File::open_read(solid_path), opts.get("solid-velocity"), solid);
+        if (f.location != Location::Point || f.components() < solid.dim)
+          throw InputError(solid_path + ": field '" + f.name + "' must be a point field with " +
+                           std::to_string(solid.dim) + " components");
+        solid_velocity = f.values.leftCols(solid.dim);
+      }
+    }
+    // 4. What the scene requires (docs/scene-file.md, "Model decisions"): Stokes or Navier-Stokes, steady or not.
+    const ReynoldsEstimate re =
+        estimate_reynolds(fluid, prm, bc, channel_width_option(opts), opts.has("solid") ? &solid : nullptr,
+                          solid_velocity.size() ? solid_velocity.rowwise().norm().maxCoeff() : 0.0);
+    const Decision flow_decision = decide_flow_model(opts, setup, re);
+    run.decide(flow_decision.first, flow_decision.second);
+    const Decision time_decision = decide_time_model(prm.scheme == TimeScheme::BDF2 ? prm.time_step : 0.0, false);
+    run.decide(time_decision.first, time_decision.second);
+    FluidSolver solver(fluid, prm, bc);
+
+    // 5. T_fsi (eq_coupling_weak).
+    if (opts.has("solid")) {
       FsiCouplingInput in;
       in.solid = &solid;
       in.kind = setup.coupling;
@@ -97,13 +123,7 @@ int main(int argc, char** argv) {
       for (const auto& r : regions) in.regions[r] = region_cells(solid, r, solid_path);
       if (regions.empty())
         for (const auto& [r, cells] : solid.regions) in.regions[r] = cells;
-      if (opts.has("solid-velocity")) {
-        const Field f = read_field(h5::File::open_read(solid_path), opts.get("solid-velocity"), solid);
-        if (f.location != Location::Point || f.components() < solid.dim)
-          throw InputError(solid_path + ": field '" + f.name + "' must be a point field with " +
-                           std::to_string(solid.dim) + " components");
-        in.solid_velocity = f.values.leftCols(solid.dim);
-      }
+      if (solid_velocity.size()) in.solid_velocity = solid_velocity;
       if (opts.has("transfer")) {
         const std::string tp = run.input(opts.get("transfer"));
         in.transfer = read_transfer(h5::File::open_read(tp));
@@ -126,7 +146,7 @@ int main(int argc, char** argv) {
       solver.set_coupling(std::move(in));
     }
 
-    // 4. Set up and solve.
+    // 6. Set up and solve.
     solver.setup();
     for (const auto& [what, choice] : solver.decisions()) run.decide(what, choice);
     std::string chosen;
@@ -184,11 +204,14 @@ int main(int argc, char** argv) {
       }
     }
 
-    // 5. Diagnostics and output.
+    // 7. Diagnostics and output.
     const FluidSummary sum = fluid_summary(solver, planes);
     OutputFile out(opts.output_path());
     write_mesh(out.h5(), fluid);
     write_fluid_output(out.h5(), solver, log, sum);
+    write_result(out.h5(), "model/reynolds_estimate", {re.reynolds}, "1");
+    write_result(out.h5(), "model/stokes_below", {opts.get_double("stokes-below")}, "1");
+    write_result(out.h5(), "model/stokes", {prm.stokes ? 1.0 : 0.0}, "1");
     out.commit(run.prov);
     if (opts.has("solid-output")) {
       if (!solver.has_coupling()) throw UsageError("option '--solid-output' needs --solid");

@@ -49,14 +49,10 @@ void StaggeredSolver::setup() {
     fluid_.prm.scheme = TimeScheme::BDF2;
     fluid_.prm.time_step = prm_.time_step;
     fluid_.prm.steps = 1;
-    decisions.emplace_back("time", "one BDF2 step of the fluid, dt = " + std::to_string(prm_.time_step) +
-                                       " s; solid velocity (u - u_n)/dt");
   } else {
     fluid_.prm.scheme = TimeScheme::Steady;
-    decisions.emplace_back("time", "quasi-static: steady fluid around the solid at rest in its deformed position "
-                                   "(the paper's solid velocities are negligible)");
   }
-  if (prm_.rigid) decisions.emplace_back("solid", "rigid: no solid solve, the displacement is kept");
+  // "time", "solid", "contact" and "flow" are the tool's decisions (fsi/model_decisions.hpp).
   if (!prm_.fluid) decisions.emplace_back("fluid", "none: dry contact, no fluid force");
   if (state_.fluid_force.rows() != state_.solid.num_points()) state_.fluid_force = Eigen::MatrixXd::Zero(state_.solid.num_points(), d);
 }
@@ -68,6 +64,9 @@ void StaggeredSolver::solve_solid() {
   auto problem = std::make_unique<solid::ContactProblem>(state_.solid);
   problem->setup(solid_.materials, loads, solid_.pairs, mortar_);
   problem->assemble();
+  if (!contact_)
+    for (const auto& dec : solid::contact_decisions(problem->contact())) decisions.push_back(dec);
+  problem->set_initial_displacement(state_.displacement);  // warm start: last iterate or step
   problem->solve(solid_.newton);
   state_.displacement = problem->displacement();
   contact_ = std::move(problem);

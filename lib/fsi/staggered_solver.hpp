@@ -70,7 +70,10 @@ class StaggeredSolver {
   const FluidSummary& fluid_summary() const { return fluid_summary_; }
   const solid::ContactProblem* contact() const { return contact_.get(); }
   const FsiState& state() const { return state_; }
-  std::vector<std::pair<std::string, std::string>> decisions;  // what was modelled, for Run::decide
+  const FluidSetup& fluid_setup() const { return fluid_; }
+  const solid::SolidSetup& solid_setup() const { return solid_; }
+  // What setup() modelled beyond the tool's decisions (fsi/model_decisions.hpp), for Run::decide.
+  std::vector<std::pair<std::string, std::string>> decisions;
 
  private:
   void solve_solid();
