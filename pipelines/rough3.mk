@@ -66,6 +66,7 @@ VISCOSITY    ?= 1e-3
 PENALTY      ?= 1e-8
 COUPLING     ?= penalty
 THRESHOLD    ?= 0.5
+SOLID_STABILIZATION ?= reaction
 REFINE_THRESHOLD ?= 0.99
 TOLERANCE    ?= 1e-9
 MAX_ITERATIONS ?= 20
@@ -81,6 +82,7 @@ FLUID_BC = --pressure left=$(DP) --pressure right=0 --no-slip top,bottom,front,b
 FSI = $(BIN)/fsi-step --quiet $(SOLID_BC) $(CONTACT) $(FLUID_BC) $(FLOW) \
       --young $(YOUNG) --poisson $(POISSON) --density $(DENSITY) --viscosity $(VISCOSITY) \
       --coupling $(COUPLING) --penalty $(PENALTY) --indicator-threshold $(THRESHOLD) \
+      --solid-stabilization $(SOLID_STABILIZATION) \
       --tolerance $(TOLERANCE) --max-iterations $(MAX_ITERATIONS)
 
 pad       = $(shell printf '%03d' $(1))
