@@ -4,11 +4,12 @@
 # A benchmark is a folder bench/<name>/:
 #   * with an executable-or-not bench/<name>/run.sh: it is run as  bash run.sh BUILD RESULTS  and does
 #     everything itself (sizes, peers, CSV, table); convention: write RESULTS/<name>.csv and print a
-#     table. bench/transfer/run.sh is the example (fracfsi vs the deal.II peer).
+#     table. bench/transfer/run.sh (fracfsi vs the deal.II peer) and bench/fluid/run.sh (fracfsi vs
+#     FEniCSx, 3D sizes) are of this form.
 #   * without run.sh: every bench/<name>/bench_*.cpp is built by CMake as BUILD/bench/bench_* (see
 #     CMakeLists.txt) and run here without arguments; stdout goes to RESULTS/bench_*.txt (or .csv if
 #     its first line looks like a CSV header) and is echoed.
-# Expected next: bench/fluid and bench/contact (either form). Benchmarks run one after the other
+# Tables and the commands that regenerate them: docs/benchmarks.md. Benchmarks run one after the other
 # (never in parallel: they measure single-core throughput). A failing benchmark does not stop the
 # others; the exit status is non-zero if any failed.
 #
