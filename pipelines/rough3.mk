@@ -10,6 +10,18 @@
 # can be re-run or restarted. Outputs in $(OUT): step_NNN.h5 (+ .xdmf, _fluid.xdmf), the series
 # solid_series.xdmf / fluid_series.xdmf (ParaView: one time series over the load), summary.json and
 # the figures (scripts/rough3_report.py). docs/fsi.md lists every variable.
+
+# A scene file (docs/scene-file.md): make -f pipelines/rough3.mk SCENE=data/scenes/rough3-ci.toml
+# takes every value of the scene (instead of the SIZE defaults below); variables on the make command
+# line still override. scripts/scene_to_make.py turns the TOML into make variables.
+ifdef SCENE
+SCENE_MK := $(or $(TMPDIR),/tmp)/fracfsi-scene-$(shell id -u)-$(notdir $(basename $(SCENE))).mk
+ifneq ($(shell /usr/bin/python3 $(dir $(lastword $(MAKEFILE_LIST)))../scripts/scene_to_make.py $(SCENE) \
+         --pipeline rough3 -o $(SCENE_MK) >&2 && echo ok),ok)
+$(error $(SCENE): not a valid rough3 scene file (scripts/scene_to_make.py, docs/scene-file.md))
+endif
+include $(SCENE_MK)
+endif
 .DELETE_ON_ERROR:
 .SECONDEXPANSION:
 .PHONY: all figures clean

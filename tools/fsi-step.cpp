@@ -5,9 +5,11 @@
 //   fsi-step solid.h5 --fluid-mesh fluid.h5 -o step_001.h5 --displace top=free,free,-1e-4 ... (first step)
 //   fsi-step step_001.h5 -o step_002.h5 --displace top=free,free,-2e-4 ...                     (restart)
 #include <cstdio>
+#include <iostream>
 
 #include "cli/tool.hpp"
 #include "fsi/model_decisions.hpp"
+#include "fsi/scene_file.hpp"
 #include "fsi/staggered_solver.hpp"
 #include "io/operator_io.hpp"
 #include "io/output_file.hpp"
@@ -44,6 +46,9 @@ int main(int argc, char** argv) {
   opts.positionals("STATE_IN", "state file of the previous step, or the solid mesh on the first step", 1, 1);
   opts.output(true);
   opts.option("fluid-mesh", "FLUID.h5", "first step only: the fluid mesh (quadrilaterals/hexahedra, may be refined)");
+  opts.option("scene", "SCENE.toml", std::string("scene file (docs/scene-file.md): its materials, conditions, contact pairs, "
+              "models and the displacement of the step at --load; options given here override") +
+              (scene_files_supported() ? "" : " (not in this build: no libtoml11-dev)"));
   opts.option("tolerance", "TOL", "coupling: relative step length to stop at", "1e-9");
   opts.option("max-iterations", "N", "coupling iterations before the step fails (exit 1)", "20");
   opts.option("load", "VALUE", "load parameter of this step, recorded for closure curves (e.g. the closure in m)", "0");
@@ -60,7 +65,27 @@ int main(int argc, char** argv) {
               "contact or none, Stokes or Navier-Stokes, steady or BDF2) are printed, recorded in the provenance\n"
               "attribute model_decisions and in /results/model/*, and overridden by --model-solid, --model-contact,\n"
               "--flow, --time-step (docs/scene-file.md). Layout and algorithm: docs/fsi.md.");
-  return run_tool(argc, argv, opts, [&](Run& run) {
+  // A scene file: its options go first (the command line's override them; docs/scene-file.md).
+  std::vector<std::string> args;
+  try {
+    args = expand_scene_arguments(argc, argv, {"displace", "traction", "contact", "pressure", "velocity", "no-slip",
+                                               "free-slip", "parabolic-inflow", "flux-plane", "young", "poisson"});
+  } catch (const UsageError& e) {
+    std::cerr << "fsi-step: error: " << e.what() << " (try 'fsi-step --help')\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "fsi-step: error: " << e.what() << "\n";
+    return 2;
+  }
+  std::vector<char*> arg_ptrs;
+  for (auto& a : args) arg_ptrs.push_back(a.data());
+  arg_ptrs.push_back(nullptr);
+  return run_tool(int(args.size()), arg_ptrs.data(), opts, [&](Run& run) {
+    if (opts.has("scene")) {
+      run.input(opts.get("scene"));
+      run.log("scene " + opts.get("scene") + ": " + std::to_string(args.size() - std::size_t(argc)) +
+              " options taken from it (the command line's win)");
+    }
     // 1. Read the state (or the first step's solid and fluid meshes).
     const std::string in_path = run.input(opts.inputs().at(0));
     const std::string fluid_path = opts.has("fluid-mesh") ? run.input(opts.get("fluid-mesh")) : std::string();

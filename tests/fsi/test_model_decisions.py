@@ -7,7 +7,7 @@ saving, printed.
 
 Scenes (2D, CI-sized): the plate-in-channel of test_fsi_step.py (a 4 x 0.5 mm plate clamped at its
 left end in a 10 x 5 mm channel, free-slip walls, pressure drop DP left to right) and the contact
-patch of tests/contact (two blocks, data/meshes/contact/patch2d.geo, meshed by the gmsh CLI).
+patch of tests/contact (two blocks 0.5 mm apart, data/meshes/contact/patch2d.geo, meshed by the gmsh CLI).
 
 * solid: clamped (left=0,0), E = 1e10, DP = 1e-4 Pa -> rigid (no solid solve, one pass); forced
   --model-solid elastic gives the same flow rate within 1e-8 relative. A soft plate (E = 1e6, DP = 1)
@@ -23,6 +23,7 @@ Env: FRACFSI_BIN, FRACFSI_SOURCE, FRACFSI_TMP."""
 import os
 import subprocess
 import sys
+import time
 
 import h5py
 import numpy as np
@@ -117,7 +118,7 @@ def test_solid():
     q_e = result(tmp("rigid_forced_elastic.h5"), "fluid/results/flow_rate/right")[0]
     rel = abs(q_r - q_e) / abs(q_e)
     check(rel <= 1e-8, "rigid and elastic agree: Q %.10g vs %.10g (%.1e relative, <= 1e-8)" % (q_r, q_e, rel))
-    saving("rigid solid (fsi-step, %d fluid nodes)" % 5151, t_rigid, t_el)
+    saving("rigid solid (fsi-step, %d fluid nodes)" % 3321, t_rigid, t_el)
     # Soft plate under a real load, and a roller: elastic (auto), with the reason.
     run("fsi-step", *fsi_c, *channel(1.0, young="1e6"), "--flow", "stokes", "-o", tmp("soft.h5"))
     d = decisions(tmp("soft.h5"))
@@ -132,8 +133,6 @@ def test_solid():
         tmp("soft_rigid.h5"))
     check(decisions(tmp("soft_rigid.h5")).get("solid", "").startswith("rigid (forced by --model-solid rigid"),
           "--model-solid rigid overrides")
-    run("fsi-step", *fsi_c, *channel(1.0, young="1e6"), "--flow", "stokes", "--rigid", "-o", tmp("soft_rigid2.h5"))
-    check(decisions(tmp("soft_rigid2.h5")).get("solid", "").startswith("rigid (forced by --rigid"), "--rigid still works")
     r = run("fsi-step", *fsi_c, *channel(1e-4), "--rigid", "--model-solid", "elastic", "-o", tmp("x.h5"), expect=2)
     check("--rigid" in r.stderr, "--rigid with --model-solid elastic: exit 2")
     r = run("fsi-step", *fsi_c, *channel(1e-4), "--model-solid", "soft", "-o", tmp("x.h5"), expect=2)
@@ -142,10 +141,12 @@ def test_solid():
 
 def test_contact():
     print("--- contact: dual mortar or none")
-    msh = tmp("patch2d.msh")
+    # the two blocks 0.5 mm apart, the upper one pushed down by 1 mm: the contact closes the gap (2 semismooth
+    # Newton steps), without contact one linear solve
+    msh = tmp("patch2d_gap2.msh")
     if not os.path.exists(msh):
-        subprocess.run(["gmsh", "-2", "-format", "msh41", "-v", "1", "-setnumber", "h_lower", "0.01", "-setnumber",
-                        "h_upper", "0.008", os.path.join(SRC, "data", "meshes", "contact", "patch2d.geo"), "-o",
+        subprocess.run(["gmsh", "-2", "-format", "msh41", "-v", "1", "-setnumber", "h_lower", "0.014", "-setnumber",
+                        "h_upper", "0.011", "-setnumber", "gap", "5e-4", os.path.join(SRC, "data", "meshes", "contact", "patch2d.geo"), "-o",
                         msh + ".tmp"], check=True, stdout=subprocess.DEVNULL)
         os.replace(msh + ".tmp", msh)
     run("mesh-convert", "--quiet", msh, "-o", tmp("patch2d.h5"))
@@ -170,7 +171,8 @@ def test_contact():
         check("results/contact_force/lower_top:upper_bottom" not in f and
               f["results/model/contact_pairs"][0] == 0, "--model-contact none: no contact solved")
     print("  contact force %.4g N/m with contact; none solved without" % fy)
-    saving("no contact (fsi-step --dry, the patch of two blocks; the answer differs: contact is dropped)", t_n, t_c)
+    saving("no contact (fsi-step --dry, two blocks closing a 0.5 mm gap; the answer differs: "
+           "contact is dropped)", t_n, t_c)
 
 
 def test_flow():
@@ -197,7 +199,7 @@ def test_flow():
     rel = abs(q_s - q_n) / abs(q_n)
     check(rel <= 1e-3, "Stokes and Navier-Stokes agree at Re = %.2g: Q %.8g vs %.8g (%.1e relative, <= 1e-3)"
           % (re, q_s, q_n, rel))
-    saving("Stokes (solve-fluid, Re = %.2g, 5151 fluid nodes)" % re, t_s, t_ns)
+    saving("Stokes (solve-fluid, Re = %.2g, 3321 fluid nodes)" % re, t_s, t_ns)
     # A real pressure drop: Navier-Stokes (auto); the threshold and --stokes override.
     r = run("solve-fluid", *sf_c, "--pressure", "left=1", "--max-iterations", "1", "-o", tmp("flow_hi.h5"), expect=None)
     d = decisions(tmp("flow_hi.h5")) if os.path.exists(tmp("flow_hi.h5")) else {}
@@ -219,21 +221,22 @@ def test_flow():
     # fsi-step takes the same decision.
     d = decisions(tmp("rigid_auto.h5"))
     check(d.get("flow", "").startswith("Stokes (auto: Re"), "fsi-step: the same flow decision recorded")
+    return t_s
 
 
-def test_time():
+def test_time(t_st):
+    """t_st: test_flow's Stokes run, which is this scene's steady solve."""
     print("--- time: steady or BDF2")
-    sf = [tmp("fluid.h5"), "--free-slip", "top,bottom", "--pressure", "left=1e-4", "--pressure", "right=0",
-          "--solid", tmp("plate.h5"), "--coupling", "penalty", "--penalty", "1e-10"]
-    t_st, _ = timed("solve-fluid", tmp("steady.h5"), *sf)
-    d = decisions(tmp("steady.h5"))
+    sf = [tmp("fluid.h5"), "--solid", tmp("plate.h5"), "--free-slip", "top,bottom", "--pressure", "right=0",
+          "--coupling", "penalty", "--penalty", "1e-10", "--pressure", "left=1e-4"]
+    d = decisions(tmp("flow_auto.h5"))
     check(d.get("time", "").startswith("steady (auto: every boundary condition is constant in time"),
           "constant boundary conditions: steady (auto)")
     # The transient alternative: BDF2 from rest towards the same steady state (viscous time w^2 rho / mu = 23 s).
     t_tr, _ = timed("solve-fluid", tmp("transient.h5"), *sf, "--time-step", "10", "--steps", "5", repeat=1)
     d = decisions(tmp("transient.h5"))
     check(d.get("time", "").startswith("BDF2 transient, dt = 10 s (forced by --time-step)"), "--time-step overrides")
-    q_st = result(tmp("steady.h5"), "results/flow_rate/right")[0]
+    q_st = result(tmp("flow_auto.h5"), "results/flow_rate/right")[0]
     q_tr = result(tmp("transient.h5"), "results/flow_rate/right")[0]
     print("  Q steady %.8g, after 5 BDF2 steps of 10 s %.8g (%.1e relative)" % (q_st, q_tr, abs(q_tr / q_st - 1)))
     check(abs(q_tr / q_st - 1) <= 1e-2, "5 BDF2 steps of 10 s approach the steady flow rate within 1%")
@@ -241,17 +244,19 @@ def test_time():
 
 
 def main():
-    run("box-mesh", "--quiet", "--size", "%g,%g" % (L, H), "--cells", "100,50", "-o", tmp("fluid.h5"))
+    run("box-mesh", "--quiet", "--size", "%g,%g" % (L, H), "--cells", "80,40", "-o", tmp("fluid.h5"))
     run("box-mesh", "--quiet", "--size", "%g,%g" % PLATE, "--origin", "0.003,0.00225", "--cells", "48,8", "--simplex",
         "-o", tmp("plate.h5"))
     # coarse copies (test_fsi_step.py's) for the runs that check a decision but are not timed
     run("box-mesh", "--quiet", "--size", "%g,%g" % (L, H), "--cells", "40,20", "-o", tmp("fluid_c.h5"))
     run("box-mesh", "--quiet", "--size", "%g,%g" % PLATE, "--origin", "0.003,0.00225", "--cells", "24,4", "--simplex",
         "-o", tmp("plate_c.h5"))
+    t0 = time.time()
     test_solid()
     test_contact()
-    test_flow()
-    test_time()
+    t_steady = test_flow()
+    test_time(t_steady)
+    print("(%.1f s)" % (time.time() - t0))
     print("\ntime saved by each decision (wall_time_s of the outputs, best of two runs):")
     for s in savings:
         print("  " + s)

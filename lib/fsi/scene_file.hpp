@@ -1,0 +1,26 @@
+// Scene files (TOML, docs/scene-file.md) for fsi-step --scene: the scene's materials, boundary
+// conditions, contact pairs, model choices and the displacement of one load step as fsi-step options.
+// Read with toml11 (Debian libtoml11-dev, header-only); without it the build has no --scene
+// (scene_files_supported() is false) and the scene reaches the tools through the pipelines'
+// variables (scripts/scene_to_make.py). scripts/scene_to_make.py --check validates the schema.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace fracfsi {
+
+bool scene_files_supported();
+
+// (option name without "--", value) in the file's order; [load.displace] factors times `load`.
+// InputError naming the file and key for a missing file, bad TOML or a value of the wrong type.
+std::vector<std::pair<std::string, std::string>> scene_fsi_step_options(const std::string& path, double load);
+
+// argv with the scene's options first (fsi-step --scene FILE): options given on the command line win
+// (a scalar option given there is not taken from the scene; repeatable ones, e.g. --displace, come
+// after the scene's, so that the command line's win on shared nodes and names; --stokes replaces the
+// scene's --flow, --rigid its --model-solid). `repeatable` names the repeatable options.
+std::vector<std::string> expand_scene_arguments(int argc, char** argv, const std::vector<std::string>& repeatable);
+
+}  // namespace fracfsi
