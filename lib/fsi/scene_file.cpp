@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fstream>
 #include <set>
+#include <stdexcept>
 
 #include "base/error.hpp"
 
@@ -155,7 +156,7 @@ std::vector<std::pair<std::string, std::string>> scene_fsi_step_options(const st
 
 std::vector<std::string> expand_scene_arguments(int argc, char** argv, const std::vector<std::string>& repeatable) {
   std::vector<std::string> args(argv, argv + argc);
-  std::string scene;
+  std::string scene, load_text;
   double load = 0;
   std::set<std::string> given;
   for (std::size_t i = 1; i < args.size(); ++i) {
@@ -167,15 +168,18 @@ std::vector<std::string> expand_scene_arguments(int argc, char** argv, const std
     const bool inline_value = eq != std::string::npos;
     const std::string value = inline_value ? a.substr(eq + 1) : (i + 1 < args.size() ? args[i + 1] : "");
     if (name == "scene") scene = value;
-    if (name == "load") {
-      try {
-        load = std::stod(value);
-      } catch (...) {
-        throw UsageError("option '--load': expected a number, got '" + value + "'");
-      }
-    }
+    if (name == "load") load_text = value;
   }
   if (scene.empty()) return args;
+  if (!load_text.empty()) {
+    try {
+      std::size_t used = 0;
+      load = std::stod(load_text, &used);
+      if (used != load_text.size()) throw std::invalid_argument(load_text);
+    } catch (...) {
+      throw UsageError("option '--load': expected a number, got '" + load_text + "'");
+    }
+  }
   std::vector<std::string> out{args[0]};
   for (const auto& [name, value] : scene_fsi_step_options(scene, load)) {
     const bool rep = std::find(repeatable.begin(), repeatable.end(), name) != repeatable.end();
