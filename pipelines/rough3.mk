@@ -94,7 +94,7 @@ FLUID_BC = --pressure left=$(DP) --pressure right=0 --no-slip top,bottom,front,b
 FSI = $(BIN)/fsi-step --quiet $(SOLID_BC) $(CONTACT) $(FLUID_BC) $(FLOW) \
       --young $(YOUNG) --poisson $(POISSON) --density $(DENSITY) --viscosity $(VISCOSITY) \
       --coupling $(COUPLING) --penalty $(PENALTY) --indicator-threshold $(THRESHOLD) \
-      --solid-stabilization $(SOLID_STABILIZATION) \
+      --solid-stabilization $(SOLID_STABILIZATION) --fluid-follows-solid \
       --tolerance $(TOLERANCE) --max-iterations $(MAX_ITERATIONS)
 
 pad       = $(shell printf '%03d' $(1))

@@ -52,9 +52,13 @@ int main(int argc, char** argv) {
   opts.option("tolerance", "TOL", "coupling: relative step length to stop at", "1e-9");
   opts.option("max-iterations", "N", "coupling iterations before the step fails (exit 1)", "20");
   opts.option("load", "VALUE", "load parameter of this step, recorded for closure curves (e.g. the closure in m)", "0");
+  opts.option("relaxation", "aitken|none|OMEGA", "relaxation of the solid displacement between coupling iterations: "
+              "Aitken's dynamic factor in (0, 1], none (the paper's plain block Gauss-Seidel), or a fixed factor", "none");
   opts.option("time-step", "DT", "one BDF2 step of DT s (solid velocity (u - u_n)/DT); default: quasi-static, steady");
   opts.flag("rigid", "no solid solve: the solid keeps its displacement (a rigid immersed body); = --model-solid rigid");
   opts.flag("dry", "no fluid solve (contact only, no fluid force)");
+  opts.flag("fluid-follows-solid", "map the fluid box, axis by axis, onto the deformed solid's bounding box (scenes\n"
+            "      whose solid fills the box: no fluid layer opens between a loaded face and the box)");
   solid::declare_solid_options(opts, "contact-");
   declare_solid_model_options(opts);
   declare_fluid_options(opts, "fluid-");
@@ -99,7 +103,16 @@ int main(int argc, char** argv) {
     prm.max_iterations = int(opts.get_int("max-iterations"));
     prm.load = opts.get_double("load");
     prm.fluid = !opts.has("dry");
+    prm.fluid_follows_solid = opts.has("fluid-follows-solid");
     if (opts.has("time-step")) prm.time_step = opts.get_double("time-step");
+    const std::string relax = opts.get("relaxation");
+    if (relax == "aitken") prm.relaxation = Relaxation::Aitken;
+    else if (relax == "none") prm.relaxation = Relaxation::None;
+    else {
+      prm.relaxation = Relaxation::Fixed;
+      prm.omega = Options::to_double("relaxation", relax);
+      if (!(prm.omega > 0 && prm.omega <= 1)) throw UsageError("option '--relaxation': a fixed factor must lie in (0, 1]");
+    }
     if (!(prm.tolerance > 0)) throw UsageError("option '--tolerance': must be positive");
     if (prm.max_iterations < 1) throw UsageError("option '--max-iterations': must be >= 1");
     if (opts.has("time-step") && !(prm.time_step > 0)) throw UsageError("option '--time-step': must be positive");
@@ -125,11 +138,12 @@ int main(int argc, char** argv) {
     run.log("step " + std::to_string(state.step + 1) + ": solid " + std::to_string(state.solid.num_points()) +
             " nodes, fluid " + std::to_string(state.fluid.num_points()) + " nodes");
     const bool converged = step.solve([&](const CouplingIterate& it) {
-      char buf[200];
+      char buf[240];
       std::snprintf(buf, sizeof buf,
-                    "coupling %d: step solid %.3e fluid %.3e, contact %d Newton (%ld active), fluid %d Newton, %.2f s",
-                    it.iteration, it.step_solid, it.step_fluid, it.solid_newton, long(it.active), it.fluid_newton,
-                    it.seconds);
+                    "coupling %d: step solid %.3e fluid %.3e, relaxation %.3g, contact %d Newton (%ld active), fluid %d "
+                    "Newton, %.2f s",
+                    it.iteration, it.step_solid, it.step_fluid, it.omega, it.solid_newton, long(it.active),
+                    it.fluid_newton, it.seconds);
       run.log(buf);
     });
     for (std::size_t k = decided; k < step.decisions.size(); ++k) run.decide(step.decisions[k].first, step.decisions[k].second);
@@ -147,10 +161,19 @@ int main(int argc, char** argv) {
     write_result(out.h5(), "model/contact_pairs", {double(step.solid_setup().pairs.size())}, "1");
     out.commit(run.prov);
     const auto& last = step.history().back();
-    if (!converged)
-      throw SolverError("the coupling did not converge in " + std::to_string(prm.max_iterations) +
-                        " iterations (last relative steps: solid " + std::to_string(last.step_solid) + ", fluid " +
-                        std::to_string(last.step_fluid) + "); last iterate kept in " + out_path);
+    if (!converged) {
+      // Diverging (the steps grew over the last iterations) or merely slow?
+      const auto& h = step.history();
+      const bool growing = h.size() >= 3 && h[h.size() - 1].step_solid > h[h.size() - 3].step_solid;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, " (last relative steps: solid %.3g, fluid %.3g, relaxation %.3g)", last.step_solid,
+                    last.step_fluid, last.omega);
+      throw SolverError(std::string(growing ? "the coupling diverges: the solid's steps grow" : "the coupling did not converge") +
+                        " in " + std::to_string(prm.max_iterations) + " iterations" + buf +
+                        (growing ? "; a solid this soft against the fluid force needs smaller load steps or "
+                                   "--relaxation with a smaller factor" : "") +
+                        "; last iterate kept in " + out_path);
+    }
     // 6. One line: iterations, flow, contact.
     std::string s = "step " + std::to_string(step.state().step) + ": " + std::to_string(step.history().size()) +
                     " coupling iterations";

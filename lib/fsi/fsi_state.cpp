@@ -36,6 +36,17 @@ Field point_field(const std::string& name, const Eigen::MatrixXd& v, const std::
 
 FsiState read_fsi_state(const std::string& path, const std::string& fluid_path) {
   FsiState s;
+  if (!h5::is_hdf5(path)) {  // a first step from a gmsh mesh of the solid
+    s.solid = read_mesh(path);
+    s.displacement = s.fluid_force = Eigen::MatrixXd::Zero(s.solid.num_points(), s.solid.dim);
+    if (fluid_path.empty())
+      throw UsageError(path + " has no fluid (/fluid): give the fluid mesh with --fluid-mesh on the first step");
+    s.fluid = read_mesh(fluid_path);
+    if (s.fluid.dim != s.solid.dim)
+      throw InputError(path + ": the solid is " + std::to_string(s.solid.dim) + "D, the fluid " +
+                       std::to_string(s.fluid.dim) + "D");
+    return s;
+  }
   const h5::File f = h5::File::open_read(path);
   s.solid = read_mesh_h5(f);
   const int d = s.solid.dim;

@@ -1,5 +1,6 @@
 #include "fsi/staggered_solver.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -84,9 +85,26 @@ void StaggeredSolver::solve_fluid() {
   in.penalty = fluid_.penalty;
   in.threshold = fluid_.threshold;
   for (const auto& [r, cells] : deformed_.regions) in.regions[r] = cells;
-  in.transfer = assemble_volume_transfer(deformed_, state_.fluid, TransferOptions{});
+  // The fluid box follows the solid's extent (scenes whose solid fills the box: the loaded faces move,
+  // and no fluid layer opens between them and the box): each axis mapped affinely onto the deformed
+  // solid's bounding box.
+  if (prm_.fluid_follows_solid) {
+    const Eigen::RowVectorXd slo = deformed_.points.leftCols(d).colwise().minCoeff();
+    const Eigen::RowVectorXd shi = deformed_.points.leftCols(d).colwise().maxCoeff();
+    Mesh moved = state_.fluid;
+    for (int c = 0; c < d; ++c) {
+      const double lo = state_.fluid.points.col(c).minCoeff(), hi = state_.fluid.points.col(c).maxCoeff();
+      if (!(hi > lo) || !(shi[c] > slo[c])) continue;
+      moved.points.col(c) = ((state_.fluid.points.col(c).array() - lo) * ((shi[c] - slo[c]) / (hi - lo)) + slo[c]).matrix();
+    }
+    fluid_mesh_ = std::move(moved);
+  } else {
+    fluid_mesh_ = state_.fluid;
+  }
+  in.transfer = assemble_volume_transfer(deformed_, fluid_mesh_, TransferOptions{});
   if (prm_.time_step > 0) in.solid_velocity = (state_.displacement - u_start_) / prm_.time_step;
-  auto solver = std::make_unique<FluidSolver>(state_.fluid, fluid_.prm, fluid_.bc);
+  fluid_solver_.reset();  // it refers to fluid_mesh_
+  auto solver = std::make_unique<FluidSolver>(fluid_mesh_, fluid_.prm, fluid_.bc);
   solver->set_coupling(std::move(in));
   solver->setup();
   // Start from the last iterate (steady) or from the step's history (BDF2).
@@ -106,6 +124,7 @@ void StaggeredSolver::solve_fluid() {
   fluid_log_.add(rep, solver->time());
   fluid_summary_ = fracfsi::fluid_summary(*solver, fluid_.planes);
   state_.fluid_force = solver->solid_nodal_force();
+  if (prm_.fluid_follows_solid) state_.fluid.points = fluid_mesh_.points;  // the state keeps the current box
   fluid_solver_ = std::move(solver);
 }
 
@@ -114,7 +133,8 @@ bool StaggeredSolver::solve(const std::function<void(const CouplingIterate&)>& l
   // The step starts from the previous step's fluid (history kept for BDF2).
   const Eigen::MatrixXd v_step = state_.velocity, v_old_step = state_.velocity_old;
   const Eigen::VectorXd p_step = state_.pressure;
-  Eigen::MatrixXd u_prev = state_.displacement, v_prev = state_.velocity;
+  Eigen::MatrixXd u_prev = state_.displacement, v_prev = state_.velocity, r_prev;
+  double omega = 1;
   for (int l = 1; l <= prm_.max_iterations; ++l) {
     const auto t0 = std::chrono::steady_clock::now();
     CouplingIterate it;
@@ -124,10 +144,26 @@ bool StaggeredSolver::solve(const std::function<void(const CouplingIterate&)>& l
       solve_solid();
       it.solid_newton = contact_->solution().iterations;
       for (char a : contact_->solution().active) it.active += a;
+      // Relaxation of the fixed point u = S(F(u)): r_l = S(F(u_l-1)) - u_l-1, u_l = u_l-1 + omega_l r_l,
+      // Aitken's dynamic omega (Irons & Tuck 1969; Kuettler & Wall 2008, Comput. Mech. 43) clipped to
+      // (0, 1] so that u_l stays a convex combination of admissible (non-penetrating) displacements.
+      const Eigen::MatrixXd r = state_.displacement - u_prev;
+      it.step_solid = relative_step(state_.displacement, u_prev);
+      if (l == 1) {
+        omega = 1;
+      } else if (prm_.relaxation == Relaxation::Fixed) {
+        omega = prm_.omega;
+      } else if (prm_.relaxation == Relaxation::Aitken && r_prev.size() == r.size() && l > 1) {
+        const Eigen::MatrixXd dr = r - r_prev;
+        const double den = dr.squaredNorm();
+        if (den > 0) omega = std::clamp(-omega * (r_prev.cwiseProduct(dr)).sum() / den, 1e-4, 1.0);
+      }
+      r_prev = r;
+      it.omega = omega;
+      if (omega != 1) state_.displacement = u_prev + omega * r;
     }
     // Converged when the solid moved by <= tol and the fluid iterate, computed around the solid of
     // the previous iterate, had itself moved by <= tol: a further fluid solve would see the same solid.
-    it.step_solid = prm_.rigid ? 0 : relative_step(state_.displacement, u_prev);
     if (l > 1 && prm_.fluid && !prm_.rigid && it.step_solid <= prm_.tolerance &&
         history_.back().step_fluid <= prm_.tolerance) {
       it.seconds = seconds_since(t0);
@@ -223,6 +259,9 @@ void StaggeredSolver::output(h5::File& f) const {
   write_result(f, "coupling/fluid_newton_iterations", fn, "1");
   write_result(f, "coupling/active_nodes", act, "1");
   write_result(f, "coupling/seconds", secs, "s");
+  std::vector<double> om;
+  for (const auto& it : history_) om.push_back(it.omega);
+  write_result(f, "coupling/relaxation", om, "1");
   write_result(f, "load", {prm_.load}, "1");
   const char* area_units = d == 3 ? "m^2" : "m";
   for (const PlaneStats& p : plane_stats()) {

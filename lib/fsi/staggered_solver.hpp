@@ -2,7 +2,8 @@
 // the paper (Sec. "Algorithm and Discretization", its flowchart; eq_discrete_system):
 //   l = 1, 2, ...:
 //     1. the fluid force of iterate l-1 on the solid, f_s = B^T y_lambda (row S's right-hand side);
-//     2. the contact problem (A_s u = f + f_s, u2 - T_C u1 <= g) by semismooth Newton (solid/);
+//     2. the contact problem (A_s u = f + f_s, u2 - T_C u1 <= g) by semismooth Newton (solid/),
+//        its displacement relaxed (Aitken) against the previous iterate;
 //     3. the solid's velocity (u - u_n)/dt (0 when quasi-static) and its deformed configuration
 //        x + u, onto which T_fsi is assembled anew (transfer/);
 //     4. the constrained fluid problem (rows F and C) by Newton with the augmented Lagrangian (fluid/);
@@ -29,6 +30,9 @@
 
 namespace fracfsi {
 
+// Relaxation of the solid displacement between coupling iterations.
+enum class Relaxation { None, Fixed, Aitken };
+
 struct StaggeredParameters {
   double tolerance = 1e-9;   // relative step length (the paper's 1e-9)
   int max_iterations = 20;   // coupling iterations
@@ -36,6 +40,9 @@ struct StaggeredParameters {
   bool rigid = false;        // no solid solve: the solid keeps its displacement
   bool fluid = true;         // false: no fluid solve (dry contact, no fluid force)
   double load = 0;           // the load parameter of this step (recorded for closure curves)
+  bool fluid_follows_solid = false;  // map the fluid box onto the deformed solid's bounding box
+  Relaxation relaxation = Relaxation::None;  // the first iterate of a step is never relaxed
+  double omega = 1;          // Fixed: the factor
 };
 
 struct CouplingIterate {
@@ -43,6 +50,7 @@ struct CouplingIterate {
   double step_solid = 0, step_fluid = 0;  // relative step lengths
   int solid_newton = 0, fluid_newton = 0;
   Index active = 0;                       // contact nodes in contact
+  double omega = 1;                       // relaxation factor applied to the solid step
   double seconds = 0;
 };
 
@@ -87,6 +95,7 @@ class StaggeredSolver {
   std::vector<MortarOperator> mortar_;
   std::unique_ptr<solid::ContactProblem> contact_;
   Mesh deformed_;                            // solid at x + u (the fluid's immersed body)
+  Mesh fluid_mesh_;                          // the fluid mesh of the current fluid solve
   std::unique_ptr<FluidSolver> fluid_solver_;
   FluidRunLog fluid_log_;
   FluidSummary fluid_summary_;
