@@ -156,7 +156,8 @@ bool StaggeredSolver::solve(const std::function<void(const CouplingIterate&)>& l
       } else if (prm_.relaxation == Relaxation::Aitken && r_prev.size() == r.size() && l > 1) {
         const Eigen::MatrixXd dr = r - r_prev;
         const double den = dr.squaredNorm();
-        if (den > 0) omega = std::clamp(-omega * (r_prev.cwiseProduct(dr)).sum() / den, 1e-4, 1.0);
+        if (den > 0 && r_prev.squaredNorm() > 0)
+          omega = std::clamp(-omega * (r_prev.cwiseProduct(dr)).sum() / den, 1e-4, 1.0);
       }
       r_prev = r;
       it.omega = omega;

@@ -72,6 +72,18 @@ def main():
     check(u[:, 0].max() > 0 and np.abs(u).max() < 1e-3, "the plate deflects downstream (max u_x %.3g m)" % u[:, 0].max())
     check(np.allclose(ff.sum(axis=0), F[:2]), "fluid_force field sums to the total")
     check(has_fluid and step == 1, "state holds the fluid with its history, /state step = 1")
+    # 2b. Aitken relaxation reaches the same fixed point; a fixed factor outside (0, 1] is refused.
+    run("fsi-step", tmp("plate.h5"), "--fluid-mesh", tmp("fluid.h5"), "-o", tmp("aitken.h5"), "--relaxation", "aitken",
+        *COMMON)
+    with h5py.File(tmp("aitken.h5"), "r") as f:
+        ua = f["fields/displacement"][:]
+        om = f["results/coupling/relaxation"][:]
+    check(np.abs(ua - u).max() <= 1e-8 * np.abs(u).max() and om[0] == 1 and np.all((om > 0) & (om <= 1)),
+          "--relaxation aitken: same displacement (%.1e rel), factors %s" % (np.abs(ua - u).max() / np.abs(u).max(),
+                                                                         np.array2string(om, precision=3)))
+    r = run("fsi-step", tmp("plate.h5"), "--fluid-mesh", tmp("fluid.h5"), "-o", tmp("x.h5"), "--relaxation", "1.5",
+            *COMMON, expect=2)
+    check("--relaxation" in r.stderr, "--relaxation 1.5: exit 2 naming the option")
     # 3. Restart: the next step from the state file, at the same load, stays put.
     run("fsi-step", tmp("s1.h5"), "-o", tmp("s2.h5"), *COMMON)
     with h5py.File(tmp("s2.h5"), "r") as f:
