@@ -170,8 +170,8 @@ int main(int argc, char** argv) {
                     last.step_fluid, last.omega);
       throw SolverError(std::string(growing ? "the coupling diverges: the solid's steps grow" : "the coupling did not converge") +
                         " in " + std::to_string(prm.max_iterations) + " iterations" + buf +
-                        (growing ? "; a solid this soft against the fluid force needs smaller load steps or "
-                                   "--relaxation with a smaller factor" : "") +
+                        (growing ? "; the solid is too soft for the fluid force of this step (load it in smaller "
+                                   "steps, e.g. of pressure, or check its stiffness)" : "") +
                         "; last iterate kept in " + out_path);
     }
     // 6. One line: iterations, flow, contact.
