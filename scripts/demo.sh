@@ -24,7 +24,7 @@ print(f"demo:   velocity L2 difference in the channels {100 * s['velocity_l2']['
       f"times FD {s['times']['fd_total']:.1f} s, BF {s['times']['bf_total']:.1f} s")
 PY
 # What the files hold (docs/hdf5-layout.md): the refined fluid mesh with its FD solution, and T_fsi.
-"$BUILD/bin/fracfsi-info" "$OUT/fd.h5" "$OUT/transfer.h5" | grep -v "^  " | head -40
+"$BUILD/bin/fracfsi-info" "$OUT/fd.h5" "$OUT/transfer.h5" | grep -v "^    " | head -70
 echo "demo: summary   $OUT/summary.json"
 echo "demo: figures   $OUT/velocity_fd_vs_bf.png $OUT/profiles.png"
 echo "demo: ParaView  $OUT/fd.xdmf (FD velocity, pressure), $OUT/bf.xdmf (body-fitted), $OUT/solid.xdmf"
