@@ -3,6 +3,7 @@
 #include "fe/quadrature.hpp"
 
 #include <cmath>
+#include <utility>
 #include <stdexcept>
 #include <string>
 
@@ -57,6 +58,24 @@ SimplexRule make_tet_rule(int order) {
     const double a = 0.5854101966249685, b = 0.1381966011250105;  // (5 +- 3 sqrt 5) / 20
     r.bary = {a, b, b, b, b, a, b, b, b, b, a, b, b, b, b, a};
     r.w = {0.25, 0.25, 0.25, 0.25};
+  } else if (order == 4 || order == 5) {
+    // 14 points, degree 5, positive weights (Walkington 2000, "Quadrature on simplices of arbitrary
+    // dimension", rule 5; also Keast 1986): 27 points of the collapsed rule otherwise. Orbits
+    // (a,a,a,1-3a) x 4 twice and (b,b,1/2-b,1/2-b) x 6; weights for the unit measure.
+    const double a1 = 0.0927352503108912, w1 = 0.01224884051939366 * 6;
+    const double a2 = 0.3108859192633006, w2 = 0.01878132095300264 * 6;
+    const double b = 0.0455037041256496, w3 = 0.007091003462846911 * 6;
+    for (const auto& [a, w] : {std::pair<double, double>{a1, w1}, {a2, w2}})
+      for (int k = 0; k < 4; ++k) {
+        for (int j = 0; j < 4; ++j) r.bary.push_back(j == k ? 1 - 3 * a : a);
+        r.w.push_back(w);
+      }
+    const double c = 0.5 - b;
+    const int pairs[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    for (const auto& pr : pairs) {
+      for (int j = 0; j < 4; ++j) r.bary.push_back(j == pr[0] || j == pr[1] ? b : c);
+      r.w.push_back(w3);
+    }
   } else {
     r = from_fe(CellType::Tetrahedron, 3, order);
   }

@@ -4,7 +4,8 @@
 // Reference rules are given in barycentric coordinates with weights summing to 1 (multiply by
 // the simplex measure).  Order <= 1: centroid; order 2: the symmetric 3-point triangle rule
 // (Strang & Fix) and the 4-point tet rule (Keast 1986) -- half the points of the collapsed rules,
-// which matters in the transfer hot loop; order >= 3: the collapsed Gauss-Jacobi (Duffy) rules of
+// which matters in the transfer hot loop; tet orders 4 and 5: the 14-point degree-5 rule of
+// Walkington (2000) (the tet-hex pairs of the volume transfer); otherwise order >= 3: the collapsed Gauss-Jacobi (Duffy) rules of
 // lib/fe/quadrature.hpp (Karniadakis & Sherwin 2005), all weights positive, exact for total
 // degree <= order.
 #pragma once

@@ -200,11 +200,19 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
       const int nv = nodes_per_cell(vt);
       ev.reinit(vt, Xv);
       Bloc.setZero(nw, nv);
-      for (const auto& p : qp) {
-        const Eigen::Vector3d x(p.x.x, p.x.y, p.x.z);
-        ew.values(x, Nw);
-        ev.values(x, Nv);
-        Bloc.noalias() += p.w * Nw.head(nw) * Nv.head(nv).transpose();
+      {
+        double acc[kMaxCellNodes][kMaxCellNodes] = {};  // the outer products by hand: no GEMM for 8 x 4
+        for (const auto& p : qp) {
+          const Eigen::Vector3d x(p.x.x, p.x.y, p.x.z);
+          ew.values(x, Nw);
+          ev.values(x, Nv);
+          for (int k = 0; k < nw; ++k) {
+            const double wk = p.w * Nw[k];
+            for (int i = 0; i < nv; ++i) acc[k][i] += wk * Nv[i];
+          }
+        }
+        for (int k = 0; k < nw; ++k)
+          for (int i = 0; i < nv; ++i) Bloc(k, i) = acc[k][i];
       }
       for (int k = 0; k < nw; ++k) cov(w.block->conn(w.row, k)) += Bloc.row(k).sum();
       if (opt.multiplier == Multiplier::Dual) Bloc = A * Bloc;

@@ -48,6 +48,9 @@ TEST(GeomQuadrature, ReferenceRulesAreExact) {
     }
   }
   EXPECT_EQ(tet_rule(2).size(), 4);
+  EXPECT_EQ(tet_rule(4).size(), 14);
+  EXPECT_EQ(tet_rule(5).size(), 14);
+  for (double w : tet_rule(5).w) EXPECT_GT(w, 0);
   EXPECT_EQ(triangle_rule(2).size(), 3);
 }
 
