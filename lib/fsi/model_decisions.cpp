@@ -249,8 +249,13 @@ RigidEstimate estimate_rigid(const Mesh& solid, const solid::SolidSetup& s, cons
     hi[std::size_t(b)] = hi[std::size_t(b)].cwiseMax(solid.points.row(p).transpose());
   }
   for (int b = 0; b < bodies.size(); ++b) {
-    const Eigen::Vector3d ext = hi[std::size_t(b)] - lo[std::size_t(b)];
-    const double size = ext.head(d).norm(), t = std::max(ext.head(d).minCoeff(), 1e-12 * size);
+    double size2 = 0, thinnest = 1e300;  // plain loops: gcc 12 sees Eigen's head(d) on a Vector3d out of bounds
+    for (int c = 0; c < d; ++c) {
+      const double ext = hi[std::size_t(b)][c] - lo[std::size_t(b)][c];
+      size2 += ext * ext;
+      thinnest = std::min(thinnest, ext);
+    }
+    const double size = std::sqrt(size2), t = std::max(thinnest, 1e-12 * size);
     const double slender = size / t;
     e.displacement = std::max(e.displacement, e.stress * size * slender * slender * slender / E_min);
   }
