@@ -34,5 +34,8 @@ bench: build bench-deps
 fuzz: bench-deps
 	@scripts/fuzz.sh $(BUILD)-fuzz 60
 
+tradeoff: build
+	@/usr/bin/python3 bench/tradeoff/run.py $(BUILD)
+
 clean:
 	rm -rf $(BUILD) $(BUILD)-fuzz

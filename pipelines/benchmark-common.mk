@@ -43,8 +43,9 @@ QUIET               ?= --quiet
 
 SCENE_OPTS = --scene $(SCENE) --size $(SIZE_ARG) --aperture $(APERTURE) --intersection-x $(XI) \
              --branch-angles $(ANGLES) --h-fracture $(H_FRACTURE) --h-far $(H_FAR) --h-fluid $(H_FLUID)
+FLUID_EXTRA ?=
 FLUID_OPTS = --density $(DENSITY) --viscosity $(VISCOSITY) --linear-solver $(LINEAR_SOLVER) \
-             $(foreach p,$(FLUX_PLANES),--flux-plane $(p))
+             $(foreach p,$(FLUX_PLANES),--flux-plane $(p)) $(FLUID_EXTRA)
 FD_OPTS    = --coupling $(COUPLING) --solid-stabilization $(SOLID_STABILIZATION) --penalty $(PENALTY) --indicator-threshold $(INDICATOR_THRESHOLD) \
              --pressure left=$(P_IN) --pressure right=$(P_OUT) --no-slip $(FD_NO_SLIP)
 BF_OPTS    = --pressure inlet=$(P_IN) --pressure outlet=$(P_OUT) --no-slip $(BF_NO_SLIP)
