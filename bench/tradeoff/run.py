@@ -44,7 +44,8 @@ def run(build, out, cfg):
     with h5py.File(os.path.join(d, "fd.h5"), "r") as f:
         rss = float(f.attrs["peak_rss_bytes"]) / 2**20
     t = s["times"]
-    return {"tag": tag, **cfg, "fd_nodes": s["nodes"]["fd_fluid"],
+    label = ", ".join("%s %s" % (k.lower().replace("_", " "), v) for k, v in cfg.items() if BASE.get(k) != v) or "base"
+    return {"tag": tag, "label": label, **cfg, "fd_nodes": s["nodes"]["fd_fluid"],
             "cells_across": round(s["nodes"]["fd_cells_across_aperture"], 1),
             "q_outlet_error": abs(s["flow_rate"]["outlet"]["rel_diff"]),
             "q_error": s["max_abs_flow_rate_rel_diff"], "l2_error": s["velocity_l2"]["rel_diff_projected"],
@@ -79,7 +80,8 @@ def main(argv):
     fr = pareto(rows)
     ax.loglog([r["fd_seconds"] for r in fr], [max(r["q_error"], 1e-5) for r in fr], "k-o")
     for r in fr:
-        ax.annotate(r["tag"], (r["fd_seconds"], max(r["q_error"], 1e-5)), fontsize=6)
+        ax.annotate(r["label"], (r["fd_seconds"], max(r["q_error"], 1e-5)), fontsize=7, xytext=(4, 4),
+                    textcoords="offset points")
     ax.set_xlabel("fictitious-domain chain wall time (s)")
     ax.set_ylabel("max |Q_FD / Q_BF - 1| over outlet, main channel and branches")
     ax.set_title("2D benchmark (CI geometry): speed against accuracy")
@@ -94,12 +96,12 @@ def main(argv):
             continue
         r = min(ok, key=lambda r: r["fd_seconds"])
         lines.append("| %g %% | %s | %.2f %% | %.2f %% | %d | %.2f | %.0f |" % (
-            100 * goal, r["tag"], 100 * r["q_error"], 100 * r["l2_error"], r["fd_nodes"], r["fd_seconds"], r["fd_peak_mib"]))
+            100 * goal, r["label"], 100 * r["q_error"], 100 * r["l2_error"], r["fd_nodes"], r["fd_seconds"], r["fd_peak_mib"]))
     open(os.path.join(out, "recommended.md"), "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
     for r in rows:
-        print("%-60s Q err %7.3f %%  L2 %6.2f %%  %6d nodes  %6.2f s  %5.0f MiB" % (
-            r["tag"], 100 * r["q_error"], 100 * r["l2_error"], r["fd_nodes"], r["fd_seconds"], r["fd_peak_mib"]))
+        print("%-45s Q err %7.3f %%  L2 %6.2f %%  %6d nodes  %6.2f s  %5.0f MiB" % (
+            r["label"], 100 * r["q_error"], 100 * r["l2_error"], r["fd_nodes"], r["fd_seconds"], r["fd_peak_mib"]))
     print("tradeoff: %d runs in %.0f s; %s" % (len(rows), time.time() - t0, out))
 
 
