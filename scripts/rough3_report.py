@@ -30,11 +30,9 @@ PLANES = [  # (label, non-mortar boundary, contact pair)
 def boundary_nodes(f, root, name):
     """Nodes of the facets of a named boundary."""
     ids = f[root + "mesh/boundaries/" + name][:]
-    conn, offset = [], []
-    for t, g in f[root + "mesh/facets"].items():
-        conn.append((g.attrs["offset"], g["connectivity"][:]))
     nodes = []
-    for off, c in conn:
+    for g in f[root + "mesh/facets"].values():
+        off, c = g.attrs["offset"], g["connectivity"][:]
         sel = ids[(ids >= off) & (ids < off + len(c))] - off
         nodes.append(c[sel].ravel())
     return np.unique(np.concatenate(nodes))

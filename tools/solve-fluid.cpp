@@ -160,9 +160,7 @@ int main(int argc, char** argv) {
         const h5::File st = h5::File::open_read(run.input(opts.get("initial")));
         const Field v = read_field(st, "velocity", fluid);
         Eigen::VectorXd p;
-        const auto fields = field_names(st);
-        if (std::find(fields.begin(), fields.end(), "pressure") != fields.end())
-          p = read_field(st, "pressure", fluid).values.col(0);
+        if (has_field(st, "pressure")) p = read_field(st, "pressure", fluid).values.col(0);
         solver.set_initial(v.values.leftCols(fluid.dim), nullptr, p.size() ? &p : nullptr);
       }
       const NonlinearReport rep = solver.solve_steady();
@@ -178,13 +176,11 @@ int main(int argc, char** argv) {
       if (opts.has("initial")) {
         const h5::File st = h5::File::open_read(run.input(opts.get("initial")));
         v0 = read_field(st, "velocity", fluid).values.leftCols(fluid.dim);
-        const auto fields = field_names(st);
-        if (std::find(fields.begin(), fields.end(), "velocity_old") != fields.end()) {
+        if (has_field(st, "velocity_old")) {
           v1 = read_field(st, "velocity_old", fluid).values.leftCols(fluid.dim);
           history = true;
         }
-        if (std::find(fields.begin(), fields.end(), "pressure") != fields.end())
-          p0 = read_field(st, "pressure", fluid).values.col(0);
+        if (has_field(st, "pressure")) p0 = read_field(st, "pressure", fluid).values.col(0);
         if (st.exists("/results/time")) t0 = st.read_double("/results/time").at(0);
         if (history && st.exists("/results/time_step")) {
           const double dt_old = st.read_double("/results/time_step").at(0);

@@ -6,19 +6,6 @@
 
 namespace fracfsi {
 
-namespace {
-
-Field point_field(const std::string& name, const Eigen::MatrixXd& v, const std::string& units) {
-  Field f;
-  f.name = name;
-  f.location = Location::Point;
-  f.units = units;
-  f.values = v;
-  return f;
-}
-
-}  // namespace
-
 void FluidRunLog::add(const NonlinearReport& r, double time) {
   nonlinear_residuals.insert(nonlinear_residuals.end(), r.residuals.begin(), r.residuals.end());
   linear_residuals.insert(linear_residuals.end(), r.linear_residuals.begin(), r.linear_residuals.end());

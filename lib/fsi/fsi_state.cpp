@@ -1,6 +1,6 @@
 #include "fsi/fsi_state.hpp"
 
-#include <algorithm>
+#include <optional>
 
 #include "base/error.hpp"
 #include "io/mesh_io.hpp"
@@ -10,11 +10,6 @@ namespace fracfsi {
 
 namespace {
 
-bool has_field(const h5::File& f, const std::string& name, const std::string& root = "") {
-  const auto names = field_names(f, root);
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
-
 Eigen::MatrixXd vector_field(const h5::File& f, const std::string& name, const Mesh& m, const std::string& root = "") {
   const Field fld = read_field(f, name, m, root);
   if (fld.location != Location::Point || fld.components() < m.dim)
@@ -23,37 +18,10 @@ Eigen::MatrixXd vector_field(const h5::File& f, const std::string& name, const M
   return fld.values.leftCols(m.dim);
 }
 
-Field point_field(const std::string& name, const Eigen::MatrixXd& v, const std::string& units) {
-  Field f;
-  f.name = name;
-  f.location = Location::Point;
-  f.units = units;
-  f.values = v;
-  return f;
-}
-
-}  // namespace
-
-FsiState read_fsi_state(const std::string& path, const std::string& fluid_path) {
-  FsiState s;
-  if (!h5::is_hdf5(path)) {  // a first step from a gmsh mesh of the solid
-    s.solid = read_mesh(path);
-    s.displacement = s.fluid_force = Eigen::MatrixXd::Zero(s.solid.num_points(), s.solid.dim);
-    if (fluid_path.empty())
-      throw UsageError(path + " has no fluid (/fluid): give the fluid mesh with --fluid-mesh on the first step");
-    s.fluid = read_mesh(fluid_path);
-    if (s.fluid.dim != s.solid.dim)
-      throw InputError(path + ": the solid is " + std::to_string(s.solid.dim) + "D, the fluid " +
-                       std::to_string(s.fluid.dim) + "D");
-    return s;
-  }
-  const h5::File f = h5::File::open_read(path);
-  s.solid = read_mesh_h5(f);
-  const int d = s.solid.dim;
-  s.displacement = has_field(f, "displacement") ? vector_field(f, "displacement", s.solid)
-                                                : Eigen::MatrixXd::Zero(s.solid.num_points(), d);
-  s.fluid_force = has_field(f, "fluid_force") ? vector_field(f, "fluid_force", s.solid)
-                                              : Eigen::MatrixXd::Zero(s.solid.num_points(), d);
+// The solid's fields, /state and /scene of a state file (or of surf2solid's output).
+void read_solid_state(const h5::File& f, FsiState& s) {
+  if (has_field(f, "displacement")) s.displacement = vector_field(f, "displacement", s.solid);
+  if (has_field(f, "fluid_force")) s.fluid_force = vector_field(f, "fluid_force", s.solid);
   if (f.is_group("/state")) {
     s.step = int(f.attr_double("/state", "step"));
     s.load = f.attr_double("/state", "load");
@@ -68,21 +36,36 @@ FsiState read_fsi_state(const std::string& path, const std::string& fluid_path) 
         s.scene_name = f.attr_string("/scene", a);
       }
     }
-  if (f.is_group("/fluid/mesh")) {
+}
+
+}  // namespace
+
+FsiState read_fsi_state(const std::string& path, const std::string& fluid_path) {
+  FsiState s;
+  // 1. The solid: a state file, any fracfsi solid file, or (first step) a gmsh mesh.
+  const bool h5 = h5::is_hdf5(path);
+  std::optional<h5::File> f;
+  if (h5) f.emplace(h5::File::open_read(path));
+  s.solid = h5 ? read_mesh_h5(*f) : read_mesh(path);
+  s.displacement = s.fluid_force = Eigen::MatrixXd::Zero(s.solid.num_points(), s.solid.dim);
+  if (h5) read_solid_state(*f, s);
+  // 2. The fluid: the state's own, or the first step's --fluid-mesh.
+  if (h5 && f->is_group("/fluid/mesh")) {
     if (!fluid_path.empty())
       throw UsageError("option '--fluid-mesh': " + path + " is a state file with its own fluid (/fluid); "
                        "give --fluid-mesh only on the first step");
-    s.fluid = read_mesh_h5(f, "/fluid");
-    if (has_field(f, "velocity", "/fluid")) s.velocity = vector_field(f, "velocity", s.fluid, "/fluid");
-    if (has_field(f, "velocity_old", "/fluid")) s.velocity_old = vector_field(f, "velocity_old", s.fluid, "/fluid");
-    if (has_field(f, "pressure", "/fluid")) s.pressure = read_field(f, "pressure", s.fluid, "/fluid").values.col(0);
+    s.fluid = read_mesh_h5(*f, "/fluid");
+    if (has_field(*f, "velocity", "/fluid")) s.velocity = vector_field(*f, "velocity", s.fluid, "/fluid");
+    if (has_field(*f, "velocity_old", "/fluid")) s.velocity_old = vector_field(*f, "velocity_old", s.fluid, "/fluid");
+    if (has_field(*f, "pressure", "/fluid")) s.pressure = read_field(*f, "pressure", s.fluid, "/fluid").values.col(0);
   } else {
     if (fluid_path.empty())
       throw UsageError(path + " has no fluid (/fluid): give the fluid mesh with --fluid-mesh on the first step");
     s.fluid = read_mesh(fluid_path);
   }
-  if (s.fluid.dim != d)
-    throw InputError(path + ": the solid is " + std::to_string(d) + "D, the fluid " + std::to_string(s.fluid.dim) + "D");
+  if (s.fluid.dim != s.solid.dim)
+    throw InputError(path + ": the solid is " + std::to_string(s.solid.dim) + "D, the fluid " +
+                     std::to_string(s.fluid.dim) + "D");
   return s;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "base/error.hpp"
+#include "base/resources.hpp"
 #include "io/mesh_io.hpp"
 #include "io/operator_io.hpp"
 #include "solid/mortar_pairs.hpp"
@@ -14,24 +15,11 @@ namespace fracfsi {
 
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 // |a - b| / |a| (Frobenius), 0 when both vanish, 1 when only a does not.
 double relative_step(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   const double na = a.norm(), nd = (a - b).norm();
   if (na == 0) return nd == 0 ? 0.0 : 1.0;
   return nd / na;
-}
-
-Field point_field(const std::string& name, const Eigen::MatrixXd& v, const std::string& units) {
-  Field f;
-  f.name = name;
-  f.location = Location::Point;
-  f.units = units;
-  f.values = v;
-  return f;
 }
 
 }  // namespace
@@ -42,7 +30,6 @@ StaggeredSolver::StaggeredSolver(const FsiState& initial, solid::SolidSetup soli
 
 // --- setup ------------------------------------------------------------------------------------
 void StaggeredSolver::setup() {
-  const int d = state_.solid.dim;
   u_start_ = state_.displacement;
   if (!prm_.rigid)
     mortar_ = solid::assemble_contact_operators(state_.solid, solid_.pairs, "solid", solid_.search_distance);
@@ -55,7 +42,6 @@ void StaggeredSolver::setup() {
   }
   // "time", "solid", "contact" and "flow" are the tool's decisions (fsi/model_decisions.hpp).
   if (!prm_.fluid) decisions.emplace_back("fluid", "none: dry contact, no fluid force");
-  if (state_.fluid_force.rows() != state_.solid.num_points()) state_.fluid_force = Eigen::MatrixXd::Zero(state_.solid.num_points(), d);
 }
 
 // --- one solid solve (rows S of eq_discrete_system) -------------------------------------------
@@ -248,10 +234,11 @@ void StaggeredSolver::output(h5::File& f) const {
   write_field(f, point_field("displacement_old", u_start_, "m"));
   if (fluid_solver_) write_fluid_output(f, *fluid_solver_, fluid_log_, fluid_summary_, "/fluid");
   // the coupling iteration
-  std::vector<double> ss, sf, sn, fn, act, secs;
+  std::vector<double> ss, sf, sn, fn, act, secs, om;
   for (const auto& it : history_) {
     ss.push_back(it.step_solid), sf.push_back(it.step_fluid), sn.push_back(it.solid_newton);
     fn.push_back(it.fluid_newton), act.push_back(double(it.active)), secs.push_back(it.seconds);
+    om.push_back(it.omega);
   }
   write_result(f, "coupling/iterations", {double(history_.size())}, "1");
   write_result(f, "coupling/step_solid", ss, "1");
@@ -260,8 +247,6 @@ void StaggeredSolver::output(h5::File& f) const {
   write_result(f, "coupling/fluid_newton_iterations", fn, "1");
   write_result(f, "coupling/active_nodes", act, "1");
   write_result(f, "coupling/seconds", secs, "s");
-  std::vector<double> om;
-  for (const auto& it : history_) om.push_back(it.omega);
   write_result(f, "coupling/relaxation", om, "1");
   write_result(f, "load", {prm_.load}, "1");
   const char* area_units = d == 3 ? "m^2" : "m";
@@ -271,10 +256,8 @@ void StaggeredSolver::output(h5::File& f) const {
     write_result(f, "plane/" + p.name + "/area", {p.area}, area_units);
     write_result(f, "plane/" + p.name + "/max_penetration", {p.max_penetration}, "m");
   }
-  Eigen::MatrixXd force = state_.fluid_force;
-  Eigen::Vector3d total = Eigen::Vector3d::Zero();
-  total.head(d) = force.colwise().sum().transpose();
-  write_result(f, "fluid_force_total", std::vector<double>(total.data(), total.data() + d), "N");
+  const Eigen::VectorXd total = state_.fluid_force.colwise().sum().transpose();
+  write_result(f, "fluid_force_total", std::vector<double>(total.data(), total.data() + total.size()), "N");
 }
 
 }  // namespace fracfsi

@@ -169,6 +169,11 @@ std::vector<std::string> field_names(const h5::File& f, const std::string& root)
   return f.is_group(root + "/fields") ? f.children(root + "/fields") : std::vector<std::string>{};
 }
 
+bool has_field(const h5::File& f, const std::string& name, const std::string& root) {
+  const auto names = field_names(f, root);
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
 Field read_field(const h5::File& f, const std::string& name, const Mesh& m, const std::string& root) {
   const std::string ds = root + "/fields/" + name;
   if (!f.exists(ds)) {

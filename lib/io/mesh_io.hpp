@@ -21,6 +21,7 @@ void write_field(h5::File& f, const Field& fld, const std::string& root = "");
 Field read_field(const h5::File& f, const std::string& name, const Mesh& m,
                  const std::string& root = "");  // checks size vs mesh
 std::vector<std::string> field_names(const h5::File& f, const std::string& root = "");
+bool has_field(const h5::File& f, const std::string& name, const std::string& root = "");
 
 // Looks up a region/boundary by name; InputError listing the known names if absent.
 const std::vector<Index>& region_cells(const Mesh& m, const std::string& name, const std::string& source);

@@ -17,4 +17,14 @@ struct Field {
   int components() const { return static_cast<int>(values.cols()); }
 };
 
+// A point field of nodal values (rows = points).
+inline Field point_field(const std::string& name, const Eigen::MatrixXd& v, const std::string& units) {
+  Field f;
+  f.name = name;
+  f.location = Location::Point;
+  f.units = units;
+  f.values = v;
+  return f;
+}
+
 }  // namespace fracfsi

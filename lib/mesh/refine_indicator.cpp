@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "base/error.hpp"
+#include "base/resources.hpp"
 #include "mesh/refine.hpp"
 #include "transfer/transfer.hpp"
 
@@ -14,7 +15,6 @@ namespace fracfsi {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // Round-off allowance of the comparison indicator < threshold: a node fully inside the solid has
 // coverage 1 up to a few ulps, which must not count as "below 1".
@@ -73,7 +73,7 @@ IndicatorRefineResult refine_by_indicator(const Mesh& fluid, const Mesh& solid, 
     // 1. The indicator on the current mesh.
     auto t0 = Clock::now();
     const Eigen::VectorXd ind = refinement_indicator(solid, current, opt.indicator, opt.solid_region);
-    res.seconds_indicator += since(t0);
+    res.seconds_indicator += seconds_since(t0);
     // 2. Flag the leaves below the finest level with a node below the threshold.
     t0 = Clock::now();
     const CellBlock& cells = current.cell_block();
@@ -87,7 +87,7 @@ IndicatorRefineResult refine_by_indicator(const Mesh& fluid, const Mesh& solid, 
     }
     if (flagged == 0) {
       res.stopped_early = true;
-      res.seconds_refine += since(t0);
+      res.seconds_refine += seconds_since(t0);
       say("pass " + std::to_string(pass + 1) + ": no cell has a node with indicator < " + std::to_string(opt.threshold) +
           "; stopping");
       break;
@@ -96,7 +96,7 @@ IndicatorRefineResult refine_by_indicator(const Mesh& fluid, const Mesh& solid, 
     forest.refine(flags);
     const Index balanced = forest.balance();
     current = forest.mesh();
-    res.seconds_refine += since(t0);
+    res.seconds_refine += seconds_since(t0);
     res.flagged.push_back(flagged);
     res.balanced.push_back(balanced);
     res.nodes.push_back(current.num_points());
@@ -108,7 +108,7 @@ IndicatorRefineResult refine_by_indicator(const Mesh& fluid, const Mesh& solid, 
   // 4. The indicator of the final mesh.
   auto t0 = Clock::now();
   res.indicator = refinement_indicator(solid, current, opt.indicator, opt.solid_region);
-  res.seconds_indicator += since(t0);
+  res.seconds_indicator += seconds_since(t0);
   res.level.reserve(size_t(forest.num_leaves()));
   for (const auto& lf : forest.leaves()) res.level.push_back(lf.level);
   res.cells_per_level = forest.cells_per_level();

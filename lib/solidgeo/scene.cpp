@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "base/error.hpp"
+#include "base/resources.hpp"
 #include "io/mesh_io.hpp"
 #include "io/operator_io.hpp"
 #include "mesh/validate.hpp"
@@ -15,10 +16,6 @@
 namespace fracfsi::solid {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 std::string fmt(const char* f, double a, double b = 0, double c = 0) {
   char buf[256];

@@ -12,6 +12,7 @@
 #include <map>
 
 #include "base/error.hpp"
+#include "base/resources.hpp"
 #include "fe/quadrature.hpp"
 #include "geom/polygon.hpp"
 #include "geom/search.hpp"
@@ -24,7 +25,6 @@ namespace fracfsi {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // One boundary facet with its geometry.
 struct Facet {
@@ -142,7 +142,7 @@ MortarOperator assemble_mortar(const Mesh& mm, const Mesh& sm, const MortarOptio
   std::vector<geom::Aabb> mboxes;
   for (const auto& F : M) mboxes.push_back(F.box);
   const geom::AabbTree tree(mboxes);
-  op.stats.seconds_search += since(t0);
+  op.stats.seconds_search += seconds_since(t0);
 
   SparseAccumulator Bacc(ns, nm);
   op.D = Eigen::VectorXd::Zero(ns);
@@ -178,14 +178,14 @@ MortarOperator assemble_mortar(const Mesh& mm, const Mesh& sm, const MortarOptio
       }
     }
     es.reinit(F.type, F.X);
-    t_asm += since(ta);
+    t_asm += seconds_since(ta);
 
     // 2. Candidate mortar facets: boxes within reach of S along its normal.
     auto ts = Clock::now();
     geom::Aabb q = F.box.padded(0.0, reach);
     cand.clear();
     tree.query(q, cand);
-    op.stats.seconds_search += since(ts);
+    op.stats.seconds_search += seconds_since(ts);
 
     // S in its plane frame.
     geom::Vec2 s2[4];
@@ -225,7 +225,7 @@ MortarOperator assemble_mortar(const Mesh& mm, const Mesh& sm, const MortarOptio
             qp.push_back({{lo + r.bary[size_t(2 * p + 1)] * (hi - lo), 0, 0}, r.w[size_t(p)] * (hi - lo)});
         }
       }
-      t_int += since(ti);
+      t_int += seconds_since(ti);
       if (!(area > 0)) continue;
       // 4. Integrate psi_k (phi^M_i o Φ̂), psi_k s over the clipped region.
       ta = Clock::now();
@@ -257,7 +257,7 @@ MortarOperator assemble_mortar(const Mesh& mm, const Mesh& sm, const MortarOptio
           for (int i = 0; i < G.nn; ++i) Bacc.add(r, local(op.mortar_nodes, G.nodes[i]), Bloc(k, i));
         }
       }
-      t_asm += since(ta);
+      t_asm += seconds_since(ta);
     }
   }
 

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "base/error.hpp"
+#include "base/resources.hpp"
 #include "fe/quadrature.hpp"
 #include "geom/cell_intersect.hpp"
 #include "geom/search.hpp"
@@ -21,7 +22,6 @@ namespace fracfsi {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // Total polynomial degree of a P1/Q1 shape function on an affine cell.
 int degree(CellType t) { return is_simplex(t) ? 1 : cell_dim(t); }
@@ -83,7 +83,7 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
   for (Index c : vcells) vboxes.push_back(all_boxes[size_t(c)]);
   const geom::BucketGrid grid(vboxes);
   const std::vector<geom::Aabb> wboxes = geom::cell_boxes(dst);
-  op.stats.seconds_search += since(t0);
+  op.stats.seconds_search += seconds_since(t0);
 
   // 2. Per destination cell: dual coefficients, D, candidates, intersections, B.
   SparseAccumulator Bacc(nW, nV), Dacc(nW, nW);
@@ -143,17 +143,17 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
         }
       }
     }
-    t_asm += since(ta);
+    t_asm += seconds_since(ta);
 
     // Candidates.
     auto ts = Clock::now();
     cand.clear();
     grid.query(wboxes[size_t(wc)], cand);
-    op.stats.seconds_search += since(ts);
+    op.stats.seconds_search += seconds_since(ts);
     if (cand.empty()) continue;
     auto ti = Clock::now();
     if (dim == 3) geom::cell_pieces(dst, wc, *wp3); else geom::cell_pieces(dst, wc, *wp2);
-    t_int += since(ti);
+    t_int += seconds_since(ti);
 
     for (Index ci : cand) {
       const Index vc = vcells[size_t(ci)];
@@ -182,16 +182,16 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
         geom::cell_pieces(src, vc, *vp3);
         tets.clear();
         meas = geom::intersect(*wp3, *vp3, &tets);
-        if (!(meas > 0)) { t_int += since(ti); continue; }
+        if (!(meas > 0)) { t_int += seconds_since(ti); continue; }
         geom::append_quadrature(tets.data(), tets.size(), order, qp);
       } else {
         geom::cell_pieces(src, vc, *vp2);
         tris.clear();
         meas = geom::intersect(*wp2, *vp2, &tris);
-        if (!(meas > 0)) { t_int += since(ti); continue; }
+        if (!(meas > 0)) { t_int += seconds_since(ti); continue; }
         geom::append_quadrature(tris.data(), tris.size(), order, qp);
       }
-      t_int += since(ti);
+      t_int += seconds_since(ti);
       ++op.stats.intersecting_pairs;
       op.stats.overlap_measure += meas;
 
@@ -218,7 +218,7 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
       if (opt.multiplier == Multiplier::Dual) Bloc = A * Bloc;
       for (int k = 0; k < nw; ++k)
         for (int i = 0; i < nv; ++i) Bacc.add(w.block->conn(w.row, k), v.block->conn(v.row, i), Bloc(k, i));
-      t_asm += since(ta);
+      t_asm += seconds_since(ta);
     }
   }
   op.stats.seconds_intersection = t_int;
@@ -240,7 +240,7 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
       for (CsrMatrix::InnerIterator it(op.T, r); it; ++it) it.valueRef() /= d;
     }
   }
-  t_asm += since(ta);
+  t_asm += seconds_since(ta);
   op.stats.seconds_assembly = t_asm;
   return op;
 }

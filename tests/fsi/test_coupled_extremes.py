@@ -21,30 +21,11 @@ import sys
 import h5py
 import numpy as np
 
-BIN = os.environ.get("FRACFSI_BIN", "build/bin")
-SRC = os.environ.get("FRACFSI_SOURCE", ".")
-TMP = os.path.join(os.environ.get("FRACFSI_TMP", "/tmp"), "fsi_extremes")
-os.makedirs(TMP, exist_ok=True)
-failures = []
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from fsi_test_util import SRC, check, finish, run, scratch  # noqa: E402
+
+tmp = scratch("fsi_extremes")
 MU, DP = 1e-3, 1.0
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
-
-
-def run(tool, *args, expect=0):
-    cmd = [os.path.join(BIN, tool), "--quiet"] + [str(a) for a in args]
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    if expect is not None and r.returncode != expect:
-        sys.exit("%s exited %d (expected %d)\n%s\n%s" % (" ".join(cmd), r.returncode, expect, r.stdout, r.stderr))
-    return r
-
-
-def tmp(name):
-    return os.path.join(TMP, name)
 
 
 def finite(path):
@@ -151,8 +132,7 @@ def main():
     closure()
     ratios()
     stiffness()
-    if failures:
-        sys.exit("%d failure(s): %s" % (len(failures), "; ".join(failures)))
+    finish()
 
 
 if __name__ == "__main__":

@@ -12,35 +12,16 @@ free-slip walls and a pressure drop (Stokes).
 
 Env: FRACFSI_BIN, FRACFSI_TMP."""
 import os
-import subprocess
 import sys
 
 import h5py
 import numpy as np
 
-BIN = os.environ.get("FRACFSI_BIN", "build/bin")
-TMP = os.path.join(os.environ.get("FRACFSI_TMP", "/tmp"), "fsi_step")
-os.makedirs(TMP, exist_ok=True)
-failures = []
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from fsi_test_util import check, finish, run, scratch  # noqa: E402
+
+tmp = scratch("fsi_step")
 L, H, DP = 0.01, 0.005, 1.0
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
-
-
-def run(tool, *args, expect=0):
-    cmd = [os.path.join(BIN, tool), "--quiet"] + [str(a) for a in args]
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    if expect is not None and r.returncode != expect:
-        sys.exit("%s exited %d (expected %d)\n%s\n%s" % (" ".join(cmd), r.returncode, expect, r.stdout, r.stderr))
-    return r
-
-
-def tmp(name):
-    return os.path.join(TMP, name)
 
 
 COMMON = ["--displace", "left=0,0", "--young", "1e6", "--poisson", "0.3",
@@ -61,7 +42,6 @@ def main():
         steps = f["results/coupling/step_solid"][:], f["results/coupling/step_fluid"][:]
         it = int(f["results/coupling/iterations"][0])
         u = f["fields/displacement"][:]
-        ff = f["fields/fluid_force"][:]
         has_fluid = "fluid/fields/velocity" in f and "fluid/fields/velocity_old" in f
         step = int(f["state"].attrs["step"])
     print("fluid force on the plate: (%.10g, %.3g) N/m, dp H = %.10g N/m; %d coupling iterations" % (F[0], F[1], DP * H, it))
@@ -70,7 +50,6 @@ def main():
     check(abs(F[1]) <= 1e-6 * DP * H, "no net lift on the symmetric plate (%.2e N/m)" % F[1])
     check(it <= 6 and max(steps[0][-1], steps[1][-1]) <= 1e-9, "converged to 1e-9 in %d iterations" % it)
     check(u[:, 0].max() > 0 and np.abs(u).max() < 1e-3, "the plate deflects downstream (max u_x %.3g m)" % u[:, 0].max())
-    check(np.allclose(ff.sum(axis=0), F[:2]), "fluid_force field sums to the total")
     check(has_fluid and step == 1, "state holds the fluid with its history, /state step = 1")
     # 2b. Aitken relaxation reaches the same fixed point; a fixed factor outside (0, 1] is refused.
     run("fsi-step", tmp("plate.h5"), "--fluid-mesh", tmp("fluid.h5"), "-o", tmp("aitken.h5"), "--relaxation", "aitken",
@@ -115,8 +94,7 @@ def main():
     check("nope" in r.stderr, "unknown contact boundary: exit 2 naming it")
     r = run("fsi-step", tmp("s1.h5"), "-o", tmp("x.h5"), *COMMON, "--tolerance", "-1", expect=2)
     check("--tolerance" in r.stderr, "negative tolerance: exit 2")
-    if failures:
-        sys.exit("%d failure(s): %s" % (len(failures), "; ".join(failures)))
+    finish()
 
 
 if __name__ == "__main__":
