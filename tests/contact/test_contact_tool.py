@@ -148,8 +148,9 @@ class Hertz(unittest.TestCase):
         return dict(hc=hc, P=P, b=b, p0=p0, b_fit=b_fit, p0_fit=p0_fit, pmax=p.max(), it=it, n=len(o["points"]),
                     active=len(act), pen=pen, pen_active=pen_active)
 
-    def test_hertz_three_levels(self):
-        levels = [self.run_level(hc) for hc in (0.02, 0.01, 0.005)]
+    def test_hertz_refinement(self):
+        # five levels, 16x refinement of the contact mesh; accuracy asserted at h = 0.01 and finest < coarsest
+        levels = [self.run_level(hc) for hc in (0.04, 0.02, 0.01, 0.005, 0.0025)]
         print("Hertz 2D, R = 1, E = %g, nu = %g (E* = %.4g):" % (E, NU, E / (2 * (1 - NU * NU))))
         print("  h_contact  nodes  P (N/m)     b_Hertz   b_fit     err_b   p0_Hertz   p0_fit     err_p0  "
               "max p     iterations  max penetration / h  max |penetration| active / h")
@@ -159,22 +160,26 @@ class Hertz(unittest.TestCase):
             print("  %-9g  %-5d  %.4e  %.5f  %.5f  %5.2f%%  %.4e  %.4e  %5.2f%%  %.4e  %-10d  %-19.1e  %.1e" %
                   (L["hc"], L["n"], L["P"], L["b"], L["b_fit"], 100 * L["eb"], L["p0"], L["p0_fit"], 100 * L["ep"],
                    L["pmax"], L["it"], L["pen"] / L["hc"], L["pen_active"] / L["hc"]))
-        print("  Newton iterations per level (h = %s): %s" % (", ".join("%g" % L["hc"] for L in levels),
-                                                             ", ".join(str(L["it"]) for L in levels)))
-        mid = levels[1]
+        its = [L["it"] for L in levels]
+        # growth per halving of h: least-squares slope of the count against log2(1/h)
+        x = np.log2(levels[0]["hc"] / np.array([L["hc"] for L in levels]))
+        slope = float(np.polyfit(x, np.array(its, dtype=float), 1)[0])
+        print("  Newton iterations per level (h = %s): %s; trend %+.2f per halving of h" %
+              (", ".join("%g" % L["hc"] for L in levels), ", ".join(str(i) for i in its), slope))
+        mid = levels[2]
         self.assertLess(mid["eb"], 0.05)
         self.assertLess(mid["ep"], 0.05)
-        self.assertLess(levels[2]["eb"] + levels[2]["ep"], levels[0]["eb"] + levels[0]["ep"])
+        self.assertLess(levels[-1]["eb"] + levels[-1]["ep"], levels[0]["eb"] + levels[0]["ep"])
         for L in levels:
             self.assertLessEqual(L["it"], 15)
             self.assertLess(L["pen"], 1e-10 * L["hc"])
             self.assertLessEqual(L["pen_active"], 1e-10 * L["hc"], "|penetration| at every active node")
-        for coarse, fine in zip(levels, levels[1:]):
-            self.assertLessEqual(fine["it"], coarse["it"] + 1, "iterations grow faster than log(1/h)")
-        # issue 5 asks for no growth (finest <= coarsest); measured 3, 3, 4 (docs/contact.md, "Iteration counts"):
-        # at most one step more over a 4x refinement (it was 5, 6, 7)
-        self.assertLessEqual(levels[-1]["it"], levels[0]["it"] + 1,
-                             "Newton iterations grow under refinement: %s" % [L["it"] for L in levels])
+        # no growth under refinement (issue 5): the finest level needs no more steps than the coarsest, the
+        # counts stay within one step of each other, and their trend is flat (the plain active-set method,
+        # without the release extrapolation, grows by about one step per halving: 5, 6, 7 at 0.02 ... 0.005)
+        self.assertLessEqual(its[-1], its[0], "Newton iterations grow under refinement: %s" % its)
+        self.assertLessEqual(max(its) - min(its), 1, "Newton iterations spread under refinement: %s" % its)
+        self.assertLess(slope, 0.25, "Newton iterations grow under refinement: %s (%+.2f per halving)" % (its, slope))
 
 
 class GapClosure(unittest.TestCase):
