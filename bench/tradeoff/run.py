@@ -1,109 +1,170 @@
 #!/usr/bin/python3
-"""make tradeoff: the speed-accuracy trade of the fictitious-domain method on the 2D benchmark
-(pipelines/benchmark2d.mk, CI geometry): one factor at a time around a base setting, and the mesh
-level for each coupling variant. Error: the largest relative flow-rate difference over the outlet, the
-main channel and both branches (the outlet alone hides errors of opposite sign in the branches),
-and the relative L2 velocity difference against the body-fitted run of the same pipeline; cost: the FD
-chain's wall time (refinement, transfer, solve) and the solve's peak memory.
+"""make tradeoff (issue 8 point 2): the speed-accuracy trade of the fictitious-domain method on three
+scenes, one factor at a time around a base setting of each:
 
-    bench/tradeoff/run.py BUILD_DIR [OUT_DIR]   -> OUT/tradeoff.csv, OUT/pareto.png, OUT/recommended.md
+  benchmark2d  the 2D benchmark, CI geometry, against its body-fitted run     (benchmark2d.py)
+  channel      the FD Poiseuille channel, against the cubic law                (channel.py)
+  rough3       the rough scene's CI size, against the finest run of the sweep  (rough3.py)
 
-Partial (issue 8 point 2): the FD Poiseuille channel and the rough scene are not swept yet."""
+    bench/tradeoff/run.py BUILD_DIR [OUT_DIR]
+      -> OUT/tradeoff.csv, OUT/pareto.png (one panel per scene), OUT/recommended.md, and the
+         measured section of docs/tradeoff.md (full sweep only)
+    TRADEOFF_QUICK=1: a few runs per scene (smoke test; docs/tradeoff.md is left alone).
+    TRADEOFF_RESUME=1: keep OUT and skip the runs whose outputs exist (docs/tradeoff.md is left
+    alone); by default OUT is removed first, so that every figure comes from this build."""
 import csv
-import json
 import os
-import subprocess
+import shutil
 import sys
 import time
 
-import h5py
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import benchmark2d  # noqa: E402
+import channel  # noqa: E402
+import rough3  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-BASE = {"LEVELS": "3", "COUPLING": "multiplier", "PENALTY": "1e-4", "INDICATOR_THRESHOLD": "0.1",
-        "SOLID_STABILIZATION": "reaction", "FLUID_EXTRA": ""}
-SWEEP = (
-    [{"LEVELS": str(l)} for l in (1, 2, 3, 4)]
-    + [{"LEVELS": str(l), "COUPLING": "penalty", "PENALTY": e} for l in (2, 3) for e in ("1e-2", "1e-4", "1e-8")]
-    + [{"INDICATOR_THRESHOLD": t} for t in ("0.3", "0.5")]
-    + [{"FLUID_EXTRA": "--quadrature-order 2"}, {"FLUID_EXTRA": "--flow navier-stokes"},
-       {"SOLID_STABILIZATION": "fluid", "COUPLING": "penalty", "PENALTY": "1e-8"}]
-)
+MODULES = [("benchmark2d", benchmark2d), ("channel", channel), ("rough3", rough3)]
+SCENES = [("benchmark2d", benchmark2d.BASE, "2D benchmark (CI geometry), vs body-fitted"),
+          ("channel-aligned", channel.BASE, "FD Poiseuille channel, walls on grid lines, vs cubic law"),
+          ("channel-offgrid", {**channel.BASE, "geometry": "offgrid"}, "FD Poiseuille channel, walls off grid lines, vs cubic law"),
+          ("rough3", rough3.BASE, "rough3 CI, vs the finest run")]
+GOALS = (0.01, 0.05, 0.20)
+BEGIN, END = "<!-- tradeoff:begin (written by bench/tradeoff/run.py) -->", "<!-- tradeoff:end -->"
 
 
-def run(build, out, cfg):
-    tag = "_".join("%s-%s" % (k.lower(), v.replace(" ", "").replace("--", "")) for k, v in cfg.items() if v) or "base"
-    d = os.path.join(out, tag)
-    if not os.path.exists(os.path.join(d, "summary.json")):
-        args = ["make", "-s", "-f", os.path.join(ROOT, "pipelines/benchmark2d.mk"), "SIZE=ci", "OUT=" + d,
-                "BIN=" + os.path.join(build, "bin")] + ["%s=%s" % kv for kv in cfg.items()]
-        r = subprocess.run(args, cwd=ROOT, capture_output=True, text=True)
-        if r.returncode != 0:
-            print("tradeoff: %s failed: %s" % (tag, r.stderr.strip().splitlines()[-1:]), file=sys.stderr)
-            return None
-    s = json.load(open(os.path.join(d, "summary.json")))
-    with h5py.File(os.path.join(d, "fd.h5"), "r") as f:
-        rss = float(f.attrs["peak_rss_bytes"]) / 2**20
-    t = s["times"]
-    label = ", ".join("%s %s" % (k.lower().replace("_", " "), v) for k, v in cfg.items() if BASE.get(k) != v) or "base"
-    return {"tag": tag, "label": label, **cfg, "fd_nodes": s["nodes"]["fd_fluid"],
-            "cells_across": round(s["nodes"]["fd_cells_across_aperture"], 1),
-            "q_outlet_error": abs(s["flow_rate"]["outlet"]["rel_diff"]),
-            "q_error": s["max_abs_flow_rate_rel_diff"], "l2_error": s["velocity_l2"]["rel_diff_projected"],
-            "fd_seconds": t["fluid"] + t["transfer"] + t["fd"], "fd_peak_mib": rss}
+def replace(path, text):
+    """Writes text under a temporary name and renames it into place."""
+    with open(path + ".tmp", "w") as f:
+        f.write(text)
+    os.replace(path + ".tmp", path)
 
 
 def pareto(rows):
     front, best = [], float("inf")
-    for r in sorted(rows, key=lambda r: r["fd_seconds"]):
-        if r["q_error"] < best:
+    for r in sorted(rows, key=lambda r: r["wall_s"]):
+        if r["error"] < best:
             front.append(r)
-            best = r["q_error"]
+            best = r["error"]
     return front
 
 
-def main(argv):
-    build = os.path.abspath(argv[0] if argv else os.path.join(ROOT, "build"))
-    out = os.path.abspath(argv[1] if len(argv) > 1 else os.path.join(build, "bench", "tradeoff"))
-    os.makedirs(out, exist_ok=True)
-    t0 = time.time()
-    rows = [r for r in (run(build, out, {**BASE, **c}) for c in SWEEP) if r]
-    keys = list(rows[0].keys())
-    with open(os.path.join(out, "tradeoff.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=keys)
-        w.writeheader()
-        w.writerows(rows)
+def candidates(rows):
+    return [r for r in rows if not r["label"].startswith("reference")]
+
+
+def recommended(rows):
+    """Per scene and goal: the cheapest run whose error is at most the goal, or None."""
+    out = []
+    for scene, _, _ in SCENES:
+        rs = candidates([r for r in rows if r["scene"] == scene])
+        for g in GOALS:
+            ok = [r for r in rs if r["error"] <= g]
+            out.append((scene, g, min(ok, key=lambda r: r["wall_s"]) if ok else None))
+    return out
+
+
+def plot(rows, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(7, 5), constrained_layout=True)
-    ax.loglog([r["fd_seconds"] for r in rows], [max(r["q_error"], 1e-5) for r in rows], "o", color="0.6")
-    fr = pareto(rows)
-    ax.loglog([r["fd_seconds"] for r in fr], [max(r["q_error"], 1e-5) for r in fr], "k-o")
-    for r in fr:
-        ax.annotate(r["label"], (r["fd_seconds"], max(r["q_error"], 1e-5)), fontsize=7, xytext=(4, 4),
-                    textcoords="offset points")
-    ax.set_xlabel("fictitious-domain chain wall time (s)")
-    ax.set_ylabel("max |Q_FD / Q_BF - 1| over outlet, main channel and branches")
-    ax.set_title("2D benchmark (CI geometry): speed against accuracy")
-    ax.grid(alpha=0.3, which="both")
-    fig.savefig(os.path.join(out, "pareto.png"), dpi=120)
-    lines = ["| accuracy | fastest setting | max flow-rate error | velocity L2 | FD nodes | time (s) | peak MiB |",
-             "|---|---|---|---|---|---|---|"]
-    for goal in (0.01, 0.05, 0.20):
-        ok = [r for r in rows if r["q_error"] <= goal]
-        if not ok:
-            lines.append("| %g %% | none reached | | | | | |" % (100 * goal))
+    fig, axes = plt.subplots(2, 2, figsize=(12, 10), constrained_layout=True)
+    for ax, (scene, _, title) in zip(axes.ravel(), SCENES):
+        rs = [r for r in candidates(rows) if r["scene"] == scene]
+        if not rs:
             continue
-        r = min(ok, key=lambda r: r["fd_seconds"])
-        lines.append("| %g %% | %s | %.2f %% | %.2f %% | %d | %.2f | %.0f |" % (
-            100 * goal, r["label"], 100 * r["q_error"], 100 * r["l2_error"], r["fd_nodes"], r["fd_seconds"], r["fd_peak_mib"]))
-    open(os.path.join(out, "recommended.md"), "w").write("\n".join(lines) + "\n")
-    print("\n".join(lines))
+        ax.loglog([r["wall_s"] for r in rs], [max(r["error"], 1e-6) for r in rs], "o", color="0.6")
+        fr = pareto(rs)
+        ax.loglog([r["wall_s"] for r in fr], [max(r["error"], 1e-6) for r in fr], "k-o")
+        for r in fr:
+            ax.annotate(r["label"], (r["wall_s"], max(r["error"], 1e-6)), fontsize=7, xytext=(4, 4),
+                        textcoords="offset points")
+        for g in GOALS:
+            ax.axhline(g, color="tab:red", lw=0.6, ls="--")
+        ax.set_xlabel("wall time of the FD chain (s)")
+        ax.set_ylabel("relative error")
+        ax.set_title(title, fontsize=10)
+        ax.grid(alpha=0.3, which="both")
+    fig.savefig(path + ".tmp.png", dpi=110)
+    os.replace(path + ".tmp.png", path)
+
+
+def pct(x):
+    return "%.3g %%" % (100 * x)
+
+
+def tables(rows, total_s):
+    rec = ["| scene | accuracy | cheapest setting | error | time (s) | peak MiB | nodes |", "|---|---|---|---|---|---|---|"]
+    for scene, g, r in recommended(rows):
+        rec.append("| %s | %g %% | %s |" % (scene, 100 * g, "not reached | | | | " if r is None else
+                                            "%s | %s | %.2f | %.0f | %d" % (r["label"], pct(r["error"]), r["wall_s"], r["peak_mib"], r["nodes"])))
+    out = ["%s; %d runs, %.0f s (%.1f min) of sweep wall time on this machine (load %.1f at the end)." % (
+        time.strftime("%Y-%m-%d"), len(rows), total_s, total_s / 60, os.getloadavg()[0]), "",
+        "### Recommended settings (the cheapest run reaching each accuracy)", ""] + rec
+    for scene, base, title in SCENES:
+        rs = [r for r in rows if r["scene"] == scene]
+        out += ["", "### %s" % title, "", "Error: %s. Base: %s." % (
+            rs[0]["error_measure"] if rs else "", ", ".join("%s %s" % kv for kv in base.items() if kv[1])), "",
+            "| setting | error | secondary | nodes | time (s) | peak MiB |", "|---|---|---|---|---|---|"]
+        for r in rs:
+            sec = pct(r["secondary_error"]) if r["secondary_error"] != "" else ""
+            out.append("| %s | %s | %s | %d | %.2f | %.0f |" % (r["label"], pct(r["error"]), sec, r["nodes"], r["wall_s"], r["peak_mib"]))
+    return "\n".join(rec) + "\n", "\n".join(out) + "\n"
+
+
+def update_docs(text):
+    path = os.path.join(ROOT, "docs", "tradeoff.md")
+    doc = open(path).read()
+    if BEGIN not in doc or END not in doc:
+        sys.exit("tradeoff: docs/tradeoff.md has no %s ... %s section" % (BEGIN, END))
+    head, rest = doc.split(BEGIN, 1)
+    replace(path, head + BEGIN + "\n" + text + END + rest.split(END, 1)[1])
+
+
+def main(argv):
+    if not argv or argv[0] in ("-h", "--help"):
+        print(__doc__)
+        return 0 if argv else 2
+    build = os.path.abspath(argv[0])
+    bin_dir = os.path.join(build, "bin")
+    if not os.path.isfile(os.path.join(bin_dir, "solve-fluid")):
+        print("tradeoff: %s: no bin/solve-fluid (build first)" % build, file=sys.stderr)
+        return 2
+    out = os.path.abspath(argv[1] if len(argv) > 1 else os.path.join(build, "bench", "tradeoff"))
+    quick = os.environ.get("TRADEOFF_QUICK") == "1"
+    resume = os.environ.get("TRADEOFF_RESUME") == "1"
+    if not resume and os.path.isdir(out):
+        shutil.rmtree(out)
+    os.makedirs(out, exist_ok=True)
+    t0, rows = time.time(), []
+    for scene, mod in MODULES:
+        t = time.time()
+        rs = mod.rows(bin_dir, os.path.join(out, scene), quick)
+        print("tradeoff: %s: %d runs, %.0f s" % (scene, len(rs), time.time() - t), flush=True)
+        rows += rs
+    total = time.time() - t0
+    if not rows:
+        print("tradeoff: no run succeeded", file=sys.stderr)
+        return 1
+    with open(os.path.join(out, "tradeoff.csv.tmp"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    os.replace(os.path.join(out, "tradeoff.csv.tmp"), os.path.join(out, "tradeoff.csv"))
+    plot(rows, os.path.join(out, "pareto.png"))
+    rec, full = tables(rows, total)
+    replace(os.path.join(out, "recommended.md"), full)
+    docs = not quick and not resume
+    if docs:
+        update_docs(full)
+    print(rec, end="")
     for r in rows:
-        print("%-45s Q err %7.3f %%  L2 %6.2f %%  %6d nodes  %6.2f s  %5.0f MiB" % (
-            r["label"], 100 * r["q_error"], 100 * r["l2_error"], r["fd_nodes"], r["fd_seconds"], r["fd_peak_mib"]))
-    print("tradeoff: %d runs in %.0f s; %s" % (len(rows), time.time() - t0, out))
+        print("%-12s %-55s err %8.3f %%  %7d nodes  %7.2f s  %5.0f MiB" % (
+            r["scene"], r["label"][:55], 100 * r["error"], r["nodes"], r["wall_s"], r["peak_mib"]))
+    print("tradeoff: %d runs in %.0f s (%.1f min); %s%s" % (len(rows), total, total / 60, out,
+                                                         "; docs/tradeoff.md updated" if docs else ""))
+    return 0
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    sys.exit(main(sys.argv[1:]))
