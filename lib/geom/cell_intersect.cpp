@@ -259,11 +259,26 @@ double split_vs_single(const CellPieces3& split, const ConvexPiece3& c, Polyhedr
 
 }  // namespace
 
-double intersect(const CellPieces3& a, const CellPieces3& b, std::vector<Tet>* tets) {
-  if (a.n == 0 || b.n == 0 || !overlaps(a.box, b.box)) return 0.0;
+double intersect(const CellPieces3& a, const ConvexPiece3& b, std::vector<Tet>* tets) {
+  if (a.n == 0 || !overlaps(a.box, b.box)) return 0.0;
   Polyhedron poly;
   // warped hex against a tet / planar hex: sub-tets are the subjects (as in the general rule)
-  if (a.split && b.n == 1) return split_vs_single(a, b.p[0], poly, tets);
+  if (a.split) return split_vs_single(a, b, poly, tets);
+  double sum = 0.0;
+  for (int i = 0; i < a.n; ++i) {
+    const ConvexPiece3& pa = a.p[i];
+    if (!overlaps(pa.box, b.box)) continue;
+    // the piece with fewer vertices is clipped by the planes of the other
+    const bool a_subject = pa.nv <= b.nv;
+    sum += clip_pair(a_subject ? pa : b, a_subject ? b : pa, nullptr, pa.sign * b.sign, poly, tets);
+  }
+  return sum;
+}
+
+double intersect(const CellPieces3& a, const CellPieces3& b, std::vector<Tet>* tets) {
+  if (a.n == 0 || b.n == 0 || !overlaps(a.box, b.box)) return 0.0;
+  if (b.n == 1 && (a.split || !b.split)) return intersect(a, b.p[0], tets);
+  Polyhedron poly;
   if (b.split && a.n == 1) return split_vs_single(b, a.p[0], poly, tets);
   double sum = 0.0;
   for (int i = 0; i < a.n; ++i)

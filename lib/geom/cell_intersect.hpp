@@ -114,6 +114,9 @@ void make_pieces_hex(const Vec3 v[8], CellPieces3& out, HexMode mode = HexMode::
 // points computed once); vertices are pre-classified against all planes so disjoint pairs and
 // contained pieces cost no clipping at all.
 double intersect(const CellPieces3& a, const CellPieces3& b, std::vector<Tet>* tets);
+// The same with b a single convex piece (a tet or a planar convex hexahedron: CellPieces3 with
+// n == 1 and !split, its p[0]), e.g. one kept per source cell instead of the whole CellPieces3.
+double intersect(const CellPieces3& a, const ConvexPiece3& b, std::vector<Tet>* tets);
 
 // Trilinear hexahedron volume  int_cube det J  by 2x2x2 Gauss (exact: det J has degree 2 per
 // variable); for tests and diagnostics.

@@ -15,11 +15,15 @@ class CellEvaluator {
  public:
   // `X`: node coordinates (nodes x sdim). Facets (cell_dim < sdim) use the closest-point map.
   void reinit(CellType type, const NodeCoords& X);
+  CellType type() const { return type_; }
   int num_nodes() const { return nn_; }
   bool affine() const { return affine_; }
   // Reference coordinates of x (the closest point for facets).
   Eigen::Vector3d reference(const Eigen::Vector3d& x) const;
   void values(const Eigen::Vector3d& x, ShapeVector& N) const { shape_values(type_, reference(x), N); }
+  // Affine cells: reference(x) = inverse_jacobian() * (x - origin()) (zero outside cdim x sdim).
+  const Eigen::Vector3d& origin() const { return x0_; }
+  const Eigen::Matrix3d& inverse_jacobian() const { return Jinv_; }
 
  private:
   CellType type_ = CellType::Triangle;

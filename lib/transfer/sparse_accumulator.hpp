@@ -26,6 +26,45 @@ class SparseAccumulator {
       }
     row.emplace_back(c, v);
   }
+  // Blocked adds for the rows of one cell: block_begin(rows), block_add(k, c, v) for row rows[k],
+  // block_end() merges the block into those rows with column marks: per row O(row length + block
+  // columns) instead of a scan of the row per entry (bench/transfer: the rows of B hold ~100 entries).
+  static constexpr int kMaxBlockRows = 8;
+  void block_begin(const Index* rows, int nr) {
+    if (bpos_.empty()) bpos_.assign(std::size_t(cols_), -1), rpos_.assign(std::size_t(cols_), -1);
+    nr_ = nr;
+    std::copy(rows, rows + nr, brows_);
+    bcols_.clear();
+    bvals_.clear();
+  }
+  void block_add(int k, Index c, double v) {
+    int& p = bpos_[std::size_t(c)];
+    if (p < 0) {
+      p = int(bcols_.size());
+      bcols_.push_back(c);
+      bvals_.resize(bvals_.size() + kMaxBlockRows, 0.0);
+    }
+    bvals_[std::size_t(p) * kMaxBlockRows + std::size_t(k)] += v;
+  }
+  void block_end() {
+    for (Index c : bcols_) bpos_[std::size_t(c)] = -1;
+    for (int k = 0; k < nr_; ++k) {
+      auto& row = rows_[std::size_t(brows_[k])];
+      for (std::size_t e = 0; e < row.size(); ++e) rpos_[std::size_t(row[e].first)] = int(e);
+      for (std::size_t j = 0; j < bcols_.size(); ++j) {
+        const Index c = bcols_[j];
+        const double v = bvals_[j * kMaxBlockRows + std::size_t(k)];
+        int& p = rpos_[std::size_t(c)];
+        if (p >= 0) {
+          row[std::size_t(p)].second += v;
+        } else {
+          p = int(row.size());
+          row.emplace_back(c, v);
+        }
+      }
+      for (const auto& e : row) rpos_[std::size_t(e.first)] = -1;
+    }
+  }
   CsrMatrix finish() {
     std::vector<std::int64_t> outer(rows_.size() + 1, 0), inner;
     std::vector<double> values;
@@ -51,6 +90,12 @@ class SparseAccumulator {
  private:
   std::vector<std::vector<std::pair<Index, double>>> rows_;
   Index cols_;
+  // block state: column -> block column / row position marks (-1 = none), the block itself
+  std::vector<int> bpos_, rpos_;
+  Index brows_[kMaxBlockRows] = {};
+  int nr_ = 0;
+  std::vector<Index> bcols_;
+  std::vector<double> bvals_;  // block column j, row k at j * kMaxBlockRows + k
 };
 
 }  // namespace fracfsi

@@ -13,7 +13,9 @@
 #include "geom/cell_intersect.hpp"
 #include "geom/search.hpp"
 #include "geom/simplex_quadrature.hpp"
+#include "transfer/affine_local_matrix.hpp"
 #include "transfer/cell_evaluator.hpp"
+#include "transfer/source_cell_cache.hpp"
 #include "transfer/sparse_accumulator.hpp"
 #include "transfer/transfer.hpp"
 
@@ -85,21 +87,33 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
   const std::vector<geom::Aabb> wboxes = geom::cell_boxes(dst);
   op.stats.seconds_search += seconds_since(t0);
 
-  // 2. Per destination cell: dual coefficients, D, candidates, intersections, B.
+  // 2. Per destination cell: dual coefficients, D, candidates, intersections, B. The clock is
+  // read per phase of each destination cell (intersect all candidates, then assemble), not per pair.
+  using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCellNodes, kMaxCellNodes>;
   SparseAccumulator Bacc(nW, nV), Dacc(nW, nW);
   Eigen::VectorXd cov = Eigen::VectorXd::Zero(nW), lumped = Eigen::VectorXd::Zero(nW);
-  std::unique_ptr<geom::CellPieces3> wp3, vp3;
+  SourceCellCache cache(src);
+  std::unique_ptr<geom::CellPieces3> wp3;
   std::unique_ptr<geom::CellPieces2> wp2, vp2;
-  if (dim == 3) wp3 = std::make_unique<geom::CellPieces3>(), vp3 = std::make_unique<geom::CellPieces3>();
+  if (dim == 3) wp3 = std::make_unique<geom::CellPieces3>();
   else wp2 = std::make_unique<geom::CellPieces2>(), vp2 = std::make_unique<geom::CellPieces2>();
   std::vector<geom::Tet> tets;
   std::vector<geom::Triangle2> tris;
   std::vector<geom::QuadPoint> qp;
   std::vector<Index> cand;
-  CellEvaluator ew, ev;
+  // One intersecting pair of the current destination cell: its simplices [begin, end) in tets/tris,
+  // or (points) quadrature points [begin, end) in qp.
+  struct Hit {
+    Index vc;
+    std::size_t begin, end;
+    bool points;
+  };
+  std::vector<Hit> hits;
+  CellEvaluator ew;
   ShapeVector Nw, Nv;
-  Eigen::MatrixXd Bloc, Aref_cache;
+  SmallMatrix A, Aref_cache;
   CellType aref_type = CellType::Vertex;
+  QuadratureRule qD;  // D's rule, rebuilt only when the type or order changes
   double t_int = 0, t_asm = 0;
 
   for (Index wc : wcells) {
@@ -110,12 +124,11 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
     auto ta = Clock::now();
     ew.reinit(wt, Xw);
     // Dual coefficients: geometry independent on affine cells (A = diag(M1) M^-1 scales away).
-    Eigen::MatrixXd A;
     if (opt.multiplier == Multiplier::Dual) {
       if (ew.affine()) {
         if (aref_type != wt) {
           aref_type = wt;
-          Aref_cache = dual_coefficients(wt, cell_coordinates(dst, *w.block, w.row), 2 * degree(wt));
+          Aref_cache = dual_coefficients(wt, Xw, 2 * degree(wt));
         }
         A = Aref_cache;
       } else {
@@ -124,14 +137,15 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
     }
     // D: lumped mass (dual) or the mass matrix (L2) of the whole cell.
     {
-      const QuadratureRule q = rule(wt, 2 * degree(wt) + (ew.affine() ? 0 : 2));
+      const int dorder = 2 * degree(wt) + (ew.affine() ? 0 : 2);
+      if (qD.type != wt || qD.order != dorder || qD.size() == 0) qD = rule(wt, dorder);
       NodeMatrix dN;
-      Eigen::MatrixXd M = Eigen::MatrixXd::Zero(nw, nw);
-      for (Index p = 0; p < q.size(); ++p) {
-        const Eigen::Vector3d xi = q.points.row(p).transpose();
+      SmallMatrix M = SmallMatrix::Zero(nw, nw);
+      for (Index p = 0; p < qD.size(); ++p) {
+        const Eigen::Vector3d xi = qD.points.row(p).transpose();
         shape_values(wt, xi, Nw);
         shape_gradients(wt, xi, dN);
-        const double jw = q.weights(p) * std::abs(jacobian_determinant(jacobian(Xw, dN.topRows(nw))));
+        const double jw = qD.weights(p) * std::abs(jacobian_determinant(jacobian(Xw, dN.topRows(nw))));
         M += jw * Nw.head(nw) * Nw.head(nw).transpose();
       }
       for (int k = 0; k < nw; ++k) {
@@ -143,33 +157,34 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
         }
       }
     }
-    t_asm += seconds_since(ta);
+    auto ts = Clock::now();
+    t_asm += std::chrono::duration<double>(ts - ta).count();
 
     // Candidates.
-    auto ts = Clock::now();
     cand.clear();
     grid.query(wboxes[size_t(wc)], cand);
-    op.stats.seconds_search += seconds_since(ts);
-    if (cand.empty()) continue;
     auto ti = Clock::now();
-    if (dim == 3) geom::cell_pieces(dst, wc, *wp3); else geom::cell_pieces(dst, wc, *wp2);
-    t_int += seconds_since(ti);
+    op.stats.seconds_search += std::chrono::duration<double>(ti - ts).count();
+    if (cand.empty()) continue;
 
+    // 2a. Exact intersection of every candidate pair as simplices. Coinciding cells integrate in
+    // the reference coordinates of E instead (quadrature points): exact also for non-affine Q1 cells.
+    if (dim == 3) geom::cell_pieces(dst, wc, *wp3); else geom::cell_pieces(dst, wc, *wp2);
+    hits.clear();
+    tets.clear();
+    tris.clear();
+    qp.clear();
     for (Index ci : cand) {
       const Index vc = vcells[size_t(ci)];
       ++op.stats.candidate_pairs;
-      // 2a. Exact intersection as simplices, quadrature points on it. Coinciding cells integrate
-      // in the reference coordinates of E instead: exact also for non-affine Q1 cells.
-      ti = Clock::now();
-      const CellRef v = cell_ref(src, vc);
-      const CellType vt = v.block->type;
-      const int order = opt.quadrature_order >= 0 ? opt.quadrature_order : degree(wt) + degree(vt);
+      const SourceCell& v = cache.get(vc);
       double meas = 0;
-      qp.clear();
-      const NodeCoords Xv = cell_coordinates(src, *v.block, v.row);
-      if (vt == wt && !ew.affine() && same_cell(Xv, Xw)) {
+      Hit h{vc, 0, 0, false};
+      if (v.block->type == wt && !ew.affine() && same_cell(v.X, Xw)) {
         const QuadratureRule q = rule(wt, opt.quadrature_order >= 0 ? opt.quadrature_order : 2 * degree(wt) + 2);
         NodeMatrix dN;
+        h.points = true;
+        h.begin = qp.size();
         for (Index k = 0; k < q.size(); ++k) {
           const Eigen::Vector3d xi = q.points.row(k).transpose();
           shape_gradients(wt, xi, dN);
@@ -178,48 +193,82 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
           qp.push_back({{x.x(), x.y(), x.z()}, jw});
           meas += jw;
         }
+        h.end = qp.size();
       } else if (dim == 3) {
-        geom::cell_pieces(src, vc, *vp3);
-        tets.clear();
-        meas = geom::intersect(*wp3, *vp3, &tets);
-        if (!(meas > 0)) { t_int += seconds_since(ti); continue; }
-        geom::append_quadrature(tets.data(), tets.size(), order, qp);
+        h.begin = tets.size();
+        if (v.npieces == 1) meas = geom::intersect(*wp3, v.piece, &tets);
+        else if (v.npieces == 2) meas = geom::intersect(*wp3, cache.pieces3(vc), &tets);
+        h.end = tets.size();
       } else {
         geom::cell_pieces(src, vc, *vp2);
-        tris.clear();
+        h.begin = tris.size();
         meas = geom::intersect(*wp2, *vp2, &tris);
-        if (!(meas > 0)) { t_int += seconds_since(ti); continue; }
-        geom::append_quadrature(tris.data(), tris.size(), order, qp);
+        h.end = tris.size();
       }
-      t_int += seconds_since(ti);
+      if (!(meas > 0)) {  // empty, or only round-off slivers: drop what was appended
+        if (h.points) qp.resize(h.begin);
+        else if (dim == 3) tets.resize(h.begin);
+        else tris.resize(h.begin);
+        continue;
+      }
       ++op.stats.intersecting_pairs;
       op.stats.overlap_measure += meas;
+      hits.push_back(h);
+    }
+    ta = Clock::now();
+    t_int += std::chrono::duration<double>(ta - ti).count();
 
-      // 2b. B_loc(k, i) = sum_q w_q psi_k(x_q) phi_i(x_q).
-      ta = Clock::now();
+    // 2b. B_loc(k, i) = sum_q w_q psi_k(x_q) phi_i(x_q) on the simplices of each pair: affine
+    // pairs by mapped simplex vertices (affine_local_matrix), others pointwise.
+    Index wnodes[kMaxCellNodes];
+    for (int k = 0; k < nw; ++k) wnodes[k] = w.block->conn(w.row, k);
+    Bacc.block_begin(wnodes, nw);
+    for (const Hit& h : hits) {
+      const SourceCell& v = cache.get(h.vc);
+      const CellType vt = v.block->type;
       const int nv = nodes_per_cell(vt);
-      ev.reinit(vt, Xv);
-      Bloc.setZero(nw, nv);
-      {
-        double acc[kMaxCellNodes][kMaxCellNodes] = {};  // the outer products by hand: no GEMM for 8 x 4
-        for (const auto& p : qp) {
-          const Eigen::Vector3d x(p.x.x, p.x.y, p.x.z);
+      const int order = opt.quadrature_order >= 0 ? opt.quadrature_order : degree(wt) + degree(vt);
+      double acc[kMaxCellNodes][kMaxCellNodes] = {};
+      if (!h.points && ew.affine() && v.ev.affine()) {
+        if (dim == 3) affine_local_matrix(ew, v.ev, tets.data() + h.begin, h.end - h.begin, geom::tet_rule(order), acc);
+        else affine_local_matrix(ew, v.ev, tris.data() + h.begin, h.end - h.begin, geom::triangle_rule(order), acc);
+      } else {
+        std::size_t p0 = h.begin, p1 = h.end;
+        if (!h.points) {
+          p0 = qp.size();
+          if (dim == 3) geom::append_quadrature(tets.data() + h.begin, h.end - h.begin, order, qp);
+          else geom::append_quadrature(tris.data() + h.begin, h.end - h.begin, order, qp);
+          p1 = qp.size();
+        }
+        for (std::size_t q = p0; q < p1; ++q) {  // the outer products by hand: no GEMM for 8 x 4
+          const Eigen::Vector3d x(qp[q].x.x, qp[q].x.y, qp[q].x.z);
           ew.values(x, Nw);
-          ev.values(x, Nv);
+          v.ev.values(x, Nv);
           for (int k = 0; k < nw; ++k) {
-            const double wk = p.w * Nw[k];
+            const double wk = qp[q].w * Nw[k];
             for (int i = 0; i < nv; ++i) acc[k][i] += wk * Nv[i];
           }
         }
-        for (int k = 0; k < nw; ++k)
-          for (int i = 0; i < nv; ++i) Bloc(k, i) = acc[k][i];
       }
-      for (int k = 0; k < nw; ++k) cov(w.block->conn(w.row, k)) += Bloc.row(k).sum();
-      if (opt.multiplier == Multiplier::Dual) Bloc = A * Bloc;
-      for (int k = 0; k < nw; ++k)
-        for (int i = 0; i < nv; ++i) Bacc.add(w.block->conn(w.row, k), v.block->conn(v.row, i), Bloc(k, i));
-      t_asm += seconds_since(ta);
+      for (int k = 0; k < nw; ++k) {
+        double row = 0;
+        for (int i = 0; i < nv; ++i) row += acc[k][i];
+        cov(w.block->conn(w.row, k)) += row;
+      }
+      if (opt.multiplier == Multiplier::Dual) {
+        for (int k = 0; k < nw; ++k)
+          for (int i = 0; i < nv; ++i) {
+            double b = 0;
+            for (int j = 0; j < nw; ++j) b += A(k, j) * acc[j][i];
+            Bacc.block_add(k, v.block->conn(v.row, i), b);
+          }
+      } else {
+        for (int k = 0; k < nw; ++k)
+          for (int i = 0; i < nv; ++i) Bacc.block_add(k, v.block->conn(v.row, i), acc[k][i]);
+      }
     }
+    Bacc.block_end();
+    t_asm += seconds_since(ta);
   }
   op.stats.seconds_intersection = t_int;
 
