@@ -50,6 +50,7 @@ class SparseAccumulator {
     for (Index c : bcols_) bpos_[std::size_t(c)] = -1;
     for (int k = 0; k < nr_; ++k) {
       auto& row = rows_[std::size_t(brows_[k])];
+      if (row.empty()) row.reserve(2 * bcols_.size());
       for (std::size_t e = 0; e < row.size(); ++e) rpos_[std::size_t(row[e].first)] = int(e);
       for (std::size_t j = 0; j < bcols_.size(); ++j) {
         const Index c = bcols_[j];
@@ -66,25 +67,26 @@ class SparseAccumulator {
     }
   }
   CsrMatrix finish() {
-    std::vector<std::int64_t> outer(rows_.size() + 1, 0), inner;
-    std::vector<double> values;
     std::size_t nnz = 0;
     for (const auto& row : rows_) nnz += row.size();
-    inner.reserve(nnz);
-    values.reserve(nnz);
+    CsrMatrix m(Index(rows_.size()), cols_);  // filled in place: no second copy of the arrays
+    m.resizeNonZeros(Index(nnz));
+    auto* outer = m.outerIndexPtr();
+    auto* inner = m.innerIndexPtr();
+    double* values = m.valuePtr();
+    std::size_t k = 0;
+    outer[0] = 0;
     for (std::size_t r = 0; r < rows_.size(); ++r) {
       auto& row = rows_[r];
       std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
       for (const auto& [c, v] : row) {
-        inner.push_back(std::int64_t(c));
-        values.push_back(v);
+        inner[k] = c;
+        values[k++] = v;
       }
-      outer[r + 1] = std::int64_t(inner.size());
+      outer[r + 1] = decltype(outer[0])(k);
       std::vector<std::pair<Index, double>>().swap(row);
     }
-    const Eigen::Map<const CsrMatrix> m(Index(rows_.size()), cols_, std::int64_t(nnz), outer.data(), inner.data(),
-                                        values.data());
-    return CsrMatrix(m);
+    return m;
   }
 
  private:

@@ -121,6 +121,8 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
     const CellType wt = w.block->type;
     const int nw = nodes_per_cell(wt);
     const NodeCoords Xw = cell_coordinates(dst, *w.block, w.row);
+    Index wnodes[kMaxCellNodes];
+    for (int k = 0; k < nw; ++k) wnodes[k] = w.block->conn(w.row, k);
     auto ta = Clock::now();
     ew.reinit(wt, Xw);
     // Dual coefficients: geometry independent on affine cells (A = diag(M1) M^-1 scales away).
@@ -148,14 +150,16 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
         const double jw = qD.weights(p) * std::abs(jacobian_determinant(jacobian(Xw, dN.topRows(nw))));
         M += jw * Nw.head(nw) * Nw.head(nw).transpose();
       }
+      Dacc.block_begin(wnodes, nw);
       for (int k = 0; k < nw; ++k) {
-        lumped(w.block->conn(w.row, k)) += M.row(k).sum();
+        lumped(wnodes[k]) += M.row(k).sum();
         if (opt.multiplier == Multiplier::Dual) {
-          Dacc.add(w.block->conn(w.row, k), w.block->conn(w.row, k), M.row(k).sum());
+          Dacc.block_add(k, wnodes[k], M.row(k).sum());
         } else {
-          for (int j = 0; j < nw; ++j) Dacc.add(w.block->conn(w.row, k), w.block->conn(w.row, j), M(k, j));
+          for (int j = 0; j < nw; ++j) Dacc.block_add(k, wnodes[j], M(k, j));
         }
       }
+      Dacc.block_end();
     }
     auto ts = Clock::now();
     t_asm += std::chrono::duration<double>(ts - ta).count();
@@ -220,8 +224,6 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
 
     // 2b. B_loc(k, i) = sum_q w_q psi_k(x_q) phi_i(x_q) on the simplices of each pair: affine
     // pairs by mapped simplex vertices (affine_local_matrix), others pointwise.
-    Index wnodes[kMaxCellNodes];
-    for (int k = 0; k < nw; ++k) wnodes[k] = w.block->conn(w.row, k);
     Bacc.block_begin(wnodes, nw);
     for (const Hit& h : hits) {
       const SourceCell& v = cache.get(h.vc);
@@ -253,7 +255,7 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
       for (int k = 0; k < nw; ++k) {
         double row = 0;
         for (int i = 0; i < nv; ++i) row += acc[k][i];
-        cov(w.block->conn(w.row, k)) += row;
+        cov(wnodes[k]) += row;
       }
       if (opt.multiplier == Multiplier::Dual) {
         for (int k = 0; k < nw; ++k)
