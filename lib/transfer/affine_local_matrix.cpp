@@ -67,7 +67,7 @@ struct Affine {
 };
 
 template <CellType TW, CellType TV, class S>
-void kernel(const Affine& aw, const Affine& av, const S* s, std::size_t n, const geom::SimplexRule& rule,
+[[gnu::always_inline]] inline void kernel(const Affine& aw, const Affine& av, const S* s, std::size_t n, const geom::SimplexRule& rule,
             double acc[kMaxCellNodes][kMaxCellNodes]) {
   using W = Shape<TW>;
   using V = Shape<TV>;
@@ -107,7 +107,7 @@ void kernel(const Affine& aw, const Affine& av, const S* s, std::size_t n, const
 }
 
 template <CellType TW, class S>
-void dispatch_v(const Affine& aw, const CellEvaluator& v, const S* s, std::size_t n, const geom::SimplexRule& r,
+[[gnu::always_inline]] inline void dispatch_v(const Affine& aw, const CellEvaluator& v, const S* s, std::size_t n, const geom::SimplexRule& r,
                 double acc[kMaxCellNodes][kMaxCellNodes]) {
   const Affine av(v);
   switch (v.type()) {
@@ -120,7 +120,7 @@ void dispatch_v(const Affine& aw, const CellEvaluator& v, const S* s, std::size_
 }
 
 template <class S>
-void dispatch(const CellEvaluator& w, const CellEvaluator& v, const S* s, std::size_t n, const geom::SimplexRule& r,
+[[gnu::always_inline]] inline void dispatch(const CellEvaluator& w, const CellEvaluator& v, const S* s, std::size_t n, const geom::SimplexRule& r,
               double acc[kMaxCellNodes][kMaxCellNodes]) {
   const Affine aw(w);
   switch (w.type()) {
@@ -134,10 +134,13 @@ void dispatch(const CellEvaluator& w, const CellEvaluator& v, const S* s, std::s
 
 }  // namespace
 
+// Compiled twice (x86-64 baseline and AVX2/FMA), picked at load time: the hot loop of 3D transfers.
+[[gnu::target_clones("default", "arch=x86-64-v3")]]
 void affine_local_matrix(const CellEvaluator& w, const CellEvaluator& v, const geom::Tet* s, std::size_t n,
                          const geom::SimplexRule& rule, double acc[kMaxCellNodes][kMaxCellNodes]) {
   dispatch(w, v, s, n, rule, acc);
 }
+[[gnu::target_clones("default", "arch=x86-64-v3")]]
 void affine_local_matrix(const CellEvaluator& w, const CellEvaluator& v, const geom::Triangle2* s, std::size_t n,
                          const geom::SimplexRule& rule, double acc[kMaxCellNodes][kMaxCellNodes]) {
   dispatch(w, v, s, n, rule, acc);

@@ -37,15 +37,17 @@ class SparseAccumulator {
     bcols_.clear();
     bvals_.clear();
   }
-  void block_add(int k, Index c, double v) {
+  // The block's values of column c (kMaxBlockRows entries, row k at [k]; 0 when new).
+  double* block_column(Index c) {
     int& p = bpos_[std::size_t(c)];
     if (p < 0) {
       p = int(bcols_.size());
       bcols_.push_back(c);
       bvals_.resize(bvals_.size() + kMaxBlockRows, 0.0);
     }
-    bvals_[std::size_t(p) * kMaxBlockRows + std::size_t(k)] += v;
+    return bvals_.data() + std::size_t(p) * kMaxBlockRows;
   }
+  void block_add(int k, Index c, double v) { block_column(c)[k] += v; }
   void block_end() {
     for (Index c : bcols_) bpos_[std::size_t(c)] = -1;
     for (int k = 0; k < nr_; ++k) {

@@ -257,16 +257,17 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
         for (int i = 0; i < nv; ++i) row += acc[k][i];
         cov(wnodes[k]) += row;
       }
-      if (opt.multiplier == Multiplier::Dual) {
-        for (int k = 0; k < nw; ++k)
-          for (int i = 0; i < nv; ++i) {
+      for (int i = 0; i < nv; ++i) {
+        double* col = Bacc.block_column(v.block->conn(v.row, i));
+        if (opt.multiplier == Multiplier::Dual) {
+          for (int k = 0; k < nw; ++k) {
             double b = 0;
             for (int j = 0; j < nw; ++j) b += A(k, j) * acc[j][i];
-            Bacc.block_add(k, v.block->conn(v.row, i), b);
+            col[k] += b;
           }
-      } else {
-        for (int k = 0; k < nw; ++k)
-          for (int i = 0; i < nv; ++i) Bacc.block_add(k, v.block->conn(v.row, i), acc[k][i]);
+        } else {
+          for (int k = 0; k < nw; ++k) col[k] += acc[k][i];
+        }
       }
     }
     Bacc.block_end();
@@ -276,8 +277,11 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
 
   // 3. Assemble B, D; T = D^-1 B for dual multipliers; covered nodes.
   auto ta = Clock::now();
-  op.B = Bacc.finish();
-  op.D = Dacc.finish();
+  {
+    CsrMatrix B = Bacc.finish(), D = Dacc.finish();
+    op.B.swap(B);  // Eigen's operator= would copy
+    op.D.swap(D);
+  }
   op.coverage = Eigen::VectorXd::Zero(nW);
   for (Index r = 0; r < nW; ++r)
     if (lumped(r) > 0) op.coverage(r) = std::min(1.0, std::max(0.0, cov(r) / lumped(r)));
