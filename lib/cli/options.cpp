@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "base/error.hpp"
+#include "base/parallel.hpp"
 
 namespace fracfsi {
 
@@ -48,8 +49,18 @@ bool Options::parse(int argc, char** argv) {
     for (char c : a) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
     command_ += (i ? " " : "") + (plain ? a : q + "'");
   }
+  std::vector<std::string> petsc;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
+    // PETSc's options database (-ksp_type gmres, -log_view, ...): everything after `--` or from the
+    // first single-dash option word on (docs/cli.md).
+    const bool petsc_word = a.size() > 2 && a[0] == '-' && std::isalpha(static_cast<unsigned char>(a[1])) && a != "-o";
+    if (a == "--" || petsc_word) {
+      petsc.assign(argv + i + (a == "--"), argv + argc);
+      if (!petsc.empty() && !have_petsc())
+        throw UsageError("PETSc option '" + petsc.front() + "' given, but this fracfsi was built without PETSc");
+      break;
+    }
     if (a == "-o" && has_output_) a = "--output";
     if (a.size() > 2 && a.compare(0, 2, "--") == 0) {
       std::string name = a.substr(2), value;
@@ -77,6 +88,7 @@ bool Options::parse(int argc, char** argv) {
       inputs_.push_back(a);
     }
   }
+  set_petsc_args(petsc);
   if (has("help")) {
     std::cout << help_text();
     return false;
@@ -174,6 +186,10 @@ std::string Options::help_text() const {
     o << "\n";
   }
   if (!epilog_.empty()) o << "\n" << epilog_ << "\n";
+  if (have_petsc())
+    o << "\nPETSc options (-ksp_type, -pc_type, -ksp_monitor, -log_view, ...) follow the tool's own options\n"
+         "(or `--`) and go to PETSc's options database; they act on --linear-solver petsc. Under\n"
+         "`mpirun -n N` the PETSc solves are distributed, rank 0 writes the output (docs/scale.md).\n";
   o << "\nExit status: 0 success, 1 solver or runtime failure, 2 usage error or bad input.\n";
   return o.str();
 }

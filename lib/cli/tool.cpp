@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "base/error.hpp"
+#include "base/parallel.hpp"
 #include "base/resources.hpp"
 
 namespace fracfsi {
@@ -16,7 +17,7 @@ const std::string& Run::input(const std::string& path) {
 }
 
 void Run::log(const std::string& line) const {
-  if (!opts.quiet()) std::cerr << opts.tool() << ": " << line << "\n";
+  if (!opts.quiet() && mpi_rank() == 0) std::cerr << opts.tool() << ": " << line << "\n";
 }
 
 void Run::decide(const std::string& what, const std::string& choice) {
@@ -24,16 +25,20 @@ void Run::decide(const std::string& what, const std::string& choice) {
   log("model: " + what + ": " + choice);
 }
 
-int run_tool(int argc, char** argv, Options& opts, const std::function<void(Run&)>& body) {
-  wall_seconds();  // start the clock
+namespace {
+int run_body(Options& opts, const std::function<void(Run&)>& body, int argc, char** argv) {
   const std::string tool = opts.tool();
   try {
     if (!opts.parse(argc, argv)) return 0;
+    // PETSc/MPI up front under mpirun or with PETSc options; the serial default stays without it.
+    if (launched_parallel() || !petsc_args().empty()) petsc_initialize();
     Run run(opts);
     body(run);
-    char buf[96];
-    std::snprintf(buf, sizeof buf, " (%.3g s, %s peak)", wall_seconds(), human_bytes(peak_rss_bytes()).c_str());
-    std::cout << tool << ": " << (run.summary.empty() ? "done" : run.summary) << buf << std::endl;
+    char buf[128];
+    const int ranks = mpi_size();
+    std::snprintf(buf, sizeof buf, " (%.3g s, %s peak%s)", wall_seconds(), human_bytes(peak_rss_bytes()).c_str(),
+                  ranks > 1 ? (", rank 0 of " + std::to_string(ranks)).c_str() : "");
+    if (mpi_rank() == 0) std::cout << tool << ": " << (run.summary.empty() ? "done" : run.summary) << buf << std::endl;
     return 0;
   } catch (const UsageError& e) {
     std::cerr << tool << ": error: " << e.what() << " (try '" << tool << " --help')\n";
@@ -54,6 +59,15 @@ int run_tool(int argc, char** argv, Options& opts, const std::function<void(Run&
     std::cerr << tool << ": failed: unknown exception\n";
     return 1;
   }
+}
+}  // namespace
+
+int run_tool(int argc, char** argv, Options& opts, const std::function<void(Run&)>& body) {
+  wall_seconds();  // start the clock
+  const int code = run_body(opts, body, argc, argv);
+  std::cout.flush();
+  petsc_finalize(code);  // -log_view prints here
+  return code;
 }
 
 Progress::Progress(const Run& run, std::string label, long total)

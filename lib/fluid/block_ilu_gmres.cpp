@@ -233,6 +233,11 @@ std::unique_ptr<LinearSolver> make_fluid_linear_solver(const std::string& kind, 
   if (k == "auto") k = (dim == 2 || num_nodes <= kAutoIterativeNodeLimit) ? "umfpack" : "gmres-bilu0";
   if (chosen) *chosen = k;
   if (k == "gmres-bilu0") return make_block_ilu_gmres(opt, dim + 1);
+  if (k == "petsc") {  // rows split by whole nodes, the (d+1) x (d+1) node blocks known to PETSc
+    SolverOptions o = opt;
+    o.block_size = dim + 1;
+    return make_solver(k, o);
+  }
   try {
     return make_solver(k, opt);
   } catch (const std::invalid_argument& e) {

@@ -3,6 +3,7 @@
 #include "base/error.hpp"
 #include "fluid/block_ilu_gmres.hpp"
 #include "io/mesh_io.hpp"
+#include "la/petsc_solver.hpp"
 
 namespace fracfsi {
 
@@ -37,8 +38,10 @@ void declare_fluid_options(Options& o, const std::string& prefix) {
   o.option(prefix + "tolerance", "TOL", "fluid nonlinear solve: residual reduction relative to the first residual",
            "1e-9");
   o.option(prefix + "max-iterations", "N", "fluid nonlinear iterations per solve (per Uzawa round)", "50");
-  o.option("linear-solver", "KIND", "auto (umfpack in 2D and up to 100000 nodes in 3D, gmres-bilu0 above), "
-           "umfpack, gmres-bilu0, bicgstab, gmres", "auto");
+  o.option("linear-solver", "KIND", std::string("auto (umfpack in 2D and up to 100000 nodes in 3D, gmres-bilu0 "
+           "above), umfpack, gmres-bilu0, bicgstab, gmres") +
+           (have_petsc_solver() ? ", petsc (KSP, MPI-distributed; PETSc options after the tool's own)" : ""),
+           "auto");
   o.option("linear-tolerance", "TOL", "iterative linear solvers: relative residual", "1e-8");
   o.option("quadrature-order", "N", "polynomial degree integrated exactly", "3");
 }

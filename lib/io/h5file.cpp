@@ -57,6 +57,14 @@ File File::create(const std::string& path) {
   return File(id, path);
 }
 
+File File::create_in_memory(const std::string& path) {
+  Plist fapl(H5Pcreate(H5P_FILE_ACCESS));
+  H5Pset_fapl_core(fapl.id, 1 << 20, 0);
+  hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id);
+  if (id < 0) throw InputError(path + ": cannot create in-memory HDF5 file");
+  return File(id, path);
+}
+
 File::File(File&& o) noexcept : id_(o.id_), path_(std::move(o.path_)) { o.id_ = -1; }
 File& File::operator=(File&& o) noexcept {
   std::swap(id_, o.id_);

@@ -15,6 +15,7 @@ class File {
  public:
   static File open_read(const std::string& path);  // InputError on missing / not HDF5
   static File create(const std::string& path);     // truncates
+  static File create_in_memory(const std::string& path);  // core driver, never written to disk
   File(File&& o) noexcept;
   File& operator=(File&& o) noexcept;
   File(const File&) = delete;

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "base/error.hpp"
+#include "base/parallel.hpp"
 #include "io/xdmf_writer.hpp"
 
 namespace fracfsi {
@@ -19,6 +20,7 @@ std::string temp_name(const std::string& path) { return path + ".tmp" + std::to_
 h5::File create_temp(const std::string& path, const std::string& tmp) {
   if (xdmf_path_for(path) == path || xdmf_boundaries_path_for(path) == path)  // e.g. -o out.xdmf
     throw UsageError(path + ": output name is also the name of its XDMF sidecar; give an .h5 name");
+  if (mpi_rank() != 0) return h5::File::create_in_memory(tmp);  // rank 0 writes (docs/scale.md)
   try {
     return h5::File::create(tmp);
   } catch (const InputError&) {
@@ -44,6 +46,11 @@ void OutputFile::add_sidecar(const std::string& root, const std::string& suffix)
 
 void OutputFile::commit(const Provenance& p) {
   write_provenance(file_, p);
+  if (mpi_rank() != 0) {  // the in-memory copy of a rank > 0
+    file_.close();
+    committed_ = true;
+    return;
+  }
   const std::string x = xdmf_path_for(path_), xb = xdmf_boundaries_path_for(path_);
   const auto written = write_xdmf(file_, path_, temp_name(x), temp_name(xb));
   std::vector<std::string> extra;

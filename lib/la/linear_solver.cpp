@@ -6,20 +6,12 @@
 #include "base/error.hpp"
 #include "la/direct_solvers.hpp"
 #include "la/iterative_solvers.hpp"
+#include "la/petsc_solver.hpp"
 #include "la/solver_checks.hpp"
 
 namespace fracfsi {
 
 namespace {
-
-// Symmetric to rounding (|A - A^T|_F <= 1e-12 |A|_F) with a positive diagonal: a Cholesky candidate.
-bool looks_spd(const SparseMatrix& A) {
-  if (A.rows() != A.cols()) return false;
-  for (Eigen::Index i = 0; i < A.rows(); ++i)
-    if (!(A.coeff(i, i) > 0)) return false;
-  const SparseMatrix At = A.transpose();
-  return (A - At).norm() <= 1e-12 * A.norm();
-}
 
 // "auto": Cholesky when it looks SPD and the factorization succeeds, otherwise LU.
 class AutoSolver : public LinearSolver {
@@ -28,7 +20,7 @@ class AutoSolver : public LinearSolver {
 
   void factorize(const SparseMatrix& A) override {
     la_detail::check_matrix(A, "auto");
-    if (looks_spd(A)) {
+    if (la_detail::looks_spd(A)) {
       auto c = make_cholmod_solver(opt_);
       if (try_cholmod_factorize(*c, A)) {
         set(std::move(c), "auto(cholmod)");
@@ -64,7 +56,9 @@ class AutoSolver : public LinearSolver {
 }  // namespace
 
 std::vector<std::string> solver_kinds() {
-  return {"auto", "cholmod", "umfpack", "cg", "cg-jacobi", "bicgstab", "gmres"};
+  std::vector<std::string> k = {"auto", "cholmod", "umfpack", "cg", "cg-jacobi", "bicgstab", "gmres"};
+  if (have_petsc_solver()) k.push_back("petsc");
+  return k;
 }
 
 std::unique_ptr<LinearSolver> make_solver(const std::string& kind, const SolverOptions& opt) {
@@ -75,6 +69,7 @@ std::unique_ptr<LinearSolver> make_solver(const std::string& kind, const SolverO
   if (kind == "cg-jacobi") return make_cg_solver(opt, false);
   if (kind == "bicgstab") return make_bicgstab_solver(opt);
   if (kind == "gmres") return make_gmres_solver(opt);
+  if (kind == "petsc" && have_petsc_solver()) return make_petsc_solver(opt);
   std::string known;
   for (const auto& k : solver_kinds()) known += (known.empty() ? "" : ", ") + k;
   throw std::invalid_argument("make_solver: unknown solver kind '" + kind + "' (known: " + known + ")");

@@ -8,6 +8,7 @@
 //        "bicgstab"  BiCGSTAB + ILUT (unsymmetric)
 //        "gmres"     restarted GMRES + ILUT (unsymmetric), Eigen unsupported module
 //        "auto"      symmetric with positive diagonal -> cholmod, else (or if Cholesky fails) umfpack
+//        "petsc"     PETSc KSP, distributed over the MPI ranks (built with PETSc only; petsc_solver.hpp)
 // Failure (factorization or iteration not successful, non-finite solution, direct-solve backward
 // error or iterative true residual above the SolverOptions limits) throws fracfsi::SolverError.
 #pragma once
@@ -38,6 +39,7 @@ struct SolverOptions {
   // iterative: true |b - A x| / |b| above factor * tolerance -> SolverError (GMRES measures the
   // preconditioned residual and stops "successfully" on singular systems); 0 disables the check
   double residual_check_factor = 100;
+  int block_size = 1;  // dofs per node, interleaved (petsc: MatSetBlockSize, rows split by whole nodes)
 };
 
 class LinearSolver {

@@ -25,6 +25,14 @@ void check_rhs(const SparseMatrix& A, const Vector& b, const std::string& who) {
   if (!b.allFinite()) throw SolverError(who + ": right-hand side is not finite");
 }
 
+bool looks_spd(const SparseMatrix& A) {
+  if (A.rows() != A.cols()) return false;
+  for (Eigen::Index i = 0; i < A.rows(); ++i)
+    if (!(A.coeff(i, i) > 0)) return false;
+  const SparseMatrix At = A.transpose();
+  return (A - At).norm() <= 1e-12 * A.norm();
+}
+
 double relative_residual(const SparseMatrix& A, const Vector& x, const Vector& b) {
   const double r = (b - A * x).norm(), nb = b.norm();
   return nb > 0 ? r / nb : r;

@@ -16,6 +16,8 @@ double relative_residual(const SparseMatrix& A, const Vector& x, const Vector& b
 // Normwise backward error |b - A x|_inf / (|A|_inf |x|_inf + |b|_inf) (Higham, Accuracy and
 // Stability of Numerical Algorithms, 2nd ed., Thm. 7.1).
 double backward_error(const SparseMatrix& A, const Vector& x, const Vector& b);
+// Symmetric to rounding (|A - A^T|_F <= 1e-12 |A|_F) with a positive diagonal: a Cholesky candidate.
+bool looks_spd(const SparseMatrix& A);
 // Throws SolverError if x has NaN/Inf.
 void check_finite(const Vector& x, const std::string& who);
 

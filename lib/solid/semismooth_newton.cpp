@@ -8,6 +8,7 @@
 #include <set>
 
 #include "base/error.hpp"
+#include "base/parallel.hpp"
 #include "la/linear_solver.hpp"
 
 namespace fracfsi::solid {
@@ -257,7 +258,7 @@ ContactSolution solve_contact(const SparseMatrix& K, const Vector& f, const Diri
         }
         have_factor = true;
         ++step.factorizations;
-        last_factor_seconds = now() - tf;
+        last_factor_seconds = mpi_max(now() - tf);  // timing decisions agree over the ranks
         step.factor_seconds += last_factor_seconds;
       };
       auto precondition = [&](const Vector& r) -> Vector {
@@ -286,7 +287,7 @@ ContactSolution solve_contact(const SparseMatrix& K, const Vector& f, const Diri
           Vector dw = Vector::Zero(nf), r = r0, y = precondition(r), p = y;
           double ry = r.dot(y);
           bool done = false;
-          for (int k = 0; k < max_cg && now() - start <= budget; ++k) {
+          for (int k = 0; k < max_cg && mpi_max(now() - start) <= budget; ++k) {
             const Vector Ap = A * p;
             const double pAp = p.dot(Ap);
             if (!(pAp > 0)) throw SolverError(singular);
@@ -346,7 +347,7 @@ ContactSolution solve_contact(const SparseMatrix& K, const Vector& f, const Diri
       u = v + tfull;
       z_prev = z + zt;
       if (step.linear_iterations > 0)
-        cg_seconds = (now() - t1 - step.factor_seconds) / double(step.linear_iterations);
+        cg_seconds = mpi_max(now() - t1 - step.factor_seconds) / double(step.linear_iterations);
       // a solve that did not reduce the residual to rounding level: singular or nearly so
       const Vector res = residual_w(z);
       const double bnorm = (Qt * (f - K * ht)).cwiseAbs().maxCoeff() + (A.cwiseAbs() * z.cwiseAbs()).maxCoeff();

@@ -1,6 +1,7 @@
 #include "solid/solid_options.hpp"
 
 #include "base/error.hpp"
+#include "la/petsc_solver.hpp"
 
 namespace fracfsi::solid {
 
@@ -14,7 +15,9 @@ void declare_solid_options(Options& o, const std::string& prefix) {
            "multiplier and is projected onto the mortar side", "", true);
   o.option("search-distance", "D", "how far (m) the projection looks along the normals; -1: half the body size", "-1");
   o.option(prefix + "max-iterations", "N", "semismooth Newton steps before giving up", "50");
-  o.option(prefix + "linear-solver", "KIND", "solver of the SPD steps: cholmod, auto, umfpack, cg", "cholmod");
+  o.option(prefix + "linear-solver", "KIND", std::string("solver of the SPD steps: cholmod, auto, umfpack, cg") +
+           (have_petsc_solver() ? ", petsc (KSP, MPI-distributed; PETSc options after the tool's own)" : ""),
+           "cholmod");
 }
 
 SolidSetup solid_setup_from_options(const Options& o, const Mesh& mesh, const std::string& source,

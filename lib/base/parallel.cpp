@@ -1,0 +1,110 @@
+#include "base/parallel.hpp"
+
+#include <cstdlib>
+
+#include "base/error.hpp"
+
+#ifdef FRACFSI_HAVE_PETSC
+#include <petscsys.h>
+#endif
+
+namespace fracfsi {
+
+namespace {
+std::vector<std::string>& args_store() {
+  static std::vector<std::string> a;
+  return a;
+}
+bool initialized = false, finalized = false;
+}  // namespace
+
+bool have_petsc() {
+#ifdef FRACFSI_HAVE_PETSC
+  return true;
+#else
+  return false;
+#endif
+}
+
+void set_petsc_args(const std::vector<std::string>& args) { args_store() = args; }
+const std::vector<std::string>& petsc_args() { return args_store(); }
+
+bool launched_parallel() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"})
+    if (const char* s = std::getenv(v)) return std::atoi(s) > 1;
+  return false;
+}
+
+bool petsc_initialized() { return initialized && !finalized; }
+
+void petsc_initialize() {
+#ifdef FRACFSI_HAVE_PETSC
+  if (initialized) {
+    if (finalized) throw SolverError("PETSc used after PetscFinalize");
+    return;
+  }
+  static std::vector<std::string> storage;
+  static std::vector<char*> argv;
+  storage = {"fracfsi"};
+  for (const auto& a : args_store()) storage.push_back(a);
+  for (auto& s : storage) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  int argc = int(storage.size());
+  char** pargv = argv.data();
+  if (PetscInitialize(&argc, &pargv, nullptr, nullptr) != 0) throw SolverError("PetscInitialize failed");
+  initialized = true;
+#else
+  throw SolverError("this fracfsi was built without PETSc (cmake -DFRACFSI_WITH_PETSC=ON)");
+#endif
+}
+
+void petsc_finalize(int exit_code) {
+#ifdef FRACFSI_HAVE_PETSC
+  if (!petsc_initialized()) return;
+  if (exit_code != 0 && mpi_size() > 1) MPI_Abort(PETSC_COMM_WORLD, exit_code);
+  PetscInt unused = 0;
+  PetscOptionsAllUsed(nullptr, &unused);
+  if (unused > 0 && mpi_rank() == 0) PetscOptionsLeft(nullptr);  // names a mistyped PETSc option
+  finalized = true;
+  PetscFinalize();
+#else
+  (void)exit_code;
+#endif
+}
+
+int mpi_rank() {
+#ifdef FRACFSI_HAVE_PETSC
+  if (!petsc_initialized() && launched_parallel() && !finalized) petsc_initialize();
+  if (!petsc_initialized()) return 0;
+  int r = 0;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &r);
+  return r;
+#else
+  return 0;
+#endif
+}
+
+int mpi_size() {
+#ifdef FRACFSI_HAVE_PETSC
+  if (!petsc_initialized() && launched_parallel() && !finalized) petsc_initialize();
+  if (!petsc_initialized()) return 1;
+  int s = 1;
+  MPI_Comm_size(PETSC_COMM_WORLD, &s);
+  return s;
+#else
+  return 1;
+#endif
+}
+
+double mpi_max(double v) {
+#ifdef FRACFSI_HAVE_PETSC
+  if (mpi_size() > 1) {
+    double m = v;
+    MPI_Allreduce(&v, &m, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD);
+    return m;
+  }
+#endif
+  return v;
+}
+
+}  // namespace fracfsi
