@@ -346,18 +346,30 @@ void cell_pieces(const Mesh& mesh, Index cell, CellPieces3& out, HexMode mode) {
   else make_pieces_hex(v, out, mode);
 }
 
+Aabb cell_box(const Mesh& mesh, const CellBlock& B, Index r) {
+  Aabb b;
+  for (Index k = 0; k < B.conn.cols(); ++k) {
+    const Index p = B.conn(r, k);
+    b.add(Vec3{mesh.points(p, 0), mesh.points(p, 1), mesh.points(p, 2)});
+  }
+  return b;
+}
+
 std::vector<Aabb> cell_boxes(const Mesh& mesh) {
   std::vector<Aabb> boxes;
   boxes.reserve(std::size_t(mesh.num_cells()));
   for (const CellBlock& B : mesh.cells)
-    for (Index r = 0; r < B.size(); ++r) {
-      Aabb b;
-      for (Index k = 0; k < B.conn.cols(); ++k) {
-        const Index p = B.conn(r, k);
-        b.add(Vec3{mesh.points(p, 0), mesh.points(p, 1), mesh.points(p, 2)});
-      }
-      boxes.push_back(b);
-    }
+    for (Index r = 0; r < B.size(); ++r) boxes.push_back(cell_box(mesh, B, r));
+  return boxes;
+}
+
+std::vector<Aabb> cell_boxes(const Mesh& mesh, const std::vector<Index>& cells) {
+  std::vector<Aabb> boxes;
+  boxes.reserve(cells.size());
+  for (Index c : cells) {
+    const auto [blk, row] = mesh.locate_cell(c);
+    boxes.push_back(cell_box(mesh, mesh.cells[std::size_t(blk)], row));
+  }
   return boxes;
 }
 

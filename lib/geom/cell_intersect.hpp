@@ -128,7 +128,9 @@ double trilinear_hex_volume(const Vec3 v[8]);
 void cell_pieces(const Mesh& mesh, Index cell, CellPieces2& out);
 void cell_pieces(const Mesh& mesh, Index cell, CellPieces3& out, HexMode mode = HexMode::Auto);
 
-// Bounding boxes of all cells (global cell order).
+// Bounding boxes of all cells (global cell order), of the listed global cells, of one cell.
 std::vector<Aabb> cell_boxes(const Mesh& mesh);
+std::vector<Aabb> cell_boxes(const Mesh& mesh, const std::vector<Index>& cells);
+Aabb cell_box(const Mesh& mesh, const CellBlock& block, Index row);
 
 }  // namespace fracfsi::geom

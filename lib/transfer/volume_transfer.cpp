@@ -79,12 +79,7 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
   auto t0 = Clock::now();
   const std::vector<Index> vcells = selected_cells(src, opt.src_region, "source");
   const std::vector<Index> wcells = selected_cells(dst, opt.dst_region, "destination");
-  const std::vector<geom::Aabb> all_boxes = geom::cell_boxes(src);
-  std::vector<geom::Aabb> vboxes;
-  vboxes.reserve(vcells.size());
-  for (Index c : vcells) vboxes.push_back(all_boxes[size_t(c)]);
-  const geom::BucketGrid grid(vboxes);
-  const std::vector<geom::Aabb> wboxes = geom::cell_boxes(dst);
+  const geom::BucketGrid grid(geom::cell_boxes(src, vcells));
   op.stats.seconds_search += seconds_since(t0);
 
   // 2. Per destination cell: dual coefficients, D, candidates, intersections, B. The clock is
@@ -166,7 +161,7 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
 
     // Candidates.
     cand.clear();
-    grid.query(wboxes[size_t(wc)], cand);
+    grid.query(geom::cell_box(dst, *w.block, w.row), cand);
     auto ti = Clock::now();
     op.stats.seconds_search += std::chrono::duration<double>(ti - ts).count();
     if (cand.empty()) continue;
