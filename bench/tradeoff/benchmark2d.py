@@ -42,7 +42,7 @@ def run(bin_dir, out, cfg):
     knobs = dict(cfg)
     knobs["cells_across"] = "%.1f" % s["nodes"]["fd_cells_across_aperture"]
     knobs["q_outlet_error"] = "%.3g" % abs(s["flow_rate"]["outlet"]["rel_diff"])
-    return row("benchmark2d", label(cfg, BASE), knobs, s["max_abs_flow_rate_rel_diff"],
+    return row("benchmark2d", label(cfg, BASE).replace("FLUID EXTRA ", ""), knobs, s["max_abs_flow_rate_rel_diff"],
                "max |Q_FD/Q_BF - 1| over outlet, main, branches", t["fluid"] + t["transfer"] + t["fd"], mib,
                s["nodes"]["fd_fluid"], secondary=s["velocity_l2"]["rel_diff_projected"])
 

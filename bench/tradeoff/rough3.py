@@ -26,7 +26,8 @@ def sweep(quick=False):
     return [REFERENCE, {}, {"LEVELS": "0"}, {"TOLERANCE": "1e-3"}, {"THRESHOLD": "0.3"}, {"PENALTY": "1e-4"},
             {"FLOW": "--flow navier-stokes"}, {"FLOW": "--stokes --linear-solver gmres-bilu0"},
             {"FLOW": "--stokes --relaxation aitken"}, {"FLOW": "--stokes --model-contact none"},
-            {"FLOW": "--stokes --model-solid rigid"}]
+            {"FLOW": "--stokes --model-solid rigid"}, {"THRESHOLD": "0.1"},
+            {**REFERENCE, "THRESHOLD": "0.3"}]
 
 
 def make(bin_dir, d, targets, cfg):
@@ -74,12 +75,14 @@ def rows(bin_dir, out, quick=False):
     out_rows = []
     for r in runs:
         eq = max(abs(a["flow_rate_m3_s"] / b["flow_rate_m3_s"] - 1) for a, b in zip(r["records"], ref["records"]))
-        ea = abs(r["records"][-1]["mean_aperture_m"] / ref["records"][-1]["mean_aperture_m"] - 1)
+        # the mean aperture is measured on the contact pairs: none without contact (--model-contact none, rigid)
+        ea = abs(r["records"][-1]["mean_aperture_m"] / ref["records"][-1]["mean_aperture_m"] - 1) \
+            if r["records"][-1]["planes"] else None
         knobs = dict(r["cfg"])
         knobs["coupling_iterations"] = "/".join(str(x["coupling_iterations"]) for x in r["records"])
         knobs["flow_rates"] = "/".join("%.4g" % x["flow_rate_m3_s"] for x in r["records"])
         lab = "reference: " + label(r["cfg"], BASE) if r is ref else label(r["cfg"], BASE)
-        out_rows.append(row("rough3", lab, knobs, max(eq, ea),
+        out_rows.append(row("rough3", lab, knobs, max(eq, ea or 0.0),
                             "max |Q/Q_ref - 1| over the steps and |mean aperture/ref - 1| (ref: LEVELS 2)",
                             r["wall"], r["mib"], r["nodes"], secondary=ea))
     return out_rows

@@ -50,7 +50,11 @@ def pareto(rows):
 
 
 def candidates(rows):
-    return [r for r in rows if not r["label"].startswith("reference")]
+    """The runs a recommendation may name: not the reference of its own errors, and not PSPG inside the
+    solid (`solid_stabilization fluid`: a mass flux through the rock, docs/pipelines.md; where it
+    comes close, two errors cancel)."""
+    return [r for r in rows if not r["label"].startswith("reference") and "olid_stabilization=fluid" not in r["knobs"]
+            and "SOLID_STABILIZATION=fluid" not in r["knobs"]]
 
 
 def recommended(rows):
@@ -70,11 +74,11 @@ def plot(rows, path):
     import matplotlib.pyplot as plt
     fig, axes = plt.subplots(2, 2, figsize=(12, 10), constrained_layout=True)
     for ax, (scene, _, title) in zip(axes.ravel(), SCENES):
-        rs = [r for r in candidates(rows) if r["scene"] == scene]
+        rs = [r for r in rows if r["scene"] == scene and not r["label"].startswith("reference")]
         if not rs:
             continue
         ax.loglog([r["wall_s"] for r in rs], [max(r["error"], 1e-6) for r in rs], "o", color="0.6")
-        fr = pareto(rs)
+        fr = pareto(candidates(rs))
         ax.loglog([r["wall_s"] for r in fr], [max(r["error"], 1e-6) for r in fr], "k-o")
         for r in fr:
             ax.annotate(r["label"], (r["wall_s"], max(r["error"], 1e-6)), fontsize=7, xytext=(4, 4),
@@ -106,9 +110,11 @@ def tables(rows, total_s):
         out += ["", "### %s" % title, "", "Error: %s. Base: %s." % (
             rs[0]["error_measure"] if rs else "", ", ".join("%s %s" % kv for kv in base.items() if kv[1])), "",
             "| setting | error | secondary | nodes | time (s) | peak MiB |", "|---|---|---|---|---|---|"]
+        ok = candidates(rs)
         for r in rs:
             sec = pct(r["secondary_error"]) if r["secondary_error"] != "" else ""
-            out.append("| %s | %s | %s | %d | %.2f | %.0f |" % (r["label"], pct(r["error"]), sec, r["nodes"], r["wall_s"], r["peak_mib"]))
+            name = r["label"] + ("" if r in ok or r["label"].startswith("reference") else " (never recommended)")
+            out.append("| %s | %s | %s | %d | %.2f | %.0f |" % (name, pct(r["error"]), sec, r["nodes"], r["wall_s"], r["peak_mib"]))
     return "\n".join(rec) + "\n", "\n".join(out) + "\n"
 
 
