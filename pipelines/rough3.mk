@@ -3,7 +3,8 @@
 # load steps, fluid driven by a pressure drop from left to right, one fsi-step per load step.
 #
 #   make -f pipelines/rough3.mk                      # CI size (about a minute on 2 cores)
-#   make -f pipelines/rough3.mk SIZE=study -j2       # the paper's sizes (docs/fsi.md: time, memory)
+#   make -f pipelines/rough3.mk SIZE=study -j2       # the CI cut at twice the resolution, 4 load steps
+#   make -f pipelines/rough3.mk SIZE=paper -j2       # the paper's sizes (not runnable on 2 cores: docs/fsi.md)
 #   make -f pipelines/rough3.mk OUT=/tmp/r STEPS=5 CLOSURE=4e-4 DP=1
 #
 # Each step's state depends on the previous one (pattern rule, secondary expansion), so any step
@@ -32,7 +33,7 @@ BIN    ?= $(BUILD)/bin
 OUT    ?= results/rough3
 PYTHON ?= /usr/bin/python3
 
-ifeq ($(SIZE),study)
+ifeq ($(SIZE),paper)
   # The paper: 100 mm x 100 mm surfaces, D = 2.5, isotropic, sigma 1 mm, LT = LM = 10 mm; domain 96 x 44 x 44 mm^3;
   # 1 MPa from left to right; top and bottom displaced toward each other by 0 ... 0.6 mm.
   SURFACE      ?= 0.1,0.1
@@ -51,6 +52,14 @@ ifeq ($(SIZE),study)
   DP           ?= 1e6
   FLOW         ?=
 else
+  ifeq ($(SIZE),study)
+    # The CI cut below at twice the solid and fluid resolution (h at the fractures 0.19 mm, 3 cells
+    # across the mean aperture) and four load steps: a resolution check of the CI figures on 2 cores.
+    H_FRACTURE ?= 2.5e-4
+    H_FAR      ?= 1e-3
+    LEVELS     ?= 2
+    STEPS      ?= 4
+  endif
   # CI: a 12 x 6 x 6 mm^3 cut of the scene with the same statistics scaled; 0.1 Pa keeps Re ~ 0.4 (Stokes).
   SURFACE      ?= 0.012,0.006
   GRID         ?= 25,13

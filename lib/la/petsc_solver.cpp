@@ -1,5 +1,7 @@
 #include "la/petsc_solver.hpp"
 
+#include <cstdio>
+
 #include "base/error.hpp"
 #include "base/parallel.hpp"
 #include "la/solver_checks.hpp"
@@ -13,6 +15,12 @@ namespace fracfsi {
 #ifdef FRACFSI_HAVE_PETSC
 
 namespace {
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", v);
+  return b;
+}
 
 void check(PetscErrorCode ierr, const char* what) {
   if (ierr != 0) throw SolverError(std::string("petsc: ") + what + " failed (PETSc error " + std::to_string(ierr) + ")");
@@ -97,13 +105,13 @@ class PetscSolver : public LinearSolver {
     KSPGetTolerances(ksp_, &rtol, &atol, &dtol, &maxit);
     if (reason < 0)
       throw SolverError(info_.method + ": no convergence (" + KSPConvergedReasons[reason] + ") after " +
-                        std::to_string(its) + " iterations, relative residual " + std::to_string(info_.residual) +
-                        " (tolerance " + std::to_string(rtol) + ")");
+                        std::to_string(its) + " iterations, relative residual " + num(info_.residual) + " (tolerance " +
+                        num(rtol) + ")");
     la_detail::check_finite(x, info_.method);
     if (opt_.residual_check_factor > 0 && !(info_.residual <= opt_.residual_check_factor * rtol))
-      throw SolverError(info_.method + ": true relative residual " + std::to_string(info_.residual) + " after " +
-                        std::to_string(its) + " iterations, above " + std::to_string(opt_.residual_check_factor) +
-                        " x tolerance " + std::to_string(rtol) + " (singular system?)");
+      throw SolverError(info_.method + ": true relative residual " + num(info_.residual) + " after " +
+                        std::to_string(its) + " iterations, above " + num(opt_.residual_check_factor) +
+                        " x tolerance " + num(rtol) + " (singular system?)");
     return x;
   }
 

@@ -84,7 +84,9 @@ TEST(PetscSolver, SingularSystemIsDiagnosed) {
 TEST(PetscSolver, KindIsListedOnlyWithPetsc) {
   const auto k = solver_kinds();
   EXPECT_EQ(std::find(k.begin(), k.end(), "petsc") != k.end(), have_petsc_solver());
-  if (!have_petsc_solver()) EXPECT_THROW(make_solver("petsc"), std::invalid_argument);
+  if (!have_petsc_solver()) {
+    EXPECT_THROW(make_solver("petsc"), std::invalid_argument);
+  }
 }
 
 }  // namespace
