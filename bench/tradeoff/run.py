@@ -57,14 +57,24 @@ def candidates(rows):
             and "SOLID_STABILIZATION=fluid" not in r["knobs"]]
 
 
+TIE = 1.25  # runs within 25 % of the fastest time tie (the shared machine's noise)
+
+
+def factors(r):
+    return 0 if r["label"] == "base" else r["label"].count(", ") + 1
+
+
 def recommended(rows):
-    """Per scene and goal: the cheapest run whose error is at most the goal, or None."""
+    """Per scene and goal: the cheapest run whose error is at most the goal, or None; among runs
+    within TIE of the fastest, the one that changes the fewest factors of the base, then the fastest."""
     out = []
     for scene, _, _ in SCENES:
         rs = candidates([r for r in rows if r["scene"] == scene])
         for g in GOALS:
             ok = [r for r in rs if r["error"] <= g]
-            out.append((scene, g, min(ok, key=lambda r: r["wall_s"]) if ok else None))
+            fast = min((r["wall_s"] for r in ok), default=0)
+            tied = [r for r in ok if r["wall_s"] <= TIE * fast]
+            out.append((scene, g, min(tied, key=lambda r: (factors(r), r["wall_s"])) if ok else None))
     return out
 
 
@@ -104,7 +114,8 @@ def tables(rows, total_s):
                                             "%s | %s | %.2f | %.0f | %d" % (r["label"], pct(r["error"]), r["wall_s"], r["peak_mib"], r["nodes"])))
     out = ["%s; %d runs, %.0f s (%.1f min) of sweep wall time on this machine (load %.1f at the end)." % (
         time.strftime("%Y-%m-%d"), len(rows), total_s, total_s / 60, os.getloadavg()[0]), "",
-        "### Recommended settings (the cheapest run reaching each accuracy)", ""] + rec
+        "### Recommended settings (the cheapest run reaching each accuracy; within 25 %% of the fastest, the "
+        "one closest to the base)", ""] + rec
     for scene, base, title in SCENES:
         rs = [r for r in rows if r["scene"] == scene]
         out += ["", "### %s" % title, "", "Error: %s. Base: %s." % (
