@@ -327,7 +327,7 @@ void FluidSolver::newton_loop(NonlinearReport& rep) {
       } catch (const SolverError& e) {
         throw SolverError(std::string("linear solve failed at nonlinear iteration ") + std::to_string(rep.iterations + 1) +
                           ": " + e.what() +
-                          (pressure_pin_ < 0 && bc_.pressure.empty()
+                          (std::string(e.what()).find("singular") == std::string::npos
                                ? ""
                                : "; a singular Jacobian means an undetermined velocity or pressure (check the boundary "
                                  "conditions)"));

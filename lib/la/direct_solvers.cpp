@@ -13,6 +13,8 @@ namespace fracfsi {
 namespace {
 
 using la_detail::Stopwatch;
+using UmfpackMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, SuiteSparse_long>;
+using UmfpackLU = Eigen::UmfPackLU<UmfpackMatrix>;
 
 // Common part: keeps A for the residual, runs checks after each solve.
 template <class Backend>
@@ -22,9 +24,8 @@ class DirectSolver : public LinearSolver {
 
   void factorize(const SparseMatrix& A) override {
     if (!try_factorize(A))
-      throw SolverError(info_.method + ": factorization failed (matrix singular" +
-                        std::string(is_cholmod() ? " or not positive definite" : "") + ", n = " +
-                        std::to_string(A.rows()) + ")");
+      throw SolverError(info_.method + ": factorization failed (" + failure(backend_) + ", n = " +
+                        std::to_string(A.rows()) + ", " + std::to_string(A.nonZeros()) + " nonzeros)");
   }
 
   bool try_factorize(const SparseMatrix& A) {
@@ -33,7 +34,7 @@ class DirectSolver : public LinearSolver {
     A_ = A;
     A_.makeCompressed();
     configure(backend_);
-    backend_.compute(A_);
+    compute(backend_, A_);
     info_.setup_seconds = sw.seconds();
     ok_ = backend_.info() == Eigen::Success;
     return ok_;
@@ -58,23 +59,40 @@ class DirectSolver : public LinearSolver {
   SolveInfo info() const override { return info_; }
 
  private:
-  static constexpr bool is_cholmod() {
-    return !std::is_same<Backend, Eigen::UmfPackLU<SparseMatrix>>::value;
-  }
   static void configure(Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>& s) {
     s.cholmod().print = 0;  // "not positive definite" is reported through SolverError instead
   }
-  static void configure(Eigen::UmfPackLU<SparseMatrix>&) {}
+  static void configure(UmfpackLU&) {}
+  void compute(Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>& s, const SparseMatrix& A) { s.compute(A); }
+  // UMFPACK's long-index variant (umfpack_dl): the int one cannot address the LU factors of 3D
+  // systems beyond about 1e5 unknowns and fails there with "out of memory".
+  void compute(UmfpackLU& s, const SparseMatrix& A) {
+    A_long_ = A;
+    s.compute(A_long_);
+  }
+  static std::string failure(const Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>&) {
+    return "matrix singular or not positive definite";
+  }
+  // UMFPACK's status (umfpack.h): the singular-matrix warning, or an error such as out of memory
+  static std::string failure(const UmfpackLU& s) {
+    if (s.info() == Eigen::InvalidInput) return "symbolic analysis failed: invalid matrix";
+    switch (s.umfpackFactorizeReturncode()) {
+      case UMFPACK_WARNING_singular_matrix: return "matrix singular: an exactly zero pivot";
+      case UMFPACK_ERROR_out_of_memory: return "out of memory in the numeric factorisation";
+      default: return "UMFPACK status " + std::to_string(s.umfpackFactorizeReturncode());
+    }
+  }
 
   SolverOptions opt_;
   SparseMatrix A_;
+  UmfpackMatrix A_long_;  // UMFPACK's copy of A with long indices (empty for CHOLMOD)
   Backend backend_;
   SolveInfo info_;
   bool ok_ = false;
 };
 
 using Cholmod = DirectSolver<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>>;
-using Umfpack = DirectSolver<Eigen::UmfPackLU<SparseMatrix>>;
+using Umfpack = DirectSolver<UmfpackLU>;
 
 }  // namespace
 

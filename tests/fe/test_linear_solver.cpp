@@ -120,6 +120,14 @@ TEST(LinearSolver, SingularMatrixThrows) {
   EXPECT_THROW(solve_linear(Z, Vector::Ones(16), "cholmod"), SolverError);
   EXPECT_THROW(solve_linear(Z, Vector::Ones(16), "umfpack"), SolverError);
   EXPECT_THROW(solve_linear(Z, Vector::Ones(16), "auto"), SolverError);
+  // the diagnosis names UMFPACK's status: a zero pivot, not (as in a 3D solve beyond the int variant's
+  // reach, which failed with "out of memory") any failure of the factorisation
+  try {
+    make_solver("umfpack")->factorize(Z);
+    ADD_FAILURE() << "no SolverError";
+  } catch (const SolverError& e) {
+    EXPECT_NE(std::string(e.what()).find("matrix singular: an exactly zero pivot"), std::string::npos) << e.what();
+  }
 }
 
 TEST(LinearSolver, BadInput) {
