@@ -72,13 +72,22 @@ void petsc_finalize(int exit_code) {
 #endif
 }
 
+#ifdef FRACFSI_HAVE_PETSC
+namespace {
+// MPI_Comm_rank / MPI_Comm_size of the world, `serial` before PETSc is up (initialising it under mpirun).
+int world(int (*query)(MPI_Comm, int*), int serial) {
+  if (!petsc_initialized() && launched_parallel() && !finalized) petsc_initialize();
+  if (!petsc_initialized()) return serial;
+  int v = serial;
+  query(PETSC_COMM_WORLD, &v);
+  return v;
+}
+}  // namespace
+#endif
+
 int mpi_rank() {
 #ifdef FRACFSI_HAVE_PETSC
-  if (!petsc_initialized() && launched_parallel() && !finalized) petsc_initialize();
-  if (!petsc_initialized()) return 0;
-  int r = 0;
-  MPI_Comm_rank(PETSC_COMM_WORLD, &r);
-  return r;
+  return world(MPI_Comm_rank, 0);
 #else
   return 0;
 #endif
@@ -86,11 +95,7 @@ int mpi_rank() {
 
 int mpi_size() {
 #ifdef FRACFSI_HAVE_PETSC
-  if (!petsc_initialized() && launched_parallel() && !finalized) petsc_initialize();
-  if (!petsc_initialized()) return 1;
-  int s = 1;
-  MPI_Comm_size(PETSC_COMM_WORLD, &s);
-  return s;
+  return world(MPI_Comm_size, 1);
 #else
   return 1;
 #endif

@@ -4,6 +4,7 @@
 
 #include "base/error.hpp"
 #include "la/linear_solver.hpp"
+#include "la/petsc_solver.hpp"
 
 using namespace fracfsi;
 
@@ -68,6 +69,7 @@ TEST(LinearSolver, SpdSystem) {
   check_solves(A, "bicgstab", "bicgstab");
   check_solves(A, "gmres", "gmres");
   check_solves(A, "auto", "auto(cholmod)");
+  if (have_petsc_solver()) check_solves(A, "petsc", "petsc(cg+gamg");
 }
 
 TEST(LinearSolver, UnsymmetricSystem) {
@@ -76,6 +78,7 @@ TEST(LinearSolver, UnsymmetricSystem) {
   check_solves(A, "bicgstab", "bicgstab");
   check_solves(A, "gmres", "gmres");
   check_solves(A, "auto", "auto(umfpack)");
+  if (have_petsc_solver()) check_solves(A, "petsc", "petsc(gmres+bjacobi");
   // Cholesky reads one triangle only: the factorization fails or the backward-error check catches
   // the misuse
   for (double c : {0.5, 2.0}) {
@@ -132,6 +135,9 @@ TEST(LinearSolver, SingularMatrixThrows) {
 
 TEST(LinearSolver, BadInput) {
   EXPECT_THROW(make_solver("petsc-someday"), std::invalid_argument);
+  if (!have_petsc_solver()) {  // the kind exists only in a PETSc build
+    EXPECT_THROW(make_solver("petsc"), std::invalid_argument);
+  }
   SparseMatrix R(3, 4);
   EXPECT_THROW(make_solver("umfpack")->factorize(R), SolverError);
   SparseMatrix A = grid_operator(3, 0.0);
