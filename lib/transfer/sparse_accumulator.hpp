@@ -1,7 +1,9 @@
 // Accumulates (row, col, value) contributions into a CSR matrix: one short list of (col, value)
 // per row, duplicates summed on the fly (a linear scan: the rows of the transfer operators hold a
-// few dozen entries), sorted into CSR once at the end. No triplet buffer, no repeated sparse sums:
-// the assembly loop stays in cache (bench/transfer).
+// few dozen entries), sorted into CSR row by row. No triplet buffer, no repeated sparse sums: the
+// assembly loop stays in cache (bench/transfer). With stream_rows(), each row goes to the CSR
+// arrays as soon as its last block is merged and the rows before it are out: only the rows of the
+// front are alive (freed row memory is reused; docs/transfer.md, "Assembly loop").
 #pragma once
 
 #include <Eigen/Sparse>
@@ -16,7 +18,16 @@ namespace fracfsi {
 
 class SparseAccumulator {
  public:
-  SparseAccumulator(Index rows, Index cols) : rows_(std::size_t(rows)), cols_(cols) {}
+  SparseAccumulator(Index rows, Index cols) : rows_(std::size_t(rows)), cols_(cols), out_(rows, cols) {}
+  // Streaming: blocks[r] = how many block_begin/block_end calls will name row r. A row is
+  // written to CSR once its count reaches 0 and every row before it is written; add() must not
+  // touch a written row. Without it, all rows are written by finish().
+  void stream_rows(std::vector<int> blocks) {
+    blocks_ = std::move(blocks);
+    left_ = blocks_;
+    for (int b : blocks_) blocks_all_ += std::size_t(b);
+    emit_ready();
+  }
   void add(Index r, Index c, double v) {
     auto& row = rows_[std::size_t(r)];
     for (auto& e : row)
@@ -66,34 +77,53 @@ class SparseAccumulator {
         }
       }
       for (const auto& e : row) rpos_[std::size_t(e.first)] = -1;
+      if (!left_.empty()) --left_[std::size_t(brows_[k])];
     }
+    if (!left_.empty()) emit_ready();
   }
   CsrMatrix finish() {
-    std::size_t nnz = 0;
-    for (const auto& row : rows_) nnz += row.size();
-    CsrMatrix m(Index(rows_.size()), cols_);  // filled in place: no second copy of the arrays
-    m.resizeNonZeros(Index(nnz));
-    auto* outer = m.outerIndexPtr();
-    auto* inner = m.innerIndexPtr();
-    double* values = m.valuePtr();
-    std::size_t k = 0;
-    outer[0] = 0;
-    for (std::size_t r = 0; r < rows_.size(); ++r) {
-      auto& row = rows_[r];
-      std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-      for (const auto& [c, v] : row) {
-        inner[k] = c;
-        values[k++] = v;
-      }
-      outer[r + 1] = decltype(outer[0])(k);
-      std::vector<std::pair<Index, double>>().swap(row);
-    }
+    std::size_t rest = 0;  // the rows still here: their exact size
+    for (std::size_t r = next_; r < rows_.size(); ++r) rest += rows_[r].size();
+    auto& d = out_.data();
+    d.reserve(Index(rest));  // no-op when the capacity suffices
+    while (next_ < rows_.size()) emit(next_++);
+    CsrMatrix m;
+    m.swap(out_);
     return m;
   }
 
  private:
+  // Writes row r (sorted) after the last written row and frees its list.
+  void emit(std::size_t r) {
+    auto& row = rows_[r];
+    std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    auto& d = out_.data();
+    const std::size_t s = std::size_t(d.size()), need = s + row.size();
+    if (!blocks_.empty()) blocks_out_ += std::size_t(blocks_[r]);
+    if (need > std::size_t(d.allocatedSize())) {
+      // Streaming: the entries per block of the written rows extrapolated to all blocks, +1/4, at
+      // least twice the size. A large array is mapped, not touched: the unused tail costs no memory.
+      const double est = blocks_out_ > 0 ? 1.25 * double(need) * double(blocks_all_) / double(blocks_out_) : 0;
+      d.reserve(Index(std::max(2 * need, std::size_t(est)) - s));
+    }
+    d.resize(Index(need));
+    auto* inner = d.indexPtr() + s;
+    double* values = d.valuePtr() + s;
+    for (const auto& [c, v] : row) *inner++ = c, *values++ = v;
+    out_.outerIndexPtr()[r + 1] = std::int64_t(need);
+    std::vector<std::pair<Index, double>>().swap(row);
+  }
+  void emit_ready() {
+    while (next_ < rows_.size() && left_[next_] <= 0) emit(next_++);
+  }
+
   std::vector<std::vector<std::pair<Index, double>>> rows_;
   Index cols_;
+  CsrMatrix out_;                // rows [0, next_) written
+  std::size_t next_ = 0;
+  // streaming (empty: not streaming): blocks per row, still to come per row, all, of written rows
+  std::vector<int> blocks_, left_;
+  std::size_t blocks_all_ = 0, blocks_out_ = 0;
   // block state: column -> block column / row position marks (-1 = none), the block itself
   std::vector<int> bpos_, rpos_;
   Index brows_[kMaxBlockRows] = {};

@@ -86,6 +86,15 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
   // read per phase of each destination cell (intersect all candidates, then assemble), not per pair.
   using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCellNodes, kMaxCellNodes>;
   SparseAccumulator Bacc(nW, nV), Dacc(nW, nW);
+  {  // every destination cell merges one block into B and one into D: rows stream out when done
+    std::vector<int> blocks(std::size_t(nW), 0);
+    for (Index wc : wcells) {
+      const CellRef w = cell_ref(dst, wc);
+      for (int k = 0; k < nodes_per_cell(w.block->type); ++k) ++blocks[std::size_t(w.block->conn(w.row, k))];
+    }
+    Bacc.stream_rows(blocks);
+    Dacc.stream_rows(std::move(blocks));
+  }
   Eigen::VectorXd cov = Eigen::VectorXd::Zero(nW), lumped = Eigen::VectorXd::Zero(nW);
   SourceCellCache cache(src);
   std::unique_ptr<geom::CellPieces3> wp3;
@@ -164,7 +173,11 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
     grid.query(geom::cell_box(dst, *w.block, w.row), cand);
     auto ti = Clock::now();
     op.stats.seconds_search += std::chrono::duration<double>(ti - ts).count();
-    if (cand.empty()) continue;
+    if (cand.empty()) {  // an empty block: B's rows of E are done
+      Bacc.block_begin(wnodes, nw);
+      Bacc.block_end();
+      continue;
+    }
 
     // 2a. Exact intersection of every candidate pair as simplices. Coinciding cells integrate in
     // the reference coordinates of E instead (quadrature points): exact also for non-affine Q1 cells.
