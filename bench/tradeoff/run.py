@@ -114,7 +114,7 @@ def tables(rows, total_s):
                                             "%s | %s | %.2f | %.0f | %d" % (r["label"], pct(r["error"]), r["wall_s"], r["peak_mib"], r["nodes"])))
     out = ["%s; %d runs, %.0f s (%.1f min) of sweep wall time on this machine (load %.1f at the end)." % (
         time.strftime("%Y-%m-%d"), len(rows), total_s, total_s / 60, os.getloadavg()[0]), "",
-        "### Recommended settings (the cheapest run reaching each accuracy; within 50 %% of the fastest, the "
+        "### Recommended settings (the cheapest run reaching each accuracy; within 50 % of the fastest, the "
         "one closest to the base)", ""] + rec
     for scene, base, title in SCENES:
         rs = [r for r in rows if r["scene"] == scene]
