@@ -37,7 +37,6 @@ WIDTH        ?= 0.001
 COARSE_CELLS ?= 50,5,25
 LEVELS       ?= 2
 H_FLUID      ?= 5e-5
-LINEAR_SOLVER ?= gmres-bilu0
 else
 WIDTH        ?= 0.0004
 COARSE_CELLS ?= 50,2,25
