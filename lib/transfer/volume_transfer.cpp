@@ -77,24 +77,37 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
 
   // 1. Cells of the two volumes and the search structure over the source cells.
   auto t0 = Clock::now();
-  const std::vector<Index> vcells = selected_cells(src, opt.src_region, "source");
+  std::vector<Index> vcells = selected_cells(src, opt.src_region, "source");
   const std::vector<Index> wcells = selected_cells(dst, opt.dst_region, "destination");
-  const geom::BucketGrid grid(geom::cell_boxes(src, vcells));
+  // Blocks per row of B and D (every destination cell merges one block into each), and the box
+  // of the destination volume: source cells whose padded box misses it are never candidates,
+  // so the grid holds only the others (a background mesh larger than W stays out of the search).
+  std::vector<int> blocks(std::size_t(nW), 0);
+  geom::Aabb wbox;
+  for (Index wc : wcells) {
+    const CellRef w = cell_ref(dst, wc);
+    for (int k = 0; k < nodes_per_cell(w.block->type); ++k) ++blocks[std::size_t(w.block->conn(w.row, k))];
+    wbox.add(geom::cell_box(dst, *w.block, w.row));
+  }
+  std::vector<geom::Aabb> vboxes;
+  {
+    std::size_t kept = 0;
+    for (Index vc : vcells) {
+      const CellRef v = cell_ref(src, vc);
+      const geom::Aabb b = geom::cell_box(src, *v.block, v.row);
+      if (geom::overlaps(b.padded(geom::kSearchPad), wbox)) vcells[kept++] = vc, vboxes.push_back(b);
+    }
+    vcells.resize(kept);
+  }
+  const geom::BucketGrid grid(std::move(vboxes));
   op.stats.seconds_search += seconds_since(t0);
 
   // 2. Per destination cell: dual coefficients, D, candidates, intersections, B. The clock is
   // read per phase of each destination cell (intersect all candidates, then assemble), not per pair.
   using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCellNodes, kMaxCellNodes>;
   SparseAccumulator Bacc(nW, nV), Dacc(nW, nW);
-  {  // every destination cell merges one block into B and one into D: rows stream out when done
-    std::vector<int> blocks(std::size_t(nW), 0);
-    for (Index wc : wcells) {
-      const CellRef w = cell_ref(dst, wc);
-      for (int k = 0; k < nodes_per_cell(w.block->type); ++k) ++blocks[std::size_t(w.block->conn(w.row, k))];
-    }
-    Bacc.stream_rows(blocks);
-    Dacc.stream_rows(std::move(blocks));
-  }
+  Bacc.stream_rows(blocks);  // rows stream out to CSR when their last destination cell is done
+  Dacc.stream_rows(std::move(blocks));
   Eigen::VectorXd cov = Eigen::VectorXd::Zero(nW), lumped = Eigen::VectorXd::Zero(nW);
   SourceCellCache cache(src);
   std::unique_ptr<geom::CellPieces3> wp3;
