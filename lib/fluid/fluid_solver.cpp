@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "base/error.hpp"
+#include "base/format.hpp"
 #include "fe/assembly.hpp"
 #include "fe/dirichlet.hpp"
 #include "fe/geometry.hpp"
@@ -21,12 +22,7 @@ constexpr double kSolidReactionEps = 1e-4;
 
 namespace {
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
-}
+std::string fmt(double v) { return format_number(v); }
 
 double inf_norm(const Vector& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "base/error.hpp"
+#include "base/format.hpp"
 #include "mesh/quality.hpp"
 #include "solid/bodies.hpp"
 
@@ -14,12 +15,7 @@ namespace fracfsi {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(3);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return format_number(v); }
 
 std::vector<Index> named_boundary_nodes(const Mesh& m, const std::string& name) {
   std::set<Index> nodes;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "base/error.hpp"
+#include "base/format.hpp"
 
 #ifdef FRACFSI_HAVE_TOML11
 #include <toml.hpp>
@@ -17,11 +18,7 @@ namespace fracfsi {
 #ifdef FRACFSI_HAVE_TOML11
 namespace {
 
-std::string number_text(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string number_text(double v) { return format_number(v, 17); }
 
 struct Reader {
   std::string path;

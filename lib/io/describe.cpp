@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "base/error.hpp"
+#include "base/format.hpp"
 #include "io/mesh_io.hpp"
 #include "io/operator_io.hpp"
 #include "mesh/quality.hpp"
@@ -16,11 +17,7 @@ namespace fracfsi {
 
 namespace {
 
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
+std::string num(double v) { return format_number(v, 6); }
 
 void describe_mesh(std::ostringstream& o, const Mesh& m) {
   o << "Mesh: " << m.dim << "D, " << m.num_points() << " points, " << m.num_cells() << " cells, " << m.num_facets()

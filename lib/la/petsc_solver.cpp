@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "base/error.hpp"
+#include "base/format.hpp"
 #include "base/parallel.hpp"
 #include "la/solver_checks.hpp"
 
@@ -16,11 +17,7 @@ namespace fracfsi {
 
 namespace {
 
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3g", v);
-  return b;
-}
+std::string num(double v) { return format_number(v); }
 
 void check(PetscErrorCode ierr, const char* what) {
   if (ierr != 0) throw SolverError(std::string("petsc: ") + what + " failed (PETSc error " + std::to_string(ierr) + ")");
