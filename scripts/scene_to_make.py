@@ -186,6 +186,18 @@ def variables(scene, pipeline):
         if x is not None:
             v.append((var, conv(x)))
 
+    # the same variable from the same key in every pipeline
+    for var, dotted in (("APERTURE", "geometry.aperture"),
+                        ("H_FRACTURE", "resolution.h_fracture"),
+                        ("H_FAR", "resolution.h_far"),
+                        ("LEVELS", "resolution.levels"),
+                        ("REFINE_THRESHOLD", "resolution.refine_threshold"),
+                        ("DENSITY", "materials.fluid.density"),
+                        ("VISCOSITY", "materials.fluid.viscosity"),
+                        ("COUPLING", "coupling.kind"),
+                        ("PENALTY", "coupling.penalty"),
+                        ("SOLID_STABILIZATION", "coupling.solid_stabilization")):
+        put(var, dotted)
     if pipeline == "rough3":
         put("SURFACE", "geometry.fracture.size", csv)
         put("GRID", "geometry.fracture.grid", csv)
@@ -195,23 +207,13 @@ def variables(scene, pipeline):
         put("FRACTAL", "geometry.fracture.fractal_dimension")
         put("ANISOTROPY", "geometry.fracture.anisotropy")
         put("SEED", "geometry.fracture.seed")
-        put("APERTURE", "geometry.aperture")
         put("BOX", "geometry.box", csv)
-        put("H_FRACTURE", "resolution.h_fracture")
-        put("H_FAR", "resolution.h_far")
         put("FLUID_CELLS", "resolution.fluid_cells", csv)
-        put("LEVELS", "resolution.levels")
-        put("REFINE_THRESHOLD", "resolution.refine_threshold")
         put("STEPS", "load.steps")
         put("CLOSURE", "load.closure")
         put("YOUNG", "materials.solid.young")
         put("POISSON", "materials.solid.poisson")
-        put("DENSITY", "materials.fluid.density")
-        put("VISCOSITY", "materials.fluid.viscosity")
-        put("COUPLING", "coupling.kind")
-        put("PENALTY", "coupling.penalty")
         put("THRESHOLD", "coupling.indicator_threshold")
-        put("SOLID_STABILIZATION", "coupling.solid_stabilization")
         put("TOLERANCE", "coupling.tolerance")
         put("MAX_ITERATIONS", "coupling.max_iterations")
         p = get(scene, "fluid.pressure", {})
@@ -237,22 +239,12 @@ def variables(scene, pipeline):
         if box is not None:
             names = ("LENGTH", "HEIGHT") if len(box) == 2 else ("LENGTH", "WIDTH", "HEIGHT")
             v += [(n, fmt(x)) for n, x in zip(names, box)]
-        put("APERTURE", "geometry.aperture")
         put("XI", "geometry.intersection_x")
         ang = get(scene, "geometry.branch_angles")
         if ang is not None:
             v += [("ANGLE_UP", fmt(ang[0])), ("ANGLE_LOW", fmt(ang[1]))]
-        put("H_FRACTURE", "resolution.h_fracture")
-        put("H_FAR", "resolution.h_far")
         put("H_FLUID", "resolution.h_fluid")
         put("COARSE_CELLS", "resolution.fluid_cells", csv)
-        put("LEVELS", "resolution.levels")
-        put("REFINE_THRESHOLD", "resolution.refine_threshold")
-        put("DENSITY", "materials.fluid.density")
-        put("VISCOSITY", "materials.fluid.viscosity")
-        put("COUPLING", "coupling.kind")
-        put("SOLID_STABILIZATION", "coupling.solid_stabilization")
-        put("PENALTY", "coupling.penalty")
         put("INDICATOR_THRESHOLD", "coupling.indicator_threshold")
         put("INDICATOR", "coupling.indicator")
         put("LINEAR_SOLVER", "fluid.linear_solver")

@@ -28,38 +28,19 @@ import time
 import h5py
 import numpy as np
 
-BIN = os.environ.get("FRACFSI_BIN", "build/bin")
-SRC = os.environ.get("FRACFSI_SOURCE", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
-TMP = os.path.join(os.environ.get("FRACFSI_TMP", "/tmp"), "model_decisions")
-os.makedirs(TMP, exist_ok=True)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from fsi_test_util import SRC, check, decisions, finish, scratch  # noqa: E402,F401
+import fsi_test_util  # noqa: E402
+
+tmp = scratch("model_decisions")
 L, H, MU, RHO = 0.01, 0.005, 1e-3, 1000.0
 PLATE = (0.004, 0.0005)
-failures = []
 savings = []
 
 
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what, flush=True)
-    if not ok:
-        failures.append(what)
-
-
-def tmp(name):
-    return os.path.join(TMP, name)
-
-
 def run(tool, *args, expect=0):
-    cmd = [os.path.join(BIN, tool)] + [str(a) for a in args]
-    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
-    if expect is not None and r.returncode != expect:
-        sys.exit("%s exited %d (expected %d)\n%s\n%s" % (" ".join(cmd), r.returncode, expect, r.stdout, r.stderr))
-    return r
-
-
-def decisions(path):
-    with h5py.File(path, "r") as f:
-        d = [x.decode() if isinstance(x, bytes) else str(x) for x in f.attrs.get("model_decisions", [])]
-    return {x.split(": ", 1)[0]: x.split(": ", 1)[1] for x in d}
+    """BIN/tool with exactly these arguments (the calls here say --quiet themselves)."""
+    return fsi_test_util.run(tool, *args, expect=expect, quiet=False)
 
 
 def attr(path, name):
@@ -260,8 +241,7 @@ def main():
     print("\ntime saved by each decision (wall_time_s of the outputs, best of two runs):")
     for s in savings:
         print("  " + s)
-    if failures:
-        sys.exit("%d failure(s): %s" % (len(failures), "; ".join(failures)))
+    finish()
 
 
 if __name__ == "__main__":

@@ -6,41 +6,19 @@ the command line win; [load.displace] times --load).
 
 Env: FRACFSI_BIN, FRACFSI_SOURCE, FRACFSI_TMP."""
 import os
-import subprocess
 import sys
 
 import h5py
 
-BIN = os.path.abspath(os.environ.get("FRACFSI_BIN", "build/bin"))
-SRC = os.path.abspath(os.environ.get("FRACFSI_SOURCE", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")))
-TMP = os.path.abspath(os.path.join(os.environ.get("FRACFSI_TMP", "/tmp"), "scene_file"))
-os.makedirs(TMP, exist_ok=True)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import fsi_test_util  # noqa: E402
+from fsi_test_util import check, decisions, finish, scratch, sh  # noqa: E402
+
+BIN = os.path.abspath(fsi_test_util.BIN)
+SRC = os.path.abspath(fsi_test_util.SRC)
+tmp = scratch("scene_file")
 PY = "/usr/bin/python3"
 S2M = os.path.join(SRC, "scripts", "scene_to_make.py")
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what, flush=True)
-    if not ok:
-        failures.append(what)
-
-
-def tmp(name):
-    return os.path.join(TMP, name)
-
-
-def sh(cmd, expect=0, cwd=None):
-    r = subprocess.run(cmd, capture_output=True, text=True, cwd=cwd, timeout=120)
-    if expect is not None and r.returncode != expect:
-        sys.exit("%s exited %d (expected %d)\n%s\n%s" % (" ".join(cmd), r.returncode, expect, r.stdout, r.stderr))
-    return r
-
-
-def decisions(path):
-    with h5py.File(path, "r") as f:
-        d = [x.decode() if isinstance(x, bytes) else str(x) for x in f.attrs.get("model_decisions", [])]
-    return {x.split(": ", 1)[0]: x.split(": ", 1)[1] for x in d}
 
 
 def write(name, text):
@@ -174,8 +152,7 @@ def main():
     test_scene_to_make()
     test_rough3_include()
     test_fsi_step_scene()
-    if failures:
-        sys.exit("%d failure(s): %s" % (len(failures), "; ".join(failures)))
+    finish()
 
 
 if __name__ == "__main__":
