@@ -112,4 +112,65 @@ double mpi_max(double v) {
   return v;
 }
 
+void mpi_barrier() {
+#ifdef FRACFSI_HAVE_PETSC
+  if (mpi_size() > 1) MPI_Barrier(PETSC_COMM_WORLD);
+#endif
+}
+
+void mpi_sum(double* data, std::size_t n) {
+#ifdef FRACFSI_HAVE_PETSC
+  if (mpi_size() > 1 && n > 0) MPI_Allreduce(MPI_IN_PLACE, data, int(n), MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD);
+#else
+  (void)data, (void)n;
+#endif
+}
+
+double mpi_sum(double v) {
+  mpi_sum(&v, 1);
+  return v;
+}
+
+namespace {
+template <class T>
+std::vector<T> allgather(const std::vector<T>& local, [[maybe_unused]] int mpi_type) {
+#ifdef FRACFSI_HAVE_PETSC
+  const int size = mpi_size();
+  if (size > 1) {
+    const MPI_Datatype type = mpi_type == 0 ? MPI_DOUBLE : MPI_LONG_LONG;
+    int n = int(local.size());
+    std::vector<int> counts(static_cast<std::size_t>(size)), displs(static_cast<std::size_t>(size), 0);
+    MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, PETSC_COMM_WORLD);
+    for (int r = 1; r < size; ++r) displs[std::size_t(r)] = displs[std::size_t(r) - 1] + counts[std::size_t(r) - 1];
+    std::vector<T> all(std::size_t(displs.back() + counts.back()));
+    MPI_Allgatherv(local.data(), n, type, all.data(), counts.data(), displs.data(), type, PETSC_COMM_WORLD);
+    return all;
+  }
+#endif
+  return local;
+}
+}  // namespace
+
+std::vector<double> mpi_allgather(const std::vector<double>& local) { return allgather(local, 0); }
+std::vector<long long> mpi_allgather(const std::vector<long long>& local) { return allgather(local, 1); }
+
+void mpi_broadcast(std::string& s, [[maybe_unused]] int root) {
+#ifdef FRACFSI_HAVE_PETSC
+  if (mpi_size() > 1) {
+    unsigned long long n = s.size();
+    MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG_LONG, root, PETSC_COMM_WORLD);
+    s.resize(std::size_t(n));
+    if (n) MPI_Bcast(s.data(), int(n), MPI_CHAR, root, PETSC_COMM_WORLD);
+  }
+#endif
+}
+
+void mpi_broadcast(double* data, std::size_t n, [[maybe_unused]] int root) {
+#ifdef FRACFSI_HAVE_PETSC
+  if (mpi_size() > 1 && n > 0) MPI_Bcast(data, int(n), MPI_DOUBLE, root, PETSC_COMM_WORLD);
+#else
+  (void)data, (void)n;
+#endif
+}
+
 }  // namespace fracfsi

@@ -3,6 +3,7 @@
 // mpirun or given PETSc options, otherwise on the first "petsc" solver; finalised at exit.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -25,5 +26,17 @@ int mpi_rank();
 int mpi_size();
 // The maximum of v over the ranks (v itself on one rank): decisions taken from timings stay collective.
 double mpi_max(double v);
+
+// Collectives on MPI_COMM_WORLD; on one rank (or without PETSc) they return at once / copy.
+void mpi_barrier();
+// data[i] = sum over the ranks of data[i], in place, on every rank.
+void mpi_sum(double* data, std::size_t n);
+double mpi_sum(double v);
+// Every rank's `local` concatenated in rank order, on every rank.
+std::vector<double> mpi_allgather(const std::vector<double>& local);
+std::vector<long long> mpi_allgather(const std::vector<long long>& local);
+// Rank `root`'s value on every rank.
+void mpi_broadcast(std::string& s, int root = 0);
+void mpi_broadcast(double* data, std::size_t n, int root = 0);
 
 }  // namespace fracfsi
