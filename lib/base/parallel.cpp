@@ -173,4 +173,19 @@ void mpi_broadcast(double* data, std::size_t n, [[maybe_unused]] int root) {
 #endif
 }
 
+void mpi_broadcast(std::int64_t* data, std::size_t n, [[maybe_unused]] int root) {
+#ifdef FRACFSI_HAVE_PETSC
+  if (mpi_size() > 1 && n > 0) MPI_Bcast(data, int(n), MPI_INT64_T, root, PETSC_COMM_WORLD);
+#else
+  (void)data, (void)n;
+#endif
+}
+
+#ifdef FRACFSI_HAVE_PETSC
+MPI_Comm mpi_world_comm() {
+  mpi_size();  // initialises PETSc under mpirun
+  return PETSC_COMM_WORLD;
+}
+#endif
+
 }  // namespace fracfsi

@@ -4,8 +4,19 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
+
+#ifdef FRACFSI_HAVE_PETSC
+#ifndef OMPI_SKIP_MPICXX
+#define OMPI_SKIP_MPICXX 1  // MPI's C API only, as petscsys.h and hdf5.h include it
+#endif
+#ifndef MPICH_SKIP_MPICXX
+#define MPICH_SKIP_MPICXX 1
+#endif
+#include <mpi.h>
+#endif
 
 namespace fracfsi {
 
@@ -38,5 +49,12 @@ std::vector<long long> mpi_allgather(const std::vector<long long>& local);
 // Rank `root`'s value on every rank.
 void mpi_broadcast(std::string& s, int root = 0);
 void mpi_broadcast(double* data, std::size_t n, int root = 0);
+
+// Rank `root`'s integers on every rank (the int64 attributes of parallel HDF5 output).
+void mpi_broadcast(std::int64_t* data, std::size_t n, int root = 0);
+#ifdef FRACFSI_HAVE_PETSC
+// The communicator of the ranks (PETSC_COMM_WORLD) for HDF5's mpio driver (lib/io/h5file.cpp).
+MPI_Comm mpi_world_comm();
+#endif
 
 }  // namespace fracfsi

@@ -4,8 +4,15 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 
 #include "base/error.hpp"
+#include "base/parallel.hpp"
+
+// Parallel HDF5 (the mpio driver) with the PETSc build, which links libhdf5-openmpi (docs/scale.md).
+#if defined(FRACFSI_HAVE_PETSC) && defined(H5_HAVE_PARALLEL)
+#define FRACFSI_PARALLEL_HDF5 1
+#endif
 
 namespace fracfsi::h5 {
 
@@ -57,24 +64,42 @@ File File::create(const std::string& path) {
   return File(id, path);
 }
 
-File File::create_in_memory(const std::string& path) {
+File File::create_parallel(const std::string& path) {
+#ifdef FRACFSI_PARALLEL_HDF5
   Plist fapl(H5Pcreate(H5P_FILE_ACCESS));
-  H5Pset_fapl_core(fapl.id, 1 << 20, 0);
+  H5Pset_fapl_mpio(fapl.id, mpi_world_comm(), MPI_INFO_NULL);
   hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id);
-  if (id < 0) throw InputError(path + ": cannot create in-memory HDF5 file");
-  return File(id, path);
+  if (id < 0) throw InputError(path + ": cannot create HDF5 file");
+  return File(id, path, true, "mpio, " + std::to_string(mpi_size()) + " ranks");
+#else
+  throw InputError(path + ": this fracfsi was built without parallel HDF5");
+#endif
 }
 
-File::File(File&& o) noexcept : id_(o.id_), path_(std::move(o.path_)) { o.id_ = -1; }
+File::File(File&& o) noexcept
+    : id_(o.id_), path_(std::move(o.path_)), parallel_(o.parallel_), driver_(std::move(o.driver_)) {
+  o.id_ = -1;
+}
 File& File::operator=(File&& o) noexcept {
   std::swap(id_, o.id_);
   std::swap(path_, o.path_);
+  std::swap(parallel_, o.parallel_);
+  std::swap(driver_, o.driver_);
   return *this;
 }
 File::~File() { close(); }
 void File::close() {
   if (id_ >= 0) H5Fclose(id_);
   id_ = -1;
+}
+void File::abandon() {
+  if (!parallel_) close();
+  id_ = -1;
+}
+
+RowSlice my_rows(std::int64_t rows) {
+  const std::int64_t ranks = mpi_size(), r = mpi_rank(), base = rows / ranks, extra = rows % ranks;
+  return {r * base + std::min(r, extra), base + (r < extra ? 1 : 0)};
 }
 
 std::string File::where(const std::string& obj) const { return path_ + ": " + obj + ": "; }
@@ -137,8 +162,11 @@ static void parent_groups(File& f, const std::string& ds) {
   if (slash != std::string::npos && slash > 0) f.make_groups(ds.substr(0, slash));
 }
 
-static void write_any(File& f, const std::string& ds, hid_t memtype, hid_t filetype, const void* data,
-                      std::int64_t rows, std::int64_t cols) {
+// Rows [first, first + count) of dataset `ds` (rows, cols) from `mine`; the whole dataset when serial.
+static void write_any(File& f, const std::string& ds, hid_t memtype, hid_t filetype, const void* mine,
+                      std::int64_t rows, std::int64_t cols, std::int64_t first, std::int64_t count) {
+  if (first < 0 || count < 0 || first + count > rows || (!f.parallel() && count != rows))
+    throw InputError(f.where(ds) + "row slice outside the dataset");
   parent_groups(f, ds);
   hsize_t dims[2] = {hsize_t(rows), hsize_t(cols)};
   Space space(H5Screate_simple(cols > 0 ? 2 : 1, dims, nullptr));
@@ -155,16 +183,46 @@ static void write_any(File& f, const std::string& ds, hid_t memtype, hid_t filet
   if (H5Lexists(f.id(), ds.c_str(), H5P_DEFAULT) > 0) H5Ldelete(f.id(), ds.c_str(), H5P_DEFAULT);
   hid_t d = H5Dcreate2(f.id(), ds.c_str(), filetype, space.id, H5P_DEFAULT, dcpl.id, H5P_DEFAULT);
   if (d < 0) throw InputError(f.where(ds) + "cannot create dataset");
-  herr_t st = n > 0 ? H5Dwrite(d, memtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) : 0;
+  herr_t st = 0;
+  if (n > 0 && !f.parallel()) {
+    st = H5Dwrite(d, memtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, mine);
+  } else if (n > 0) {
+#ifdef FRACFSI_PARALLEL_HDF5
+    // Collective, as the compressed (chunked) datasets need; a rank without rows selects none.
+    const hsize_t c = hsize_t(std::max<std::int64_t>(cols, 1));
+    hsize_t start[2] = {hsize_t(first), 0}, mdims[2] = {hsize_t(std::max<std::int64_t>(count, 1)), c},
+            cnt[2] = {hsize_t(count), c};
+    Space mem(H5Screate_simple(cols > 0 ? 2 : 1, mdims, nullptr));
+    if (count > 0) {
+      H5Sselect_hyperslab(space.id, H5S_SELECT_SET, start, nullptr, cnt, nullptr);
+    } else {
+      H5Sselect_none(space.id);
+      H5Sselect_none(mem.id);
+    }
+    Plist dxpl(H5Pcreate(H5P_DATASET_XFER));
+    H5Pset_dxpl_mpio(dxpl.id, H5FD_MPIO_COLLECTIVE);
+    st = H5Dwrite(d, memtype, mem.id, space.id, dxpl.id, mine);
+#endif
+  }
   H5Dclose(d);
   if (st < 0) throw InputError(f.where(ds) + "cannot write dataset");
 }
 
+void File::write_rows(const std::string& ds, const double* mine, std::int64_t rows, std::int64_t cols,
+                      std::int64_t first, std::int64_t count) {
+  write_any(*this, ds, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, mine, rows, cols, first, count);
+}
+void File::write_rows(const std::string& ds, const std::int64_t* mine, std::int64_t rows, std::int64_t cols,
+                      std::int64_t first, std::int64_t count) {
+  write_any(*this, ds, H5T_NATIVE_INT64, H5T_STD_I64LE, mine, rows, cols, first, count);
+}
 void File::write(const std::string& ds, const double* data, std::int64_t rows, std::int64_t cols) {
-  write_any(*this, ds, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, data, rows, cols);
+  const RowSlice s = parallel_ ? my_rows(rows) : RowSlice{0, rows};
+  write_rows(ds, data + s.first * std::max<std::int64_t>(cols, 1), rows, cols, s.first, s.count);
 }
 void File::write(const std::string& ds, const std::int64_t* data, std::int64_t rows, std::int64_t cols) {
-  write_any(*this, ds, H5T_NATIVE_INT64, H5T_STD_I64LE, data, rows, cols);
+  const RowSlice s = parallel_ ? my_rows(rows) : RowSlice{0, rows};
+  write_rows(ds, data + s.first * std::max<std::int64_t>(cols, 1), rows, cols, s.first, s.count);
 }
 
 std::vector<std::int64_t> File::shape(const std::string& ds) const {
@@ -234,7 +292,10 @@ static void put_attr(File& f, const std::string& obj, const std::string& name, h
   if (a.id < 0 || (n > 0 && H5Awrite(a.id, memtype, data) < 0)) throw InputError(f.where(obj) + "cannot write attribute " + name);
 }
 
-void File::set_attr(const std::string& obj, const std::string& name, const std::string& value) {
+// Attribute values must agree on the ranks of a parallel file (timings do not): rank 0's.
+void File::set_attr(const std::string& obj, const std::string& name, const std::string& value0) {
+  std::string value = value0;
+  if (parallel_) mpi_broadcast(value);
   // variable-length UTF-8: h5py returns str, not bytes
   Type t(H5Tcopy(H5T_C_S1));
   H5Tset_size(t.id, H5T_VARIABLE);
@@ -243,18 +304,38 @@ void File::set_attr(const std::string& obj, const std::string& name, const std::
   put_attr(*this, obj, name, t.id, t.id, &p, 1, true);
 }
 void File::set_attr(const std::string& obj, const std::string& name, double value) {
+  if (parallel_) mpi_broadcast(&value, 1);
   put_attr(*this, obj, name, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, &value, 1, true);
 }
 void File::set_attr(const std::string& obj, const std::string& name, std::int64_t value) {
+  if (parallel_) mpi_broadcast(&value, 1);
   put_attr(*this, obj, name, H5T_NATIVE_INT64, H5T_STD_I64LE, &value, 1, true);
 }
-void File::set_attr(const std::string& obj, const std::string& name, const std::vector<std::int64_t>& v) {
+// Rank 0's vector on every rank (its size first).
+template <class T>
+static std::vector<T> rank0(const std::vector<T>& v0) {
+  std::vector<T> v = v0;
+  std::int64_t n = std::int64_t(v.size());
+  mpi_broadcast(&n, 1);
+  v.resize(std::size_t(n));
+  if constexpr (std::is_same_v<T, std::string>) {
+    for (auto& s : v) mpi_broadcast(s);
+  } else {
+    mpi_broadcast(v.data(), v.size());
+  }
+  return v;
+}
+
+void File::set_attr(const std::string& obj, const std::string& name, const std::vector<std::int64_t>& v0) {
+  const auto v = parallel_ ? rank0(v0) : v0;
   put_attr(*this, obj, name, H5T_NATIVE_INT64, H5T_STD_I64LE, v.data(), v.size(), false);
 }
-void File::set_attr(const std::string& obj, const std::string& name, const std::vector<double>& v) {
+void File::set_attr(const std::string& obj, const std::string& name, const std::vector<double>& v0) {
+  const auto v = parallel_ ? rank0(v0) : v0;
   put_attr(*this, obj, name, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, v.data(), v.size(), false);
 }
-void File::set_attr(const std::string& obj, const std::string& name, const std::vector<std::string>& v) {
+void File::set_attr(const std::string& obj, const std::string& name, const std::vector<std::string>& v0) {
+  const auto v = parallel_ ? rank0(v0) : v0;
   // variable-length UTF-8 strings: h5py reads them as a list of str
   Type t(H5Tcopy(H5T_C_S1));
   H5Tset_size(t.id, H5T_VARIABLE);

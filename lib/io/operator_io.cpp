@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "base/error.hpp"
+#include "base/parallel.hpp"
 #include "mesh/mesh.hpp"
 
 namespace fracfsi {
@@ -52,8 +53,10 @@ CsrMatrix read_operator(const h5::File& f, const std::string& name) {
 
 std::vector<std::string> operator_names(const h5::File& f) { return f.children("/operators"); }
 
-void write_result(h5::File& f, const std::string& name, const std::vector<double>& v, const std::string& units,
+void write_result(h5::File& f, const std::string& name, const std::vector<double>& v0, const std::string& units,
                   const std::string& root) {
+  std::vector<double> v = v0;
+  if (f.parallel()) mpi_broadcast(v.data(), v.size());  // rank 0's: timings differ by rank (docs/scale.md)
   for (double x : v)
     if (!std::isfinite(x)) throw SolverError("result '" + name + "' is NaN or Inf; refusing to write it");
   const std::string ds = root + "/results/" + name;

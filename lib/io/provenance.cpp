@@ -40,6 +40,7 @@ void write_provenance(h5::File& f, const Provenance& p) {
   }
   f.set_attr("/", "wall_time_s", wall_seconds());
   f.set_attr("/", "peak_rss_bytes", std::int64_t(peak_rss_bytes()));
+  f.set_attr("/", "hdf5_driver", f.driver());  // the writer: "sec2", or "mpio, N ranks" (docs/scale.md)
 }
 
 }  // namespace fracfsi

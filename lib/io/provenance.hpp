@@ -1,6 +1,6 @@
 // Provenance on the root group of every output (docs/hdf5-layout.md): fracfsi_version, tool,
-// command, created, inputs with SHA-256, wall_time_s, peak_rss_bytes, and an NCO-style `history`
-// (newest line first, followed by the histories of the inputs) that accumulates along a pipeline.
+// command, created, inputs with SHA-256, wall_time_s, peak_rss_bytes, hdf5_driver, and an NCO-style
+// `history` (newest line first, followed by the histories of the inputs) that accumulates along a pipeline.
 #pragma once
 
 #include <map>
