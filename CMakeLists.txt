@@ -48,6 +48,8 @@ find_library(COLAMD_LIB colamd REQUIRED)
 find_library(SSCONFIG_LIB suitesparseconfig REQUIRED)
 # Optimised BLAS: link OpenBLAS explicitly (reference BLAS makes CHOLMOD ~3x slower).
 find_library(OPENBLAS_LIB NAMES openblas REQUIRED)
+# METIS (Debian libmetis-dev): the mesh partition of the MPI runs (lib/mesh/partition.cpp).
+find_library(METIS_LIB metis REQUIRED)
 find_library(GMSH_LIB gmsh REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 find_package(CGAL QUIET)
@@ -61,7 +63,7 @@ target_include_directories(fracfsi SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(fracfsi PUBLIC FRACFSI_VERSION="${PROJECT_VERSION}"
                                           FRACFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(fracfsi PUBLIC Eigen3::Eigen ${HDF5_C_LIBRARIES} ${CHOLMOD_LIB} ${UMFPACK_LIB}
-                                     ${AMD_LIB} ${COLAMD_LIB} ${SSCONFIG_LIB} ${OPENBLAS_LIB} ${GMSH_LIB})
+                                     ${AMD_LIB} ${COLAMD_LIB} ${SSCONFIG_LIB} ${OPENBLAS_LIB} ${GMSH_LIB} ${METIS_LIB})
 # Scene files (fsi-step --scene, docs/scene-file.md): toml11, header-only (Debian libtoml11-dev);
 # only lib/fsi/scene_file.cpp sees it. Without it the build has no --scene.
 find_path(TOML11_INCLUDE_DIR toml.hpp)
@@ -73,7 +75,8 @@ else()
 endif()
 if(FRACFSI_HAVE_PETSC)
   target_link_libraries(fracfsi PUBLIC PkgConfig::PETSC MPI::MPI_C)
-  target_compile_definitions(fracfsi PUBLIC FRACFSI_HAVE_PETSC=1)
+  # OMPI_SKIP_MPICXX: headers that include mpi.h must not pull in the (unlinked) MPI C++ bindings
+  target_compile_definitions(fracfsi PUBLIC FRACFSI_HAVE_PETSC=1 OMPI_SKIP_MPICXX=1)
 endif()
 if(CGAL_FOUND)
   target_link_libraries(fracfsi PUBLIC CGAL::CGAL)

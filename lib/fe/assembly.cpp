@@ -86,6 +86,14 @@ std::vector<ElementSet> cell_sets(const Mesh& mesh, const std::string& region) {
   return group_by_block(mesh, mesh.cells, it->second, false);
 }
 
+std::vector<ElementSet> part_cell_sets(const Mesh& mesh, const std::vector<int>& cell_part, int part) {
+  if (Index(cell_part.size()) != mesh.num_cells()) throw std::invalid_argument("part_cell_sets: one part per cell");
+  std::vector<Index> ids;
+  for (Index id = 0; id < Index(cell_part.size()); ++id)
+    if (cell_part[size_t(id)] == part) ids.push_back(id);
+  return group_by_block(mesh, mesh.cells, ids, false);
+}
+
 std::vector<ElementSet> boundary_sets(const Mesh& mesh, const std::string& boundary) {
   const auto it = mesh.boundaries.find(boundary);
   if (it == mesh.boundaries.end()) throw InputError("mesh has no boundary '" + boundary + "'");

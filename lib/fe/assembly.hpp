@@ -35,6 +35,8 @@ using CellVisitor = std::function<void(const ElementValues& ev)>;
 
 // Cells of dimension mesh.dim (all, or of a region; InputError if the region is unknown), by block.
 std::vector<ElementSet> cell_sets(const Mesh& mesh, const std::string& region = "");
+// The volume cells whose cell_part (by global cell id, mesh/partition.hpp) is `part`.
+std::vector<ElementSet> part_cell_sets(const Mesh& mesh, const std::vector<int>& cell_part, int part);
 // Facets of mesh.boundaries[name] (InputError if unknown), by facet block.
 std::vector<ElementSet> boundary_sets(const Mesh& mesh, const std::string& boundary);
 

@@ -1,5 +1,6 @@
 #include "fe/hanging_constraints.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -69,6 +70,8 @@ void DofConstraints::close() {
     if (pass > static_cast<Index>(lines_.size()))
       throw InputError("constraints form a cycle (a hanging node constrained to itself through its masters)");
   }
+  constrained_.assign(lines_.empty() ? 0 : size_t(lines_.rbegin()->first) + 1, 0);
+  for (const auto& [dof, line] : lines_) constrained_[size_t(dof)] = 1;
   closed_ = true;
 }
 
@@ -167,6 +170,62 @@ void DofConstraints::distribute(Vector& x, bool homogeneous) const {
     for (const auto& [m, w] : l.entries) v += w * x[m];
     x[d] = v;
   }
+}
+
+void DofConstraints::add_condensed_element_matrix(SparseMatrix& A, const std::vector<Index>& dofs,
+                                                  const Eigen::MatrixXd& Ke) const {
+  require_closed("add_condensed_element_matrix");
+  if (!A.isCompressed()) throw std::logic_error("add_condensed_element_matrix: matrix must be compressed");
+  const Index n = Index(dofs.size());
+  auto line = [&](Index dof) -> const Line* {
+    return size_t(dof) < constrained_.size() && constrained_[size_t(dof)] ? &lines_.at(dof) : nullptr;
+  };
+  // The (dof, weight) pairs each local dof stands for: itself if free, its masters if constrained.
+  thread_local std::vector<std::pair<Index, double>> ex;
+  thread_local std::vector<Index> start;
+  ex.clear(), start.assign(size_t(n) + 1, 0);
+  double diag_sum = 0, all_sum = 0;
+  Index free = 0;
+  for (Index i = 0; i < n; ++i) {
+    const double dii = std::abs(Ke(i, i));
+    all_sum += dii;
+    if (const Line* l = line(dofs[size_t(i)])) ex.insert(ex.end(), l->entries.begin(), l->entries.end());
+    else ex.emplace_back(dofs[size_t(i)], 1.0), diag_sum += dii, ++free;
+    start[size_t(i) + 1] = Index(ex.size());
+  }
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  double* val = A.valuePtr();
+  auto add = [&](Index r, Index c, double v) {
+    const int* begin = inner + outer[c];
+    const int* end = inner + outer[c + 1];
+    const int* it = std::lower_bound(begin, end, static_cast<int>(r));
+    if (it == end || *it != r) throw std::logic_error("add_condensed_element_matrix: entry not in the sparsity pattern");
+    val[it - inner] += v;
+  };
+  for (Index j = 0; j < n; ++j)
+    for (Index b = start[size_t(j)]; b < start[size_t(j) + 1]; ++b)
+      for (Index i = 0; i < n; ++i)
+        for (Index a = start[size_t(i)]; a < start[size_t(i) + 1]; ++a)
+          add(ex[size_t(a)].first, ex[size_t(b)].first, ex[size_t(a)].second * ex[size_t(b)].second * Ke(i, j));
+  const double s = free > 0 && diag_sum > 0 ? diag_sum / double(free) : (all_sum > 0 ? all_sum / double(n) : 1.0);
+  for (Index i = 0; i < n; ++i)
+    if (line(dofs[size_t(i)])) add(dofs[size_t(i)], dofs[size_t(i)], s);
+}
+
+std::vector<std::vector<Index>> DofConstraints::node_masters(Index num_nodes, int components) const {
+  require_closed("node_masters");
+  std::vector<std::vector<Index>> m(static_cast<size_t>(num_nodes));
+  for (const auto& [d, l] : lines_) {
+    auto& v = m[size_t(d / components)];
+    for (const auto& [dof, w] : l.entries)
+      if (dof / components != d / components) v.push_back(dof / components);
+  }
+  for (auto& v : m) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  }
+  return m;
 }
 
 }  // namespace fracfsi

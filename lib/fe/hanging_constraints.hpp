@@ -14,6 +14,8 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "la/types.hpp"
 #include "mesh/mesh.hpp"
 
@@ -51,8 +53,18 @@ class DofConstraints {
   // x_c = sum w x_m (+ g unless homogeneous) for every constrained dof.
   void distribute(Vector& x, bool homogeneous = false) const;
 
+  // Element-wise condensation for distributed assembly, homogeneous (deal.II's AffineConstraints::
+  // distribute_local_to_global): A += P_e^T Ke P_e, plus, for every constrained dof of the element,
+  // the mean |diagonal| of Ke over its free dofs on A's diagonal, so that the sum over the elements
+  // is P^T A P + S_c with S_c > 0 whatever the partition. A's pattern: sparsity_pattern with
+  // node_masters(); a missing entry is std::logic_error.
+  void add_condensed_element_matrix(SparseMatrix& A, const std::vector<Index>& dofs, const Eigen::MatrixXd& Ke) const;
+  // For each of num_nodes nodes (dof = node * components + comp), the master nodes of its dofs' lines.
+  std::vector<std::vector<Index>> node_masters(Index num_nodes, int components) const;
+
  private:
   std::map<Index, Line> lines_;
+  std::vector<char> constrained_;  // flag by dof up to the largest constrained one (close())
   bool closed_ = true;
   void require_closed(const char* who) const;
 };

@@ -6,23 +6,30 @@
 
 namespace fracfsi {
 
-SparseMatrix sparsity_pattern(Index num_nodes, int components, const std::vector<ElementSet>& sets) {
+SparseMatrix sparsity_pattern(Index num_nodes, int components, const std::vector<ElementSet>& sets,
+                              const std::vector<std::vector<Index>>* node_masters) {
   if (components < 1) throw std::invalid_argument("sparsity_pattern: components must be >= 1");
+  if (node_masters && Index(node_masters->size()) != num_nodes)
+    throw std::invalid_argument("sparsity_pattern: node_masters must have one list per node");
+  // f(q) for every node q an element's node p stands for: p itself and its masters
+  auto for_node = [&](Index p, auto&& f) {
+    if (p < 0 || p >= num_nodes) throw std::out_of_range("sparsity_pattern: node id out of range");
+    f(p);
+    if (node_masters)
+      for (Index m : (*node_masters)[size_t(p)]) f(m);
+  };
   // node -> elements (CSR), elements numbered consecutively over the sets
   std::vector<Index> count(num_nodes + 1, 0);
   for (const ElementSet& s : sets)
     for (Index r : s.rows)
-      for (Index a = 0; a < s.block->conn.cols(); ++a) {
-        const Index p = s.block->conn(r, a);
-        if (p < 0 || p >= num_nodes) throw std::out_of_range("sparsity_pattern: node id out of range");
-        ++count[p + 1];
-      }
+      for (Index a = 0; a < s.block->conn.cols(); ++a) for_node(s.block->conn(r, a), [&](Index q) { ++count[q + 1]; });
   for (Index p = 0; p < num_nodes; ++p) count[p + 1] += count[p];
   std::vector<std::pair<int, Index>> elems(count[num_nodes]);  // (set, row)
   std::vector<Index> fill(count.begin(), count.end() - 1);
   for (int k = 0; k < static_cast<int>(sets.size()); ++k)
     for (Index r : sets[k].rows)
-      for (Index a = 0; a < sets[k].block->conn.cols(); ++a) elems[fill[sets[k].block->conn(r, a)]++] = {k, r};
+      for (Index a = 0; a < sets[k].block->conn.cols(); ++a)
+        for_node(sets[k].block->conn(r, a), [&](Index q) { elems[fill[q]++] = {k, r}; });
 
   // neighbours of each node (sorted, unique)
   std::vector<Index> nbr_start(num_nodes + 1, 0), nbr;
@@ -31,7 +38,7 @@ SparseMatrix sparsity_pattern(Index num_nodes, int components, const std::vector
     tmp.clear();
     for (Index e = count[p]; e < count[p + 1]; ++e) {
       const CellBlock& b = *sets[elems[e].first].block;
-      for (Index a = 0; a < b.conn.cols(); ++a) tmp.push_back(b.conn(elems[e].second, a));
+      for (Index a = 0; a < b.conn.cols(); ++a) for_node(b.conn(elems[e].second, a), [&](Index q) { tmp.push_back(q); });
     }
     std::sort(tmp.begin(), tmp.end());
     tmp.erase(std::unique(tmp.begin(), tmp.end()), tmp.end());

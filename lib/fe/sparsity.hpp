@@ -18,7 +18,11 @@ struct ElementSet {
 
 // Compressed, sorted, column-major pattern (all values 0) of size (num_nodes*components)^2 coupling
 // every pair of dofs of nodes that share an element; includes every diagonal entry of used nodes.
-SparseMatrix sparsity_pattern(Index num_nodes, int components, const std::vector<ElementSet>& sets);
+// With node_masters (size num_nodes; empty lists for free nodes), node p of an element stands for p
+// and its master nodes: the pattern of P^T A P for constraints eliminated element by element
+// (DofConstraints::add_condensed_element_matrix).
+SparseMatrix sparsity_pattern(Index num_nodes, int components, const std::vector<ElementSet>& sets,
+                              const std::vector<std::vector<Index>>* node_masters = nullptr);
 
 // Global dofs of element `row` of `block`, local order a * components + comp.
 void element_dofs(const CellBlock& block, Index row, int components, std::vector<Index>& dofs);

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "base/error.hpp"
+#include "base/parallel.hpp"
 #include "base/format.hpp"
 #include "fe/assembly.hpp"
 #include "fe/dirichlet.hpp"
@@ -46,7 +47,15 @@ void FluidSolver::setup() {
   ndofs_ = mesh_.num_points() * c;
   AssemblyOptions ao;
   ao.components = c;
-  pattern_ = sparsity_pattern(mesh_, ao);
+  distributed_ = prm_.linear_solver == "petsc";
+  local_sets_ = cell_sets(mesh_);
+  if (distributed_) {
+    partition_ = partition_mesh(mesh_, mpi_size());
+    local_sets_ = part_cell_sets(mesh_, partition_.cell_part, mpi_rank());
+    if (partition_.parts > 1) decide("partition", partition_.describe() + "; each rank assembles its cells");
+  } else {
+    pattern_ = sparsity_pattern(mesh_, ao);
+  }
   orientation_ = facet_orientation(mesh_);
 
   // Neumann data: traction -p n (eq_bc_f_nm) on the pressure boundaries.
@@ -125,6 +134,10 @@ void FluidSolver::setup() {
   step_ = 0;
   build_constraints(0.0);
   constraints_.distribute(x_);
+  if (distributed_) {  // the constraints' fill is fixed by setup (only their values change later)
+    const auto masters = constraints_.node_masters(mesh_.num_points(), c);
+    pattern_ = sparsity_pattern(mesh_.num_points(), c, local_sets_, &masters);
+  }
   setup_done_ = true;
 }
 
@@ -198,7 +211,7 @@ void FluidSolver::assemble(const Vector& x, bool matrix, bool picard, bool with_
   Eigen::MatrixXd Ke;
   std::vector<Index> dofs;
   const Eigen::MatrixXd G = prm_.viscous_reconstruction ? projected_gradient(x) : Eigen::MatrixXd();
-  for (const ElementSet& set : cell_sets(mesh_)) {
+  for (const ElementSet& set : local_sets_) {
     ElementValues ev(mesh_, *set.block, prm_.quadrature_order);
     const int nn = ev.num_nodes();
     st.v.resize(nn, d), st.v_old.resize(nn, d), st.v_old2.resize(nn, d), st.p.resize(nn);
@@ -235,9 +248,11 @@ void FluidSolver::assemble(const Vector& x, bool matrix, bool picard, bool with_
       ns_element(ev, s, st, Fe, matrix ? &Ke : nullptr);
       element_dofs(*set.block, r, c, dofs);
       add_element_vector(R, dofs, Fe);
-      if (matrix) add_element_matrix(*J, dofs, Ke);
+      if (matrix && distributed_) constraints_.add_condensed_element_matrix(*J, dofs, Ke);
+      else if (matrix) add_element_matrix(*J, dofs, Ke);
     }
   }
+  if (distributed_) mpi_sum(R.data(), size_t(R.size()));
   R -= neumann_;
   // Penalty P_f = eps^-1 I M_f (lumped) and the Uzawa multiplier (eq_coupling_weak).
   if (with_coupling && coupling_ && coupling_->in.kind != CouplingKind::Multiplier)
@@ -247,7 +262,10 @@ void FluidSolver::assemble(const Vector& x, bool matrix, bool picard, bool with_
       for (int i = 0; i < d; ++i) {
         const Index dof = k * c + i;
         R[dof] += kap * (x[dof] - coupling_->target(Index(r), i)) + coupling_->uzawa(Index(r), i);
-        if (matrix) J->coeffRef(int(dof), int(dof)) += kap;
+        if (matrix && distributed_ && partition_.node_part[size_t(k)] == mpi_rank())
+          constraints_.add_condensed_element_matrix(*J, {dof}, Eigen::MatrixXd::Constant(1, 1, kap));
+        else if (matrix && !distributed_)
+          J->coeffRef(int(dof), int(dof)) += kap;
       }
     }
 }
@@ -289,6 +307,7 @@ void FluidSolver::newton_loop(NonlinearReport& rep) {
   const Index nn = mesh_.num_points();
   SolverOptions so;
   so.tolerance = prm_.linear_tolerance;
+  if (distributed_ && partition_.parts > 1) so.node_rank = partition_.node_part;
   std::string chosen;
   auto solver = make_fluid_linear_solver(prm_.linear_solver, dim_, long(nn), so, &chosen);
   Vector R, Rt, xt;
@@ -314,11 +333,13 @@ void FluidSolver::newton_loop(NonlinearReport& rep) {
       assemble(x_, true, use_picard, true, &J, R);
       rep.seconds_assembly += sa.seconds();
       Vector b = -R;
-      constraints_.condense(J, b, true);
+      if (distributed_) b = constraints_.condense_vector(b);  // J is condensed element by element
+      else constraints_.condense(J, b, true);
       la_detail::Stopwatch sl;
       Vector dx;
       try {
-        solver->factorize(J);
+        if (distributed_) solver->factorize_partial(J);
+        else solver->factorize(J);
         dx = solver->solve(b);
       } catch (const SolverError& e) {
         throw SolverError(std::string("linear solve failed at nonlinear iteration ") + std::to_string(rep.iterations + 1) +

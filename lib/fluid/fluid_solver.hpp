@@ -23,7 +23,9 @@
 #include "fe/hanging_constraints.hpp"
 #include "fluid/fluid_problem.hpp"
 #include "fluid/fsi_coupling.hpp"
+#include "fe/sparsity.hpp"
 #include "la/linear_solver.hpp"
+#include "mesh/partition.hpp"
 #include "mesh/mesh.hpp"
 
 namespace fracfsi {
@@ -99,7 +101,12 @@ class FluidSolver {
   FluidBoundaryConditions bc_;
   int dim_ = 0;
   Index ndofs_ = 0;
-  SparseMatrix pattern_;
+  SparseMatrix pattern_;           // distributed_: this rank's cells, constraints eliminated per element
+  // Distributed assembly (--linear-solver petsc, docs/scale.md): each rank assembles the cells of
+  // its METIS part, the matrix is summed by the solver, the residual over the ranks.
+  bool distributed_ = false;
+  MeshPartition partition_;
+  std::vector<ElementSet> local_sets_;
   Vector neumann_;                 // int h . w over the pressure boundaries
   std::vector<double> orientation_;
   DofConstraints constraints_;

@@ -40,6 +40,9 @@ struct SolverOptions {
   // preconditioned residual and stops "successfully" on singular systems); 0 disables the check
   double residual_check_factor = 100;
   int block_size = 1;  // dofs per node, interleaved (petsc: MatSetBlockSize, rows split by whole nodes)
+  // petsc: the rank owning each node (block of block_size rows), e.g. a METIS partition; empty =
+  // contiguous ranges of whole nodes
+  std::vector<int> node_rank;
 };
 
 class LinearSolver {
@@ -50,6 +53,11 @@ class LinearSolver {
   virtual void factorize(const SparseMatrix& A) = 0;
   virtual Vector solve(const Vector& b) = 0;
   virtual SolveInfo info() const = 0;
+  // Distributed assembly (docs/scale.md): every rank passes the contributions of its own elements
+  // (global numbering, same size as A); the solver sums them over the ranks. b of solve() is the
+  // whole right-hand side on every rank, and so is the solution. Kinds without it: only one rank.
+  virtual bool supports_partial() const { return false; }
+  virtual void factorize_partial(const SparseMatrix& local) { factorize(local); }
 };
 
 // Throws std::invalid_argument for an unknown kind.

@@ -1,5 +1,6 @@
 #include "la/petsc_solver.hpp"
 
+#include <cstdint>
 #include <cstdio>
 
 #include "base/error.hpp"
@@ -23,64 +24,85 @@ void check(PetscErrorCode ierr, const char* what) {
   if (ierr != 0) throw SolverError(std::string("petsc: ") + what + " failed (PETSc error " + std::to_string(ierr) + ")");
 }
 
+// Symmetric to rounding with a positive diagonal on every row that has entries (a rank's partial
+// matrix leaves the rows of other ranks' elements empty), the same answer on every rank.
+bool partial_looks_spd(const SparseMatrix& A) {
+  bool ok = A.rows() == A.cols();
+  for (int j = 0; ok && j < A.outerSize(); ++j)
+    if (A.outerIndexPtr()[j + 1] > A.outerIndexPtr()[j] && !(A.coeff(j, j) > 0)) ok = false;
+  if (ok) {
+    const SparseMatrix At = A.transpose();
+    ok = (A - At).norm() <= 1e-12 * A.norm();
+  }
+  return mpi_max(ok ? 0.0 : 1.0) == 0.0;
+}
+
+// FNV-1a over the pattern arrays: a changed pattern needs a new COO preallocation.
+std::uint64_t pattern_hash(const SparseMatrix& A) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const int* p, Eigen::Index n) {
+    for (Eigen::Index k = 0; k < n; ++k) h = (h ^ std::uint64_t(std::uint32_t(p[k]))) * 1099511628211ull;
+  };
+  mix(A.outerIndexPtr(), A.outerSize() + 1);
+  mix(A.innerIndexPtr(), A.nonZeros());
+  return h;
+}
+
 class PetscSolver : public LinearSolver {
  public:
   explicit PetscSolver(const SolverOptions& opt) : opt_(opt) {}
   ~PetscSolver() override { destroy(); }
 
+  bool supports_partial() const override { return true; }
+
+  // Replicated matrix: every rank holds the whole A and inserts its own rows (CSR preallocation).
   void factorize(const SparseMatrix& A) override {
     la_detail::Stopwatch sw;
     la_detail::check_matrix(A, "petsc");
     petsc_initialize();
-    destroy_matrix();
-    A_ = A;
-    const PetscInt n = PetscInt(A.rows());
-    const int bs = opt_.block_size > 1 && n % opt_.block_size == 0 ? opt_.block_size : 1;
-    // contiguous rows of whole nodes: rank r owns nodes [r*q + min(r, m), ...) of q = nb/size, m = nb%size
-    const int size = mpi_size(), rank = mpi_rank();
-    const PetscInt nb = n / bs, q = nb / size, m = nb % size;
-    rstart_ = bs * (rank * q + std::min<PetscInt>(rank, m));
-    const PetscInt nloc = bs * (q + (rank < m ? 1 : 0));
-    const Eigen::SparseMatrix<double, Eigen::RowMajor, int> R = A.middleRows(rstart_, nloc);
-    std::vector<PetscInt> ia(std::size_t(nloc) + 1), ja(std::size_t(R.nonZeros()));
-    std::vector<PetscScalar> va(ja.size());
-    for (PetscInt i = 0, k = 0; i < nloc; ++i) {
-      ia[std::size_t(i)] = k;
-      for (Eigen::SparseMatrix<double, Eigen::RowMajor, int>::InnerIterator it(R, int(i)); it; ++it, ++k)
-        ja[std::size_t(k)] = it.col(), va[std::size_t(k)] = it.value();
+    layout(A.rows());
+    const bool spd = la_detail::looks_spd(A);
+    if (!permuted_) {
+      destroy_matrix();
+      const Eigen::SparseMatrix<double, Eigen::RowMajor, int> R = A.middleRows(rstart_, nloc_);
+      std::vector<PetscInt> ia(std::size_t(nloc_) + 1), ja(std::size_t(R.nonZeros()));
+      std::vector<PetscScalar> va(ja.size());
+      for (PetscInt i = 0, k = 0; i < nloc_; ++i) {
+        ia[std::size_t(i)] = k;
+        for (Eigen::SparseMatrix<double, Eigen::RowMajor, int>::InnerIterator it(R, int(i)); it; ++it, ++k)
+          ja[std::size_t(k)] = it.col(), va[std::size_t(k)] = it.value();
+      }
+      ia[std::size_t(nloc_)] = PetscInt(R.nonZeros());
+      create_matrix();
+      check(MatSeqAIJSetPreallocationCSR(M_, ia.data(), ja.data(), va.data()), "MatSeqAIJSetPreallocationCSR");
+      check(MatMPIAIJSetPreallocationCSR(M_, ia.data(), ja.data(), va.data()), "MatMPIAIJSetPreallocationCSR");
+    } else {  // a node partition: the owned rows in the permuted numbering, as COO
+      SparseMatrix own = A;
+      own.prune([&](const Eigen::Index& row, const Eigen::Index&, const double&) { return owned(row); });
+      set_coo(own);
     }
-    ia[std::size_t(nloc)] = PetscInt(R.nonZeros());
-    check(MatCreate(PETSC_COMM_WORLD, &M_), "MatCreate");
-    check(MatSetSizes(M_, nloc, nloc, n, n), "MatSetSizes");
-    check(MatSetType(M_, MATAIJ), "MatSetType");
-    check(MatSetBlockSize(M_, bs), "MatSetBlockSize");
-    check(MatSeqAIJSetPreallocationCSR(M_, ia.data(), ja.data(), va.data()), "MatSeqAIJSetPreallocationCSR");
-    check(MatMPIAIJSetPreallocationCSR(M_, ia.data(), ja.data(), va.data()), "MatMPIAIJSetPreallocationCSR");
-    check(MatCreateVecs(M_, &x_, &b_), "MatCreateVecs");
-    check(VecScatterCreateToAll(x_, &gather_, &xall_), "VecScatterCreateToAll");
-    if (!ksp_) create_ksp(la_detail::looks_spd(A));
-    check(KSPSetOperators(ksp_, M_, M_), "KSPSetOperators");
-    check(KSPSetUp(ksp_), "KSPSetUp (preconditioner)");
-    KSPType kt;
-    PCType pt;
-    PC pc;
-    KSPGetType(ksp_, &kt);
-    KSPGetPC(ksp_, &pc);
-    PCGetType(pc, &pt);
-    info_ = SolveInfo{};
-    info_.method = std::string("petsc(") + kt + "+" + pt + (size > 1 ? ", " + std::to_string(size) + " ranks" : "") + ")";
-    info_.setup_seconds = sw.seconds();
+    setup_ksp(spd, sw);
+  }
+
+  // Distributed assembly: the sum of the ranks' partial matrices (COO, off-rank entries moved by PETSc).
+  void factorize_partial(const SparseMatrix& local) override {
+    la_detail::Stopwatch sw;
+    la_detail::check_matrix(local, "petsc");
+    petsc_initialize();
+    layout(local.rows());
+    const bool spd = partial_looks_spd(local);
+    set_coo(local);
+    setup_ksp(spd, sw);
   }
 
   Vector solve(const Vector& b) override {
     if (!M_) throw SolverError("petsc: solve() without factorize()");
-    la_detail::check_rhs(A_, b, info_.method);
+    if (b.size() != n_) throw SolverError(info_.method + ": right-hand side of size " + std::to_string(b.size()) +
+                                          " for a matrix of size " + std::to_string(n_));
     la_detail::Stopwatch sw;
-    PetscInt lo, hi;
-    VecGetOwnershipRange(b_, &lo, &hi);
     PetscScalar* pb;
     VecGetArray(b_, &pb);
-    for (PetscInt i = lo; i < hi; ++i) pb[i - lo] = b[i];
+    for (PetscInt i = 0; i < nloc_; ++i) pb[i] = b[old_of_local(i)];
     VecRestoreArray(b_, &pb);
     check(KSPSolve(ksp_, b_, x_), "KSPSolve");
     KSPConvergedReason reason;
@@ -88,14 +110,20 @@ class PetscSolver : public LinearSolver {
     KSPGetConvergedReason(ksp_, &reason);
     KSPGetIterationNumber(ksp_, &its);
     info_.iterations = int(its);
+    // true residual |b - A x| / |b| on the distributed vectors
+    PetscReal nb = 0, nr = 0;
+    check(MatMult(M_, x_, r_), "MatMult");
+    check(VecAYPX(r_, -1.0, b_), "VecAYPX");
+    VecNorm(r_, NORM_2, &nr);
+    VecNorm(b_, NORM_2, &nb);
+    info_.residual = nb > 0 ? double(nr / nb) : double(nr);
     check(VecScatterBegin(gather_, x_, xall_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterBegin");
     check(VecScatterEnd(gather_, x_, xall_, INSERT_VALUES, SCATTER_FORWARD), "VecScatterEnd");
     Vector x(b.size());
     const PetscScalar* px;
     VecGetArrayRead(xall_, &px);
-    for (Eigen::Index i = 0; i < x.size(); ++i) x[i] = px[i];
+    for (Eigen::Index i = 0; i < x.size(); ++i) x[i] = px[new_of_old(i)];
     VecRestoreArrayRead(xall_, &px);
-    info_.residual = la_detail::relative_residual(A_, x, b);
     info_.seconds = sw.seconds();
     PetscReal rtol, atol, dtol;
     PetscInt maxit;
@@ -115,6 +143,95 @@ class PetscSolver : public LinearSolver {
   SolveInfo info() const override { return info_; }
 
  private:
+  // Rows of whole nodes per rank: contiguous ranges, or the nodes of opt_.node_rank renumbered rank
+  // by rank (perm_: node -> PETSc node, iperm_ its inverse).
+  void layout(Eigen::Index n) {
+    if (n == n_ && bs_ > 0) return;
+    n_ = PetscInt(n);
+    bs_ = opt_.block_size > 1 && n % opt_.block_size == 0 ? opt_.block_size : 1;
+    const int size = mpi_size(), rank = mpi_rank();
+    const PetscInt nb = n_ / bs_;
+    permuted_ = size > 1 && PetscInt(opt_.node_rank.size()) == nb;
+    if (size > 1 && !opt_.node_rank.empty() && !permuted_)
+      throw SolverError("petsc: node_rank has " + std::to_string(opt_.node_rank.size()) + " entries for " +
+                        std::to_string(nb) + " nodes");
+    if (permuted_) {
+      std::vector<PetscInt> first(std::size_t(size) + 1, 0);
+      for (int r : opt_.node_rank) {
+        if (r < 0 || r >= size) throw SolverError("petsc: node_rank names rank " + std::to_string(r));
+        ++first[std::size_t(r) + 1];
+      }
+      for (int r = 0; r < size; ++r) first[std::size_t(r) + 1] += first[std::size_t(r)];
+      perm_.resize(std::size_t(nb));
+      iperm_.resize(std::size_t(nb));
+      std::vector<PetscInt> next(first.begin(), first.end() - 1);
+      for (PetscInt k = 0; k < nb; ++k) {
+        const PetscInt p = next[std::size_t(opt_.node_rank[std::size_t(k)])]++;
+        perm_[std::size_t(k)] = p, iperm_[std::size_t(p)] = k;
+      }
+      rstart_ = bs_ * first[std::size_t(rank)];
+      nloc_ = bs_ * (first[std::size_t(rank) + 1] - first[std::size_t(rank)]);
+    } else {  // rank r owns nodes [r*q + min(r, m), ...) of q = nb/size, m = nb%size
+      const PetscInt q = nb / size, m = nb % size;
+      rstart_ = bs_ * (rank * q + std::min<PetscInt>(rank, m));
+      nloc_ = bs_ * (q + (rank < m ? 1 : 0));
+    }
+    destroy_matrix();
+    coo_hash_ = 0;
+  }
+  PetscInt new_of_old(Eigen::Index i) const {
+    return permuted_ ? bs_ * perm_[std::size_t(i / bs_)] + PetscInt(i % bs_) : PetscInt(i);
+  }
+  Eigen::Index old_of_local(PetscInt i) const {
+    const PetscInt g = rstart_ + i;
+    return permuted_ ? Eigen::Index(bs_ * iperm_[std::size_t(g / bs_)] + g % bs_) : Eigen::Index(g);
+  }
+  bool owned(Eigen::Index i) const {
+    const PetscInt g = new_of_old(i);
+    return g >= rstart_ && g < rstart_ + nloc_;
+  }
+  void create_matrix() {
+    check(MatCreate(PETSC_COMM_WORLD, &M_), "MatCreate");
+    check(MatSetSizes(M_, nloc_, nloc_, n_, n_), "MatSetSizes");
+    check(MatSetType(M_, MATAIJ), "MatSetType");
+    check(MatSetBlockSize(M_, bs_), "MatSetBlockSize");
+  }
+  // The matrix from this rank's entries (global numbering), summed over the ranks; the COO pattern
+  // is reused while the entries' pattern does not change (Newton steps).
+  void set_coo(const SparseMatrix& A) {
+    const std::uint64_t h = pattern_hash(A) ^ std::uint64_t(A.nonZeros());
+    if (!M_ || h != coo_hash_) {
+      destroy_matrix();
+      create_matrix();
+      std::vector<PetscInt> ci(std::size_t(A.nonZeros())), cj(ci.size());
+      for (int j = 0, k = 0; j < A.outerSize(); ++j)
+        for (SparseMatrix::InnerIterator it(A, j); it; ++it, ++k)
+          ci[std::size_t(k)] = new_of_old(it.row()), cj[std::size_t(k)] = new_of_old(j);
+      check(MatSetPreallocationCOO(M_, PetscCount(ci.size()), ci.data(), cj.data()), "MatSetPreallocationCOO");
+      coo_hash_ = h;
+    }
+    check(MatSetValuesCOO(M_, A.valuePtr(), INSERT_VALUES), "MatSetValuesCOO");
+  }
+  void setup_ksp(bool spd, const la_detail::Stopwatch& sw) {
+    if (!b_) {
+      check(MatCreateVecs(M_, &x_, &b_), "MatCreateVecs");
+      check(VecDuplicate(b_, &r_), "VecDuplicate");
+      check(VecScatterCreateToAll(x_, &gather_, &xall_), "VecScatterCreateToAll");
+    }
+    if (!ksp_) create_ksp(spd);
+    check(KSPSetOperators(ksp_, M_, M_), "KSPSetOperators");
+    check(KSPSetUp(ksp_), "KSPSetUp (preconditioner)");
+    KSPType kt;
+    PCType pt;
+    PC pc;
+    KSPGetType(ksp_, &kt);
+    KSPGetPC(ksp_, &pc);
+    PCGetType(pc, &pt);
+    const int size = mpi_size();
+    info_ = SolveInfo{};
+    info_.method = std::string("petsc(") + kt + "+" + pt + (size > 1 ? ", " + std::to_string(size) + " ranks" : "") + ")";
+    info_.setup_seconds = sw.seconds();
+  }
   // Defaults first, the options database last (KSPSetFromOptions) so that -ksp_*/-pc_* override them.
   void create_ksp(bool spd) {
     check(KSPCreate(PETSC_COMM_WORLD, &ksp_), "KSPCreate");
@@ -141,6 +258,7 @@ class PetscSolver : public LinearSolver {
     if (xall_) VecDestroy(&xall_);
     if (x_) VecDestroy(&x_);
     if (b_) VecDestroy(&b_);
+    if (r_) VecDestroy(&r_);
     if (M_) MatDestroy(&M_);
   }
   void destroy() {
@@ -149,12 +267,14 @@ class PetscSolver : public LinearSolver {
   }
 
   SolverOptions opt_;
-  SparseMatrix A_;
   Mat M_ = nullptr;
-  Vec x_ = nullptr, b_ = nullptr, xall_ = nullptr;
+  Vec x_ = nullptr, b_ = nullptr, r_ = nullptr, xall_ = nullptr;
   VecScatter gather_ = nullptr;
   KSP ksp_ = nullptr;
-  PetscInt rstart_ = 0;
+  PetscInt n_ = -1, bs_ = 0, rstart_ = 0, nloc_ = 0;
+  bool permuted_ = false;
+  std::vector<PetscInt> perm_, iperm_;
+  std::uint64_t coo_hash_ = 0;
   SolveInfo info_;
 };
 

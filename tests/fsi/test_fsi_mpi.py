@@ -1,0 +1,96 @@
+#!/usr/bin/python3
+"""solve-fluid and fsi-step under `mpirun -n 2` (docs/scale.md): distributed assembly (each rank its
+METIS part of the cells, hanging-node and coupling constraints eliminated element by element) gives
+the serial result.
+
+* solve-fluid, fictitious domain on a locally refined fluid mesh (hanging nodes): a plate in a
+  channel (Stokes, pressure drop), multiplier and penalty coupling. Serial with the default direct
+  solver against --linear-solver petsc on 1 and on 2 ranks: velocity and pressure agree to the
+  linear tolerance (asserted 1e-7 relative; GMRES at 1e-12); the 2-rank run records its partition.
+* fsi-step on the same scene with the elastic plate (penalty coupling): the coupled state from 2
+  ranks (petsc for the fluid and the solid steps) equals the serial one (default solvers) to the
+  coupling tolerance (asserted 1e-6 relative; coupling at 1e-10).
+
+Skipped when built without PETSc. Env: FRACFSI_BIN, FRACFSI_TMP, FRACFSI_PETSC, FRACFSI_MPIEXEC."""
+import os
+import sys
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from fsi_test_util import check, decisions, finish, run, scratch, sh  # noqa: E402
+
+tmp = scratch("fsi_mpi")
+BIN = os.environ.get("FRACFSI_BIN", "build/bin")
+MPIEXEC = os.environ.get("FRACFSI_MPIEXEC") or "mpirun"
+os.environ.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMP_NUM_THREADS="1")
+L, H, DP = 0.01, 0.005, 1.0
+FLUID = ["--pressure", "left=%g" % DP, "--pressure", "right=0", "--free-slip", "top,bottom", "--stokes"]
+PETSC = ["--linear-solver", "petsc", "--linear-tolerance", "1e-12"]
+
+
+def mpirun(tool, *args):
+    return sh([MPIEXEC, "-n", "2", "--oversubscribe", os.path.join(BIN, tool), "--quiet"] + list(args))
+
+
+def fields(path, *names):
+    with h5py.File(path, "r") as f:
+        return [f[n][()] for n in names]
+
+
+def rel(a, b):
+    return float(np.abs(a - b).max() / max(np.abs(b).max(), 1e-300))
+
+
+def main():
+    if os.environ.get("FRACFSI_PETSC", "OFF") != "ON":
+        print("skipped: built without PETSc")
+        return
+    # 1. Meshes: the channel (quadrilaterals), the plate (triangles), the channel refined twice
+    #    around the plate (hanging nodes), the transfer operator.
+    run("box-mesh", "--size", "%g,%g" % (L, H), "--cells", "20,10", "-o", tmp("coarse.h5"))
+    run("box-mesh", "--size", "0.004,0.0005", "--origin", "0.003,0.00225", "--cells", "24,4", "--simplex",
+        "-o", tmp("plate.h5"))
+    run("refine-by-indicator", tmp("coarse.h5"), tmp("plate.h5"), "--levels", "2", "--indicator-threshold", "0.99",
+        "--indicator", "coverage", "-o", tmp("fluid.h5"))
+    with h5py.File(tmp("fluid.h5"), "r") as f:
+        hanging = len(f["mesh/constraints/node"]) if "mesh/constraints/node" in f else 0
+    check(hanging > 0, "the refined fluid mesh has hanging nodes (%d)" % hanging)
+    run("assemble-transfer", tmp("plate.h5"), tmp("fluid.h5"), "--field", "ones", "-o", tmp("transfer.h5"))
+
+    # 2. solve-fluid: serial direct vs petsc on 1 and 2 ranks, both couplings.
+    for coupling in ["multiplier", "penalty"]:
+        fd = [tmp("fluid.h5"), "--solid", tmp("plate.h5"), "--transfer", tmp("transfer.h5"), "--coupling", coupling,
+              *FLUID]
+        run("solve-fluid", *fd, "-o", tmp("fd_%s_direct.h5" % coupling))
+        run("solve-fluid", *fd, *PETSC, "-o", tmp("fd_%s_petsc1.h5" % coupling))
+        mpirun("solve-fluid", *fd, *PETSC, "-o", tmp("fd_%s_petsc2.h5" % coupling))
+        ref = fields(tmp("fd_%s_direct.h5" % coupling), "fields/velocity", "fields/pressure")
+        for tag in ["petsc1", "petsc2"]:
+            out = tmp("fd_%s_%s.h5" % (coupling, tag))
+            v, p = fields(out, "fields/velocity", "fields/pressure")
+            dv, dp = rel(v, ref[0]), rel(p, ref[1])
+            print("solve-fluid %s %s: max rel. difference to the direct solve: velocity %.2e, pressure %.2e"
+                  % (coupling, tag, dv, dp))
+            check(dv <= 1e-7 and dp <= 1e-7, "%s %s equals the serial direct solve (1e-7)" % (coupling, tag))
+        part = decisions(tmp("fd_%s_petsc2.h5" % coupling)).get("partition", "")
+        print("partition:", part)
+        check(part.startswith("METIS") and "2 parts" in part, "the 2-rank run records its METIS partition")
+
+    # 3. fsi-step: serial default solvers vs 2 ranks with petsc for fluid and solid.
+    fsi = [tmp("plate.h5"), "--fluid-mesh", tmp("fluid.h5"), "--displace", "left=0,0", "--young", "1e6",
+           "--poisson", "0.3", "--coupling", "penalty", "--penalty", "1e-10", "--tolerance", "1e-10", *FLUID]
+    run("fsi-step", *fsi, "-o", tmp("fsi_serial.h5"))
+    mpirun("fsi-step", *fsi, *PETSC, "--contact-linear-solver", "petsc", "-o", tmp("fsi_2.h5"))
+    names = ["fields/displacement", "fluid/fields/velocity", "fluid/fields/pressure", "results/fluid_force_total"]
+    a, b = fields(tmp("fsi_serial.h5"), *names), fields(tmp("fsi_2.h5"), *names)
+    for n, x, y in zip(names, b, a):
+        d = rel(x, y)
+        print("fsi-step 2 ranks vs serial: %s max rel. difference %.2e" % (n, d))
+        check(d <= 1e-6, "fsi-step on 2 ranks: %s equals the serial run (1e-6)" % n)
+    finish()
+
+
+if __name__ == "__main__":
+    main()
