@@ -12,12 +12,14 @@
 #include <map>
 
 #include "base/error.hpp"
+#include "base/parallel.hpp"
 #include "base/resources.hpp"
 #include "fe/quadrature.hpp"
 #include "geom/polygon.hpp"
 #include "geom/search.hpp"
 #include "geom/simplex_quadrature.hpp"
 #include "transfer/cell_evaluator.hpp"
+#include "transfer/rank_distribution.hpp"
 #include "transfer/sparse_accumulator.hpp"
 
 namespace fracfsi {
@@ -142,6 +144,17 @@ MortarOperator assemble_mortar(const Mesh& mm, const Mesh& sm, const MortarOptio
   std::vector<geom::Aabb> mboxes;
   for (const auto& F : M) mboxes.push_back(F.box);
   const geom::AabbTree tree(mboxes);
+  // Under MPI: this rank's non-mortar facets, a spatial block balanced by candidate pairs.
+  std::vector<Index> mine;
+  const bool distributed = mpi_size() > 1;
+  if (distributed)
+    mine = share_items(
+        Index(S.size()), [&](Index i) { return 0.5 * (S[std::size_t(i)].box.lo + S[std::size_t(i)].box.hi); },
+        [&](Index i) {
+          long long n = 0;
+          tree.for_each(S[std::size_t(i)].box.padded(0.0, reach), [&](Index) { ++n; });
+          return n;
+        });
   op.stats.seconds_search += seconds_since(t0);
 
   SparseAccumulator Bacc(ns, nm);
@@ -157,7 +170,9 @@ MortarOperator assemble_mortar(const Mesh& mm, const Mesh& sm, const MortarOptio
   geom::Triangle2 tris[geom::kMaxPolygonVertices];
   double t_int = 0, t_asm = 0;
 
-  for (const Facet& F : S) {
+  const Index nloop = distributed ? Index(mine.size()) : Index(S.size());
+  for (Index fi = 0; fi < nloop; ++fi) {
+    const Facet& F = S[std::size_t(distributed ? mine[std::size_t(fi)] : fi)];
     auto ta = Clock::now();
     const int q0 = opt.quadrature_order >= 0 ? opt.quadrature_order : 2 * cell_dim(F.type) + 1;
     // 1. Dual coefficients, D and the nodal normals from the whole facet.
@@ -261,8 +276,16 @@ MortarOperator assemble_mortar(const Mesh& mm, const Mesh& sm, const MortarOptio
     }
   }
 
-  // 5. Finish: T_C = D^-1 B, g_k = D^-1 int psi_k s, unit nodal normals.
+  // 5. Finish (under MPI: the ranks' parts summed, the same on every rank): T_C = D^-1 B, g_k = D^-1 int psi_k s,
+  // unit nodal normals.
+  auto ta = Clock::now();
   op.B = Bacc.finish();
+  const double t_work = seconds_since(t0);
+  if (distributed) {
+    sum_over_ranks(op.B);
+    for (Eigen::VectorXd* v : {&op.D, &op.gap, &proj_measure}) sum_over_ranks(v->data(), std::size_t(v->size()));
+    sum_over_ranks(op.normals.data(), std::size_t(op.normals.size()));
+  }
   op.T = op.B;
   for (Index r = 0; r < ns; ++r) {
     const double d = op.D(r);
@@ -272,8 +295,10 @@ MortarOperator assemble_mortar(const Mesh& mm, const Mesh& sm, const MortarOptio
     if (len > 0) op.normals.row(r) /= len;
     op.projected[size_t(r)] = proj_measure(r) > 1e-12 * d;
   }
+  t_asm += seconds_since(ta);
   op.stats.seconds_intersection = t_int;
   op.stats.seconds_assembly = t_asm;
+  reduce_stats(op.stats, t_work, seconds_since(t0));
   return op;
 }
 

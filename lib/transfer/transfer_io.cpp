@@ -15,6 +15,11 @@ void write_stats(h5::File& f, const TransferStats& s) {
   write_result(f, "transfer/seconds_search", {s.seconds_search}, "s");
   write_result(f, "transfer/seconds_intersection", {s.seconds_intersection}, "s");
   write_result(f, "transfer/seconds_assembly", {s.seconds_assembly}, "s");
+  // the distribution over the MPI ranks (1 when serial) and the whole assembly on the slowest rank
+  write_result(f, "transfer/ranks", {double(s.ranks)}, "1");
+  write_result(f, "transfer/candidate_pairs_per_rank", s.candidate_pairs_per_rank, "1");
+  write_result(f, "transfer/seconds_per_rank", s.seconds_per_rank, "s");
+  write_result(f, "transfer/seconds", {s.seconds}, "s");
 }
 
 OperatorInfo info(const SpaceNames& n, const TransferStats& s, const char* what) {
@@ -25,6 +30,7 @@ OperatorInfo info(const SpaceNames& n, const TransferStats& s, const char* what)
   i.numbers["candidate_pairs"] = double(s.candidate_pairs);
   i.numbers["intersecting_pairs"] = double(s.intersecting_pairs);
   i.numbers["overlap_measure"] = s.overlap_measure;
+  i.numbers["ranks"] = double(s.ranks);
   return i;
 }
 

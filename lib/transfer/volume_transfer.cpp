@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "base/error.hpp"
+#include "base/parallel.hpp"
 #include "base/resources.hpp"
 #include "fe/quadrature.hpp"
 #include "geom/cell_intersect.hpp"
@@ -15,6 +16,7 @@
 #include "geom/simplex_quadrature.hpp"
 #include "transfer/affine_local_matrix.hpp"
 #include "transfer/cell_evaluator.hpp"
+#include "transfer/rank_distribution.hpp"
 #include "transfer/source_cell_cache.hpp"
 #include "transfer/sparse_accumulator.hpp"
 #include "transfer/transfer.hpp"
@@ -77,16 +79,14 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
 
   // 1. Cells of the two volumes and the search structure over the source cells.
   auto t0 = Clock::now();
+  const auto t_start = t0;
   std::vector<Index> vcells = selected_cells(src, opt.src_region, "source");
   const std::vector<Index> wcells = selected_cells(dst, opt.dst_region, "destination");
-  // Blocks per row of B and D (every destination cell merges one block into each), and the box
-  // of the destination volume: source cells whose padded box misses it are never candidates,
-  // so the grid holds only the others (a background mesh larger than W stays out of the search).
-  std::vector<int> blocks(std::size_t(nW), 0);
+  // The box of the destination volume: source cells whose padded box misses it are never
+  // candidates, so the grid holds only the others (a background mesh larger than W stays out).
   geom::Aabb wbox;
   for (Index wc : wcells) {
     const CellRef w = cell_ref(dst, wc);
-    for (int k = 0; k < nodes_per_cell(w.block->type); ++k) ++blocks[std::size_t(w.block->conn(w.row, k))];
     wbox.add(geom::cell_box(dst, *w.block, w.row));
   }
   std::vector<geom::Aabb> vboxes;
@@ -100,6 +100,30 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
     vcells.resize(kept);
   }
   const geom::BucketGrid grid(std::move(vboxes));
+  // Under MPI: this rank's destination cells, a spatial block balanced by candidate pairs.
+  std::vector<Index> mine;
+  const bool distributed = mpi_size() > 1;
+  if (distributed) {
+    const auto box = [&](Index i) {
+      const CellRef w = cell_ref(dst, wcells[std::size_t(i)]);
+      return geom::cell_box(dst, *w.block, w.row);
+    };
+    for (Index i : share_items(
+             Index(wcells.size()), [&](Index i) { const geom::Aabb b = box(i); return 0.5 * (b.lo + b.hi); },
+             [&](Index i) {
+               long long n = 0;
+               grid.for_each(box(i), [&](Index) { ++n; });
+               return n;
+             }))
+      mine.push_back(wcells[std::size_t(i)]);
+  }
+  const std::vector<Index>& cells = distributed ? mine : wcells;
+  // Blocks per row of B and D: every destination cell merges one block into each of its rows.
+  std::vector<int> blocks(std::size_t(nW), 0);
+  for (Index wc : cells) {
+    const CellRef w = cell_ref(dst, wc);
+    for (int k = 0; k < nodes_per_cell(w.block->type); ++k) ++blocks[std::size_t(w.block->conn(w.row, k))];
+  }
   op.stats.seconds_search += seconds_since(t0);
 
   // 2. Per destination cell: dual coefficients, D, candidates, intersections, B. The clock is
@@ -133,7 +157,7 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
   QuadratureRule qD;  // D's rule, rebuilt only when the type or order changes
   double t_int = 0, t_asm = 0;
 
-  for (Index wc : wcells) {
+  for (Index wc : cells) {
     const CellRef w = cell_ref(dst, wc);
     const CellType wt = w.block->type;
     const int nw = nodes_per_cell(wt);
@@ -296,12 +320,20 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
   }
   op.stats.seconds_intersection = t_int;
 
-  // 3. Assemble B, D; T = D^-1 B for dual multipliers; covered nodes.
+  // 3. Assemble B, D (under MPI: the ranks' parts summed, the same on every rank); T = D^-1 B for dual
+  // multipliers; covered nodes.
   auto ta = Clock::now();
   {
     CsrMatrix B = Bacc.finish(), D = Dacc.finish();
     op.B.swap(B);  // Eigen's operator= would copy
     op.D.swap(D);
+  }
+  const double t_work = seconds_since(t_start);
+  if (distributed) {
+    sum_over_ranks(op.B);
+    sum_over_ranks(op.D);
+    sum_over_ranks(cov.data(), std::size_t(nW));
+    sum_over_ranks(lumped.data(), std::size_t(nW));
   }
   op.coverage = Eigen::VectorXd::Zero(nW);
   for (Index r = 0; r < nW; ++r)
@@ -318,6 +350,7 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
   }
   t_asm += seconds_since(ta);
   op.stats.seconds_assembly = t_asm;
+  reduce_stats(op.stats, t_work, seconds_since(t_start));
   return op;
 }
 

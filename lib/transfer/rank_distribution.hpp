@@ -1,0 +1,40 @@
+// Distribution of the transfer assembly over the MPI ranks (docs/scale.md, "Parallel transfer
+// assembly"). The items of the outer loop (destination cells, non-mortar facets) are split into one
+// contiguous spatial block per rank by recursive coordinate bisection of their box centres, balanced
+// by each item's candidate-pair count from the spatial search; every rank intersects and integrates
+// only the pairs of its items, and the partial B (and D) are summed on rank 0 and broadcast, so that
+// every rank holds the same operators for the (parallel) output. On one rank none of this runs.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "geom/vec.hpp"
+#include "io/operator_io.hpp"
+#include "mesh/mesh.hpp"
+#include "transfer/transfer.hpp"
+
+namespace fracfsi {
+
+// Owner (0..parts-1) of each item: recursive coordinate bisection (longest axis of the centres,
+// split at the weighted median, parts split in halves), weights = candidate pairs + 1.
+std::vector<int> bisect_by_weight(const std::vector<geom::Vec3>& centres, const std::vector<long long>& pairs,
+                                  int parts);
+
+// This rank's items 0..n-1 (in their order): the candidate pairs of every item (each rank counts a
+// strided share, gathered to all), then bisect_by_weight over mpi_size() ranks. Collective.
+std::vector<Index> share_items(Index n, const std::function<geom::Vec3(Index)>& centre,
+                      const std::function<long long(Index)>& candidates);
+
+// The sum over the ranks of their partial A, formed on rank 0 (its part first, then the others in
+// rank order) and broadcast: on return A is the same on every rank. Collective.
+void sum_over_ranks(CsrMatrix& A);
+// data[i] summed over the ranks, rank 0's result on every rank. Collective.
+void sum_over_ranks(double* data, std::size_t n);
+
+// Collective: pair counts and overlap measure summed, phase seconds the slowest rank's; ranks,
+// candidate pairs and work_seconds (the rank's own items) per rank; `seconds` the slowest rank's
+// total_seconds (whole assembly, with the sum onto rank 0 and T). On one rank: the per-rank entries.
+void reduce_stats(TransferStats& s, double work_seconds, double total_seconds);
+
+}  // namespace fracfsi
