@@ -173,42 +173,6 @@ void mpi_broadcast(double* data, std::size_t n, [[maybe_unused]] int root) {
 #endif
 }
 
-namespace {
-template <class T>
-std::vector<T> gather(const std::vector<T>& local, [[maybe_unused]] int root, [[maybe_unused]] int mpi_type,
-                      std::vector<long long>* counts) {
-#ifdef FRACFSI_HAVE_PETSC
-  const int size = mpi_size();
-  if (size > 1) {
-    const MPI_Datatype type = mpi_type == 0 ? MPI_DOUBLE : MPI_LONG_LONG;
-    const bool me = mpi_rank() == root;
-    int n = int(local.size());
-    std::vector<int> cnt(me ? std::size_t(size) : 0), displs(me ? std::size_t(size) : 0, 0);
-    MPI_Gather(&n, 1, MPI_INT, cnt.data(), 1, MPI_INT, root, PETSC_COMM_WORLD);
-    std::vector<T> all;
-    if (me) {
-      for (int r = 1; r < size; ++r) displs[std::size_t(r)] = displs[std::size_t(r) - 1] + cnt[std::size_t(r) - 1];
-      all.resize(std::size_t(displs.back() + cnt.back()));
-      if (counts) counts->assign(cnt.begin(), cnt.end());
-    } else if (counts) {
-      counts->clear();
-    }
-    MPI_Gatherv(local.data(), n, type, all.data(), cnt.data(), displs.data(), type, root, PETSC_COMM_WORLD);
-    return all;
-  }
-#endif
-  if (counts) counts->assign(1, (long long)local.size());
-  return local;
-}
-}  // namespace
-
-std::vector<double> mpi_gather(const std::vector<double>& local, int root, std::vector<long long>* counts) {
-  return gather(local, root, 0, counts);
-}
-std::vector<long long> mpi_gather(const std::vector<long long>& local, int root, std::vector<long long>* counts) {
-  return gather(local, root, 1, counts);
-}
-
 void mpi_broadcast(std::int64_t* data, std::size_t n, [[maybe_unused]] int root) {
 #ifdef FRACFSI_HAVE_PETSC
   if (mpi_size() > 1 && n > 0) MPI_Bcast(data, int(n), MPI_INT64_T, root, PETSC_COMM_WORLD);

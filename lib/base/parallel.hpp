@@ -49,11 +49,6 @@ std::vector<long long> mpi_allgather(const std::vector<long long>& local);
 // Rank `root`'s value on every rank.
 void mpi_broadcast(std::string& s, int root = 0);
 void mpi_broadcast(double* data, std::size_t n, int root = 0);
-// Every rank's `local` concatenated in rank order on rank `root` (empty elsewhere); `counts`, when
-// given, receives each rank's size there.
-std::vector<double> mpi_gather(const std::vector<double>& local, int root = 0, std::vector<long long>* counts = nullptr);
-std::vector<long long> mpi_gather(const std::vector<long long>& local, int root = 0,
-                                  std::vector<long long>* counts = nullptr);
 
 // Rank `root`'s integers on every rank (the int64 attributes of parallel HDF5 output).
 void mpi_broadcast(std::int64_t* data, std::size_t n, int root = 0);

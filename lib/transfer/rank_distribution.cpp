@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <utility>
 
 #include "base/parallel.hpp"
 
@@ -71,43 +72,62 @@ std::vector<Index> share_items(Index n, const std::function<geom::Vec3(Index)>& 
 }
 
 void sum_over_ranks(CsrMatrix& A) {
-  if (mpi_size() == 1) return;
+  const int size = mpi_size();
+  if (size == 1) return;
   A.makeCompressed();
-  std::vector<long long> counts;
-  const std::vector<long long> ptr = mpi_gather(std::vector<long long>(A.outerIndexPtr(), A.outerIndexPtr() + A.rows() + 1));
-  const std::vector<long long> col = mpi_gather(std::vector<long long>(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros()));
-  const std::vector<double> val = mpi_gather(std::vector<double>(A.valuePtr(), A.valuePtr() + A.nonZeros()), 0, &counts);
   const Index rows = A.rows(), cols = A.cols();
-  if (mpi_rank() == 0) {
-    CsrMatrix sum = A;  // rank 0's part first, then the others in rank order
-    std::size_t off = std::size_t(counts[0]);
-    for (std::size_t r = 1; r < counts.size(); ++r) {
-      const std::size_t nnz = std::size_t(counts[r]);
-      CsrMatrix P(rows, cols);
-      P.resizeNonZeros(Index(nnz));
-      std::copy_n(ptr.data() + r * std::size_t(rows + 1), rows + 1, P.outerIndexPtr());
-      std::copy_n(col.data() + off, nnz, P.innerIndexPtr());
-      std::copy_n(val.data() + off, nnz, P.valuePtr());
-      sum = sum + P;
-      off += nnz;
+  // every rank's part on every rank; each rank then forms the same sum in the same order
+  const std::vector<long long> ptr = mpi_allgather(std::vector<long long>(A.outerIndexPtr(), A.outerIndexPtr() + rows + 1));
+  const std::vector<long long> col = mpi_allgather(std::vector<long long>(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros()));
+  const std::vector<double> val = mpi_allgather(std::vector<double>(A.valuePtr(), A.valuePtr() + A.nonZeros()));
+  std::vector<std::size_t> off(std::size_t(size) + 1, 0);  // rank r's entries start at off[r]
+  for (int r = 0; r < size; ++r) off[std::size_t(r) + 1] = off[std::size_t(r)] + std::size_t(ptr[std::size_t(r) * std::size_t(rows + 1) + std::size_t(rows)]);
+  CsrMatrix S(rows, cols);
+  S.resizeNonZeros(Index(off.back()));  // an upper bound, trimmed below
+  std::int64_t* sp = S.outerIndexPtr();
+  std::int64_t* si = S.innerIndexPtr();
+  double* sv = S.valuePtr();
+  std::vector<std::int64_t> pos(std::size_t(cols), -1);  // column -> its entry in the current row
+  std::int64_t n = 0;
+  sp[0] = 0;
+  for (Index i = 0; i < rows; ++i) {
+    const std::int64_t begin = n;
+    for (int r = 0; r < size; ++r) {  // rank order: v0 + v1 + ... on every rank
+      const long long* p = ptr.data() + std::size_t(r) * std::size_t(rows + 1);
+      for (long long k = p[i]; k < p[i + 1]; ++k) {
+        const std::size_t e = off[std::size_t(r)] + std::size_t(k);
+        std::int64_t& q = pos[std::size_t(col[e])];
+        if (q < 0) q = n, si[n] = col[e], sv[n++] = val[e];
+        else sv[q] += val[e];
+      }
     }
-    A.swap(sum);
+    // columns ascending (each rank's row is sorted; merged rows are short)
+    std::vector<std::pair<std::int64_t, double>> row;
+    bool sorted = true;
+    for (std::int64_t k = begin; k < n; ++k) {
+      pos[std::size_t(si[k])] = -1;
+      if (k > begin && si[k] < si[k - 1]) sorted = false;
+    }
+    if (!sorted) {
+      for (std::int64_t k = begin; k < n; ++k) row.emplace_back(si[k], sv[k]);
+      std::sort(row.begin(), row.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+      for (std::int64_t k = begin; k < n; ++k) si[k] = row[std::size_t(k - begin)].first, sv[k] = row[std::size_t(k - begin)].second;
+    }
+    sp[i + 1] = n;
   }
-  // rank 0's sum on every rank, bit for bit (the output layer writes replicated data)
-  std::int64_t nnz = A.nonZeros();
-  mpi_broadcast(&nnz, 1);
-  if (mpi_rank() != 0) {
-    A = CsrMatrix(rows, cols);
-    A.resizeNonZeros(nnz);
-  }
-  mpi_broadcast(A.outerIndexPtr(), std::size_t(rows + 1));
-  mpi_broadcast(A.innerIndexPtr(), std::size_t(nnz));
-  mpi_broadcast(A.valuePtr(), std::size_t(nnz));
+  S.resizeNonZeros(n);
+  A.swap(S);
 }
 
 void sum_over_ranks(double* data, std::size_t n) {
-  mpi_sum(data, n);
-  mpi_broadcast(data, n);  // rank 0's sum everywhere: an allreduce need not give the same bits on all ranks
+  if (mpi_size() == 1 || n == 0) return;
+  // gathered and summed in rank order: the same bits on every rank (an allreduce need not give them)
+  const std::vector<double> all = mpi_allgather(std::vector<double>(data, data + n));
+  for (std::size_t i = 0; i < n; ++i) {
+    double s = all[i];
+    for (std::size_t r = 1; r < all.size() / n; ++r) s += all[r * n + i];
+    data[i] = s;
+  }
 }
 
 void reduce_stats(TransferStats& s, double work_seconds, double total_seconds) {

@@ -2,8 +2,8 @@
 // assembly"). The items of the outer loop (destination cells, non-mortar facets) are split into one
 // contiguous spatial block per rank by recursive coordinate bisection of their box centres, balanced
 // by each item's candidate-pair count from the spatial search; every rank intersects and integrates
-// only the pairs of its items, and the partial B (and D) are summed on rank 0 and broadcast, so that
-// every rank holds the same operators for the (parallel) output. On one rank none of this runs.
+// only the pairs of its items, and the partial B (and D) are summed on every rank alike, so that all
+// ranks hold the same operators for the (parallel) output. On one rank none of this runs.
 #pragma once
 
 #include <functional>
@@ -26,10 +26,10 @@ std::vector<int> bisect_by_weight(const std::vector<geom::Vec3>& centres, const 
 std::vector<Index> share_items(Index n, const std::function<geom::Vec3(Index)>& centre,
                       const std::function<long long(Index)>& candidates);
 
-// The sum over the ranks of their partial A, formed on rank 0 (its part first, then the others in
-// rank order) and broadcast: on return A is the same on every rank. Collective.
+// The sum over the ranks of their partial A: every rank gathers all parts and adds them in rank
+// order, so on return A is the same, bit for bit, on every rank. Collective.
 void sum_over_ranks(CsrMatrix& A);
-// data[i] summed over the ranks, rank 0's result on every rank. Collective.
+// data[i] summed over the ranks in rank order, the same on every rank. Collective.
 void sum_over_ranks(double* data, std::size_t n);
 
 // Collective: pair counts and overlap measure summed, phase seconds the slowest rank's; ranks,
