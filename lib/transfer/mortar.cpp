@@ -130,6 +130,7 @@ MortarOperator assemble_mortar(const Mesh& mm, const Mesh& sm, const MortarOptio
   const int dim = sm.dim;
   MortarOperator op;
   auto t0 = Clock::now();
+  const double cpu_start = thread_cpu_seconds();
   const std::vector<Facet> S = boundary_facets_of(sm, opt.nonmortar_boundary, "non-mortar");
   const std::vector<Facet> M = boundary_facets_of(mm, opt.mortar_boundary, "mortar");
   op.nonmortar_nodes = sorted_nodes(S);
@@ -280,7 +281,7 @@ MortarOperator assemble_mortar(const Mesh& mm, const Mesh& sm, const MortarOptio
   // unit nodal normals.
   auto ta = Clock::now();
   op.B = Bacc.finish();
-  const double t_work = seconds_since(t0);
+  const double t_work = seconds_since(t0), cpu_work = thread_cpu_seconds() - cpu_start;
   if (distributed) {
     sum_over_ranks(op.B);
     for (Eigen::VectorXd* v : {&op.D, &op.gap, &proj_measure}) sum_over_ranks(v->data(), std::size_t(v->size()));
@@ -298,7 +299,7 @@ MortarOperator assemble_mortar(const Mesh& mm, const Mesh& sm, const MortarOptio
   t_asm += seconds_since(ta);
   op.stats.seconds_intersection = t_int;
   op.stats.seconds_assembly = t_asm;
-  reduce_stats(op.stats, t_work, seconds_since(t0));
+  reduce_stats(op.stats, t_work, cpu_work, seconds_since(t0));
   return op;
 }
 

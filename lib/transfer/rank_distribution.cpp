@@ -1,5 +1,7 @@
 #include "transfer/rank_distribution.hpp"
 
+#include <time.h>
+
 #include <algorithm>
 #include <numeric>
 #include <utility>
@@ -130,11 +132,18 @@ void sum_over_ranks(double* data, std::size_t n) {
   }
 }
 
-void reduce_stats(TransferStats& s, double work_seconds, double total_seconds) {
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+void reduce_stats(TransferStats& s, double work_seconds, double work_cpu_seconds, double total_seconds) {
   const int size = mpi_size();
   s.ranks = size;
   s.candidate_pairs_per_rank = mpi_allgather(std::vector<double>{double(s.candidate_pairs)});
   s.seconds_per_rank = mpi_allgather(std::vector<double>{work_seconds});
+  s.cpu_seconds_per_rank = mpi_allgather(std::vector<double>{work_cpu_seconds});
   s.seconds = mpi_max(total_seconds);
   if (size == 1) return;
   double sums[3] = {double(s.candidate_pairs), double(s.intersecting_pairs), s.overlap_measure};

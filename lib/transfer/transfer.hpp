@@ -29,9 +29,9 @@ struct TransferStats {
   double overlap_measure = 0;    // sum of all intersection measures (= sum of B's entries)
   double seconds_search = 0, seconds_intersection = 0, seconds_assembly = 0;
   // Distribution over the MPI ranks (rank_distribution.hpp): per rank its candidate pairs and the
-  // seconds of its own items; `seconds` the whole assembly on the slowest rank.
+  // wall and CPU seconds of its own items; `seconds` the whole assembly on the slowest rank.
   int ranks = 1;
-  std::vector<double> candidate_pairs_per_rank, seconds_per_rank;
+  std::vector<double> candidate_pairs_per_rank, seconds_per_rank, cpu_seconds_per_rank;
   double seconds = 0;
 };
 

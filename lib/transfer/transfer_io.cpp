@@ -19,6 +19,7 @@ void write_stats(h5::File& f, const TransferStats& s) {
   write_result(f, "transfer/ranks", {double(s.ranks)}, "1");
   write_result(f, "transfer/candidate_pairs_per_rank", s.candidate_pairs_per_rank, "1");
   write_result(f, "transfer/seconds_per_rank", s.seconds_per_rank, "s");
+  write_result(f, "transfer/cpu_seconds_per_rank", s.cpu_seconds_per_rank, "s");
   write_result(f, "transfer/seconds", {s.seconds}, "s");
 }
 

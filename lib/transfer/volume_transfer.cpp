@@ -80,6 +80,7 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
   // 1. Cells of the two volumes and the search structure over the source cells.
   auto t0 = Clock::now();
   const auto t_start = t0;
+  const double cpu_start = thread_cpu_seconds();
   std::vector<Index> vcells = selected_cells(src, opt.src_region, "source");
   const std::vector<Index> wcells = selected_cells(dst, opt.dst_region, "destination");
   // The box of the destination volume: source cells whose padded box misses it are never
@@ -328,7 +329,7 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
     op.B.swap(B);  // Eigen's operator= would copy
     op.D.swap(D);
   }
-  const double t_work = seconds_since(t_start);
+  const double t_work = seconds_since(t_start), cpu_work = thread_cpu_seconds() - cpu_start;
   if (distributed) {
     sum_over_ranks(op.B);
     sum_over_ranks(op.D);
@@ -350,7 +351,7 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
   }
   t_asm += seconds_since(ta);
   op.stats.seconds_assembly = t_asm;
-  reduce_stats(op.stats, t_work, seconds_since(t_start));
+  reduce_stats(op.stats, t_work, cpu_work, seconds_since(t_start));
   return op;
 }
 
