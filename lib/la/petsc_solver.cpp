@@ -221,6 +221,7 @@ class PetscSolver : public LinearSolver {
     if (!ksp_) create_ksp(spd);
     check(KSPSetOperators(ksp_, M_, M_), "KSPSetOperators");
     check(KSPSetUp(ksp_), "KSPSetUp (preconditioner)");
+    scale_free_pivots();
     KSPType kt;
     PCType pt;
     PC pc;
@@ -231,6 +232,26 @@ class PetscSolver : public LinearSolver {
     info_ = SolveInfo{};
     info_.method = std::string("petsc(") + kt + "+" + pt + (size > 1 ? ", " + std::to_string(size) + " ranks" : "") + ")";
     info_.setup_seconds = sw.seconds();
+  }
+  // ILU(0) of the block-Jacobi blocks: PETSc's zero-pivot test is absolute (2.2e-14), and the PSPG
+  // pressure rows of the fluid inside a solid are ~1e-15 in SI units (DIVERGED_PC_FAILED on the 3D
+  // benchmark); no pivot test, a true zero pivot shows as a non-finite or unconverged solve.
+  // -sub_pc_factor_zeropivot given: that value.
+  void scale_free_pivots() {
+    PC pc;
+    PetscBool is_bjacobi = PETSC_FALSE, given = PETSC_FALSE;
+    KSPGetPC(ksp_, &pc);
+    PetscObjectTypeCompare(reinterpret_cast<PetscObject>(pc), PCBJACOBI, &is_bjacobi);
+    PetscOptionsHasName(nullptr, nullptr, "-sub_pc_factor_zeropivot", &given);
+    if (!is_bjacobi || given) return;
+    PetscInt nblocks = 0;
+    KSP* sub = nullptr;
+    check(PCBJacobiGetSubKSP(pc, &nblocks, nullptr, &sub), "PCBJacobiGetSubKSP");
+    for (PetscInt k = 0; k < nblocks; ++k) {
+      PC spc;
+      KSPGetPC(sub[k], &spc);
+      PCFactorSetZeroPivot(spc, 0.0);
+    }
   }
   // Defaults first, the options database last (KSPSetFromOptions) so that -ksp_*/-pc_* override them.
   void create_ksp(bool spd) {
