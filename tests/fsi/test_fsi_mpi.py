@@ -3,11 +3,13 @@
 METIS part of the cells, hanging-node and coupling constraints eliminated element by element) gives
 the serial result.
 
-* solve-fluid, fictitious domain on a locally refined fluid mesh (hanging nodes): a plate in a
-  channel (Stokes, pressure drop), multiplier and penalty coupling. Serial with the default direct
+* solve-fluid, fictitious domain on a locally refined fluid mesh (hanging nodes): a channel with a
+  solid bed (Stokes, pressure drop), multiplier and penalty coupling. Serial with the default direct
   solver against --linear-solver petsc on 1 and on 2 ranks: velocity and pressure agree to the
   linear tolerance (asserted 1e-7 relative; GMRES at 1e-12); the 2-rank run records its partition.
-* fsi-step on the same scene with the elastic plate (penalty coupling): the coupled state from 2
+* A 3D fictitious-domain box at the paper's h_f = 50 um (SI water): petsc converges where PETSc's
+  absolute ILU zero-pivot test fails (asserted), equal to UMFPACK on 1 and 2 ranks.
+* fsi-step on the refined channel with an elastic plate (penalty coupling): the coupled state from 2
   ranks (petsc for the fluid and the solid steps) equals the serial one (default solvers) to the
   coupling tolerance (asserted 1e-6 relative; coupling at 1e-10).
 
@@ -47,21 +49,22 @@ def main():
     if os.environ.get("FRACFSI_PETSC", "OFF") != "ON":
         print("skipped: built without PETSc")
         return
-    # 1. Meshes: the channel (quadrilaterals), the plate (triangles), the channel refined twice
-    #    around the plate (hanging nodes), the transfer operator.
+    # 1. Meshes: the channel (quadrilaterals), a plate and a bed (triangles), the channel refined
+    #    twice above the bed (hanging nodes along it), the bed's transfer operator.
     run("box-mesh", "--size", "%g,%g" % (L, H), "--cells", "20,10", "-o", tmp("coarse.h5"))
     run("box-mesh", "--size", "0.004,0.0005", "--origin", "0.003,0.00225", "--cells", "24,4", "--simplex",
         "-o", tmp("plate.h5"))
-    run("refine-by-indicator", tmp("coarse.h5"), tmp("plate.h5"), "--levels", "2", "--indicator-threshold", "0.99",
+    run("box-mesh", "--size", "%g,0.002" % L, "--cells", "20,4", "--simplex", "-o", tmp("bed.h5"))
+    run("refine-by-indicator", tmp("coarse.h5"), tmp("bed.h5"), "--levels", "2", "--indicator-threshold", "0.99",
         "--indicator", "coverage", "-o", tmp("fluid.h5"))
     with h5py.File(tmp("fluid.h5"), "r") as f:
         hanging = len(f["mesh/constraints/node"]) if "mesh/constraints/node" in f else 0
     check(hanging > 0, "the refined fluid mesh has hanging nodes (%d)" % hanging)
-    run("assemble-transfer", tmp("plate.h5"), tmp("fluid.h5"), "--field", "ones", "-o", tmp("transfer.h5"))
+    run("assemble-transfer", tmp("bed.h5"), tmp("fluid.h5"), "--field", "ones", "-o", tmp("transfer.h5"))
 
     # 2. solve-fluid: serial direct vs petsc on 1 and 2 ranks, both couplings.
     for coupling in ["multiplier", "penalty"]:
-        fd = [tmp("fluid.h5"), "--solid", tmp("plate.h5"), "--transfer", tmp("transfer.h5"), "--coupling", coupling,
+        fd = [tmp("fluid.h5"), "--solid", tmp("bed.h5"), "--transfer", tmp("transfer.h5"), "--coupling", coupling,
               *FLUID]
         run("solve-fluid", *fd, "-o", tmp("fd_%s_direct.h5" % coupling))
         run("solve-fluid", *fd, *PETSC, "-o", tmp("fd_%s_petsc1.h5" % coupling))
@@ -78,7 +81,28 @@ def main():
         print("partition:", part)
         check(part.startswith("METIS") and "2 parts" in part, "the 2-rank run records its METIS partition")
 
-    # 3. fsi-step: serial default solvers vs 2 ranks with petsc for fluid and solid.
+    # 3. 3D fictitious domain at the paper's h_f = 50 um in SI units (water): the PSPG pressure rows
+    #    inside the solid are ~1e-14, below PETSc's absolute zero-pivot test of ILU(0) (2.2e-14); the
+    #    petsc default drops that test (lib/la/petsc_solver.cpp) and matches UMFPACK on 1 and 2 ranks.
+    run("box-mesh", "--size", "0.001,0.0005,0.0005", "--cells", "20,10,10", "-o", tmp("box3.h5"))
+    run("box-mesh", "--size", "0.0003,0.0005,0.0002", "--origin", "0.00035,0,0.00015", "--cells", "6,10,4", "--simplex",
+        "-o", tmp("block3.h5"))
+    run("assemble-transfer", tmp("block3.h5"), tmp("box3.h5"), "--field", "ones", "-o", tmp("t3.h5"))
+    fd3 = [tmp("box3.h5"), "--solid", tmp("block3.h5"), "--transfer", tmp("t3.h5"), "--coupling", "multiplier",
+           "--solid-stabilization", "reaction", "--pressure", "left=1", "--pressure", "right=0",
+           "--no-slip", "top,bottom,front,back", "--density", "1000", "--viscosity", "1e-3"]
+    run("solve-fluid", *fd3, "-o", tmp("fd3_direct.h5"))
+    r = run("solve-fluid", *fd3, *PETSC, "-o", tmp("fd3_pivot.h5"), "-sub_pc_factor_zeropivot", "2.2e-14", expect=1)
+    check("DIVERGED_PC_FAILED" in r.stderr, "with PETSc's absolute pivot test the ILU(0) fails: " + r.stderr.strip()[-80:])
+    ref = fields(tmp("fd3_direct.h5"), "fields/velocity", "fields/pressure")
+    for ranks in [1, 2]:
+        out = tmp("fd3_petsc%d.h5" % ranks)
+        (mpirun if ranks == 2 else lambda *a: run(*a))("solve-fluid", *fd3, *PETSC, "-o", out)
+        v, p = fields(out, "fields/velocity", "fields/pressure")
+        print("3D FD at h = 50 um, petsc on %d rank(s): velocity %.2e, pressure %.2e" % (ranks, rel(v, ref[0]), rel(p, ref[1])))
+        check(rel(v, ref[0]) <= 1e-7 and rel(p, ref[1]) <= 1e-7, "3D FD, %d rank(s): equals UMFPACK (1e-7)" % ranks)
+
+    # 4. fsi-step: serial default solvers vs 2 ranks with petsc for fluid and solid.
     fsi = [tmp("plate.h5"), "--fluid-mesh", tmp("fluid.h5"), "--displace", "left=0,0", "--young", "1e6",
            "--poisson", "0.3", "--coupling", "penalty", "--penalty", "1e-10", "--tolerance", "1e-10", *FLUID]
     run("fsi-step", *fsi, "-o", tmp("fsi_serial.h5"))
