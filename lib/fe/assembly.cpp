@@ -4,6 +4,8 @@
 #include <stdexcept>
 
 #include "base/error.hpp"
+#include "base/parallel.hpp"
+#include "mesh/partition.hpp"
 
 namespace fracfsi {
 
@@ -123,6 +125,18 @@ SparseMatrix assemble_matrix(const Mesh& mesh, const MatrixKernel& kernel, const
   check_components(opt);
   const auto sets = cell_sets(mesh, opt.region);
   SparseMatrix A = sparsity_pattern(mesh.num_points(), opt.components, sets);
+  if (opt.distribute && mpi_size() > 1) {
+    const MeshPartition part = partition_mesh(mesh, mpi_size());
+    std::vector<int> cell_part = part.cell_part;
+    if (!opt.region.empty()) {  // cells outside the region belong to no rank
+      std::vector<int> keep(cell_part.size(), -1);
+      for (Index id : mesh.regions.at(opt.region)) keep[size_t(id)] = cell_part[size_t(id)];
+      cell_part.swap(keep);
+    }
+    matrix_loop(A, mesh, part_cell_sets(mesh, cell_part, mpi_rank()), kernel, opt);
+    mpi_sum(A.valuePtr(), size_t(A.nonZeros()));
+    return A;
+  }
   matrix_loop(A, mesh, sets, kernel, opt);
   return A;
 }

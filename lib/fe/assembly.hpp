@@ -27,6 +27,9 @@ struct AssemblyOptions {
   int components = 1;   // dofs per node
   int order = 2;        // quadrature degree (2: mass/stiffness exact on affine P1/Q1 cells)
   std::string region;   // only the cells of mesh.regions[region]; empty = all cells of dimension mesh.dim
+  // assemble_matrix under MPI (docs/scale.md): each rank integrates the cells of its METIS part
+  // (mesh/partition.hpp) and the values are summed over the ranks, the whole matrix on every rank.
+  bool distribute = false;
 };
 
 using MatrixKernel = std::function<void(const ElementValues& ev, Eigen::MatrixXd& Ke)>;

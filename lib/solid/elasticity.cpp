@@ -20,6 +20,7 @@ SparseMatrix assemble_stiffness(const Mesh& mesh, const MaterialMap& materials) 
   AssemblyOptions opt;
   opt.components = d;
   opt.order = 2;  // exact for Q1; P1 gradients are constant
+  opt.distribute = true;
   return assemble_matrix(
       mesh,
       [&](const ElementValues& ev, Eigen::MatrixXd& Ke) {
