@@ -1,6 +1,7 @@
 #include "base/parallel.hpp"
 
 #include <cstdlib>
+#include <type_traits>
 
 #include "base/error.hpp"
 
@@ -180,6 +181,25 @@ void mpi_broadcast(std::int64_t* data, std::size_t n, [[maybe_unused]] int root)
   (void)data, (void)n;
 #endif
 }
+
+namespace {
+template <class T>
+void broadcast_vector(std::vector<T>& v, int root) {
+  if (mpi_size() == 1) return;
+  std::int64_t n = std::int64_t(v.size());
+  mpi_broadcast(&n, 1, root);
+  v.resize(std::size_t(n));
+  if constexpr (std::is_same_v<T, std::string>) {
+    for (auto& s : v) mpi_broadcast(s, root);
+  } else {
+    mpi_broadcast(v.data(), v.size(), root);
+  }
+}
+}  // namespace
+
+void mpi_broadcast(std::vector<double>& v, int root) { broadcast_vector(v, root); }
+void mpi_broadcast(std::vector<std::int64_t>& v, int root) { broadcast_vector(v, root); }
+void mpi_broadcast(std::vector<std::string>& v, int root) { broadcast_vector(v, root); }
 
 #ifdef FRACFSI_HAVE_PETSC
 MPI_Comm mpi_world_comm() {

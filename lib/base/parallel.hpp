@@ -49,9 +49,11 @@ std::vector<long long> mpi_allgather(const std::vector<long long>& local);
 // Rank `root`'s value on every rank.
 void mpi_broadcast(std::string& s, int root = 0);
 void mpi_broadcast(double* data, std::size_t n, int root = 0);
-
-// Rank `root`'s integers on every rank (the int64 attributes of parallel HDF5 output).
 void mpi_broadcast(std::int64_t* data, std::size_t n, int root = 0);
+// Rank `root`'s vector, its size and values, on every rank (the attributes of parallel HDF5 output).
+void mpi_broadcast(std::vector<double>& v, int root = 0);
+void mpi_broadcast(std::vector<std::int64_t>& v, int root = 0);
+void mpi_broadcast(std::vector<std::string>& v, int root = 0);
 #ifdef FRACFSI_HAVE_PETSC
 // The communicator of the ranks (PETSC_COMM_WORLD) for HDF5's mpio driver (lib/io/h5file.cpp).
 MPI_Comm mpi_world_comm();

@@ -4,7 +4,6 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
-#include <type_traits>
 
 #include "base/error.hpp"
 #include "base/parallel.hpp"
@@ -311,31 +310,19 @@ void File::set_attr(const std::string& obj, const std::string& name, std::int64_
   if (parallel_) mpi_broadcast(&value, 1);
   put_attr(*this, obj, name, H5T_NATIVE_INT64, H5T_STD_I64LE, &value, 1, true);
 }
-// Rank 0's vector on every rank (its size first).
-template <class T>
-static std::vector<T> rank0(const std::vector<T>& v0) {
-  std::vector<T> v = v0;
-  std::int64_t n = std::int64_t(v.size());
-  mpi_broadcast(&n, 1);
-  v.resize(std::size_t(n));
-  if constexpr (std::is_same_v<T, std::string>) {
-    for (auto& s : v) mpi_broadcast(s);
-  } else {
-    mpi_broadcast(v.data(), v.size());
-  }
-  return v;
-}
-
 void File::set_attr(const std::string& obj, const std::string& name, const std::vector<std::int64_t>& v0) {
-  const auto v = parallel_ ? rank0(v0) : v0;
+  auto v = v0;
+  if (parallel_) mpi_broadcast(v);
   put_attr(*this, obj, name, H5T_NATIVE_INT64, H5T_STD_I64LE, v.data(), v.size(), false);
 }
 void File::set_attr(const std::string& obj, const std::string& name, const std::vector<double>& v0) {
-  const auto v = parallel_ ? rank0(v0) : v0;
+  auto v = v0;
+  if (parallel_) mpi_broadcast(v);
   put_attr(*this, obj, name, H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, v.data(), v.size(), false);
 }
 void File::set_attr(const std::string& obj, const std::string& name, const std::vector<std::string>& v0) {
-  const auto v = parallel_ ? rank0(v0) : v0;
+  auto v = v0;
+  if (parallel_) mpi_broadcast(v);
   // variable-length UTF-8 strings: h5py reads them as a list of str
   Type t(H5Tcopy(H5T_C_S1));
   H5Tset_size(t.id, H5T_VARIABLE);

@@ -56,7 +56,7 @@ std::vector<std::string> operator_names(const h5::File& f) { return f.children("
 void write_result(h5::File& f, const std::string& name, const std::vector<double>& v0, const std::string& units,
                   const std::string& root) {
   std::vector<double> v = v0;
-  if (f.parallel()) mpi_broadcast(v.data(), v.size());  // rank 0's: timings differ by rank (docs/scale.md)
+  if (f.parallel()) mpi_broadcast(v);  // rank 0's: timings differ by rank (docs/scale.md)
   for (double x : v)
     if (!std::isfinite(x)) throw SolverError("result '" + name + "' is NaN or Inf; refusing to write it");
   const std::string ds = root + "/results/" + name;
