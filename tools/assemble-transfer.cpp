@@ -4,12 +4,27 @@
 //   assemble-transfer solid.h5 solid.h5 --src-boundary top_face --dst-boundary bottom_face -o TC.h5
 #include <algorithm>
 
+#include "base/format.hpp"
 #include "cli/tool.hpp"
 #include "io/mesh_io.hpp"
 #include "io/output_file.hpp"
 #include "transfer/transfer_io.hpp"
 
 using namespace fracfsi;
+
+namespace {
+// Under MPI: how the pairs were distributed (docs/scale.md, "Parallel transfer assembly").
+void log_distribution(const Run& run, const TransferStats& s) {
+  if (s.ranks < 2) return;
+  std::string pairs, secs;
+  for (std::size_t r = 0; r < s.candidate_pairs_per_rank.size(); ++r) {
+    pairs += (r ? ", " : "") + format_number(s.candidate_pairs_per_rank[r], 10);
+    secs += (r ? ", " : "") + format_number(s.seconds_per_rank[r], 3);
+  }
+  run.log(std::to_string(s.ranks) + " ranks: candidate pairs " + pairs + "; seconds " + secs + " (assembly " +
+          format_number(s.seconds, 3) + " s on the slowest rank)");
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   Options opts("assemble-transfer", "SRC DST -o OUT.h5 [options]",
@@ -54,6 +69,7 @@ int main(int argc, char** argv) {
       mo.quadrature_order = int(opts.get_int("quadrature-order"));
       mo.search_distance = opts.get_double("search-distance");
       const MortarOperator op = assemble_mortar(src, dst, mo);
+      log_distribution(run, op.stats);
       if (op.stats.intersecting_pairs == 0)
         throw SolverError("the projection of '" + mo.nonmortar_boundary + "' onto '" + mo.mortar_boundary +
                           "' found nothing (check the boundary names, orientation and --search-distance)");
@@ -76,6 +92,7 @@ int main(int argc, char** argv) {
     if (!to.src_region.empty()) region_cells(src, to.src_region, src_path);
     if (!to.dst_region.empty()) region_cells(dst, to.dst_region, dst_path);
     const TransferOperator op = assemble_volume_transfer(src, dst, to);
+    log_distribution(run, op.stats);
     write_transfer(out.h5(), op, {src_path + ":P1/Q1" + (to.src_region.empty() ? "" : ":" + to.src_region),
                                   dst_path + ":P1/Q1" + (to.dst_region.empty() ? "" : ":" + to.dst_region)});
 
