@@ -3,6 +3,7 @@
 METIS part of the cells, hanging-node and coupling constraints eliminated element by element) gives
 the serial result.
 
+* refine-by-indicator on 2 ranks (the indicator's transfer distributed) writes the serial mesh.
 * solve-fluid, fictitious domain on a locally refined fluid mesh (hanging nodes): a channel with a
   solid bed (Stokes, pressure drop), multiplier and penalty coupling. Serial with the default direct
   solver against --linear-solver petsc on 1 and on 2 ranks: velocity and pressure agree to the
@@ -57,6 +58,15 @@ def main():
     run("box-mesh", "--size", "%g,0.002" % L, "--cells", "20,4", "--simplex", "-o", tmp("bed.h5"))
     run("refine-by-indicator", tmp("coarse.h5"), tmp("bed.h5"), "--levels", "2", "--indicator-threshold", "0.99",
         "--indicator", "coverage", "-o", tmp("fluid.h5"))
+    # refine-by-indicator under mpirun (its indicator is a volume transfer): the same refined mesh
+    mpirun("refine-by-indicator", tmp("coarse.h5"), tmp("bed.h5"), "--levels", "2", "--indicator-threshold", "0.99",
+           "--indicator", "coverage", "-o", tmp("fluid_2.h5"))
+    mesh = ["mesh/points", "mesh/cells/quadrilateral/connectivity", "mesh/constraints/masters",
+            "mesh/constraints/weights"]
+    same = all(np.array_equal(x, y) for x, y in zip(fields(tmp("fluid.h5"), *mesh), fields(tmp("fluid_2.h5"), *mesh)))
+    di = rel(*fields(tmp("fluid_2.h5"), "fields/indicator") + fields(tmp("fluid.h5"), "fields/indicator"))
+    check(same and di <= 1e-14, "refine-by-indicator on 2 ranks writes the serial mesh and constraints (bitwise), "
+          "indicator to %.1e (summation order)" % di)
     with h5py.File(tmp("fluid.h5"), "r") as f:
         hanging = len(f["mesh/constraints/node"]) if "mesh/constraints/node" in f else 0
     check(hanging > 0, "the refined fluid mesh has hanging nodes (%d)" % hanging)
