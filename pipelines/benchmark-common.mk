@@ -21,6 +21,9 @@
 
 BIN    ?= build/bin
 PYTHON ?= /usr/bin/python3
+# MPI launcher of the FD solves and transfers, e.g. MPIRUN="mpirun -n 2" with LINEAR_SOLVER=petsc
+# (docs/scale.md; as root also OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1).
+MPIRUN ?=
 SRC    := $(patsubst %/,%,$(dir $(lastword $(filter %benchmark-common.mk,$(MAKEFILE_LIST)))))/..
 
 # Materials (the paper: water, nu = 1e-6 m^2/s).
@@ -74,12 +77,12 @@ $(OUT)/fluid.h5: $(OUT)/coarse.h5 $(OUT)/solid.h5
 	  --indicator $(INDICATOR) $(QUIET) -o $@
 
 $(OUT)/transfer.h5: $(OUT)/solid.h5 $(OUT)/fluid.h5
-	$(BIN)/assemble-transfer $^ --field ones $(QUIET) -o $@
+	$(MPIRUN) $(BIN)/assemble-transfer $^ --field ones $(QUIET) -o $@
 
 # FD run: the rigid solid at rest (zero velocity on the overlap), pressure drop left -> right,
 # no-slip on the lateral box sides.
 $(OUT)/fd.h5: $(OUT)/fluid.h5 $(OUT)/solid.h5 $(OUT)/transfer.h5
-	$(BIN)/solve-fluid $(OUT)/fluid.h5 --solid $(OUT)/solid.h5 --transfer $(OUT)/transfer.h5 \
+	$(MPIRUN) $(BIN)/solve-fluid $(OUT)/fluid.h5 --solid $(OUT)/solid.h5 --transfer $(OUT)/transfer.h5 \
 	  $(FD_OPTS) $(FLUID_OPTS) $(QUIET) -o $@
 
 # Body-fitted run on the channels alone, same pressures, no-slip walls.
@@ -100,7 +103,7 @@ endif
 
 # L2 projection of the FD velocity onto the body-fitted mesh (D = its mass matrix).
 $(OUT)/fd_on_channels.h5: $(OUT)/fd.h5 $(OUT)/channels.h5
-	$(BIN)/assemble-transfer $^ --multiplier l2 --field velocity $(QUIET) -o $@
+	$(MPIRUN) $(BIN)/assemble-transfer $^ --multiplier l2 --field velocity $(QUIET) -o $@
 
 # Convergence runs: conv/<cells>_L<levels>/ with <cells> = NXxNY[xNZ].
 conv_cells  = $(subst x,$(comma),$(firstword $(subst _L, ,$(1))))
@@ -113,9 +116,9 @@ $(OUT)/conv/%/fluid.h5: $(OUT)/conv/%/coarse.h5 $(OUT)/solid.h5
 	$(BIN)/refine-by-indicator $^ --levels $(call conv_levels,$*) --indicator-threshold $(REFINE_THRESHOLD) \
 	  --indicator $(INDICATOR) $(QUIET) -o $@
 $(OUT)/conv/%/transfer.h5: $(OUT)/solid.h5 $(OUT)/conv/%/fluid.h5
-	$(BIN)/assemble-transfer $^ $(QUIET) -o $@
+	$(MPIRUN) $(BIN)/assemble-transfer $^ $(QUIET) -o $@
 $(OUT)/conv/%/fd.h5: $(OUT)/conv/%/fluid.h5 $(OUT)/solid.h5 $(OUT)/conv/%/transfer.h5
-	$(BIN)/solve-fluid $< --solid $(OUT)/solid.h5 --transfer $(OUT)/conv/$*/transfer.h5 \
+	$(MPIRUN) $(BIN)/solve-fluid $< --solid $(OUT)/solid.h5 --transfer $(OUT)/conv/$*/transfer.h5 \
 	  $(FD_OPTS) $(FLUID_OPTS) $(QUIET) -o $@
 .PRECIOUS: $(OUT)/conv/%/coarse.h5 $(OUT)/conv/%/fluid.h5 $(OUT)/conv/%/transfer.h5 $(OUT)/conv/%/fd.h5
 

@@ -100,7 +100,12 @@ CONTACT  = --contact wedge_upper_fracture:top_body_fracture_branch \
            --contact bottom_body_fracture_main:top_body_fracture_main \
            --contact bottom_body_fracture_branch:wedge_lower_fracture
 FLUID_BC = --pressure left=$(DP) --pressure right=0 --no-slip top,bottom,front,back
-FSI = $(BIN)/fsi-step --quiet $(SOLID_BC) $(CONTACT) $(FLUID_BC) $(FLOW) \
+# MPIRUN="mpirun -n 2" runs every step on 2 ranks with the PETSc solvers (docs/scale.md)
+MPIRUN ?=
+ifneq ($(strip $(MPIRUN)),)
+FLOW += --linear-solver petsc --contact-linear-solver petsc
+endif
+FSI = $(MPIRUN) $(BIN)/fsi-step --quiet $(SOLID_BC) $(CONTACT) $(FLUID_BC) $(FLOW) \
       --young $(YOUNG) --poisson $(POISSON) --density $(DENSITY) --viscosity $(VISCOSITY) \
       --coupling $(COUPLING) --penalty $(PENALTY) --indicator-threshold $(THRESHOLD) \
       --solid-stabilization $(SOLID_STABILIZATION) --fluid-follows-solid \
