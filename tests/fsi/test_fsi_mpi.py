@@ -21,29 +21,21 @@ import sys
 import h5py
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path[:0] = [HERE, os.path.dirname(HERE)]
 from fsi_test_util import check, decisions, finish, run, scratch, sh  # noqa: E402
+from mpi_test_util import MPI_ENV, command, rel  # noqa: E402
+from mpi_test_util import datasets as fields  # noqa: E402
 
 tmp = scratch("fsi_mpi")
-BIN = os.environ.get("FRACFSI_BIN", "build/bin")
-MPIEXEC = os.environ.get("FRACFSI_MPIEXEC") or "mpirun"
-os.environ.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMP_NUM_THREADS="1")
+os.environ.update(MPI_ENV)
 L, H, DP = 0.01, 0.005, 1.0
 FLUID = ["--pressure", "left=%g" % DP, "--pressure", "right=0", "--free-slip", "top,bottom", "--stokes"]
 PETSC = ["--linear-solver", "petsc", "--linear-tolerance", "1e-12"]
 
 
 def mpirun(tool, *args):
-    return sh([MPIEXEC, "-n", "2", "--oversubscribe", os.path.join(BIN, tool), "--quiet"] + list(args))
-
-
-def fields(path, *names):
-    with h5py.File(path, "r") as f:
-        return [f[n][()] for n in names]
-
-
-def rel(a, b):
-    return float(np.abs(a - b).max() / max(np.abs(b).max(), 1e-300))
+    return sh(command(tool, "--quiet", *args, ranks=2))
 
 
 def main():

@@ -5,7 +5,7 @@ the solver tolerance (timings excluded); the 2-rank file records the mpio driver
 parses and opens in meshio; a failing 2-rank run exits 2 and leaves no file and no temporary."""
 import glob
 import os
-import subprocess
+import sys
 import unittest
 import xml.etree.ElementTree as ET
 
@@ -13,12 +13,11 @@ import h5py
 import meshio
 import numpy as np
 
-BIN = os.environ.get("FRACFSI_BIN", "build/bin")
-SRC = os.environ.get("FRACFSI_SOURCE", os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..")))
-TMP = os.path.abspath(os.path.join(os.environ.get("FRACFSI_TMP", "/tmp"), "io_parallel_hdf5"))
-PETSC = os.environ.get("FRACFSI_PETSC", "OFF") == "ON"
-MPIEXEC = os.environ.get("FRACFSI_MPIEXEC") or "mpirun"
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMP_NUM_THREADS="1")
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import mpi_test_util  # noqa: E402
+from mpi_test_util import PETSC, patch_mesh, scratch  # noqa: E402
+
+TMP = scratch("io_parallel_hdf5")
 
 DUCT = ["--density", "1", "--viscosity", "1", "--no-slip", "bottom,top,front,back", "--pressure", "left=1",
         "--pressure", "right=0", "--stokes"]
@@ -37,13 +36,8 @@ SOLVER_DEPENDENT = ("results/linear_iterations", "results/residual_history/")
 
 
 def run(cwd, name, *args, ranks=1, expect=0):
-    cmd = [os.path.join(BIN, name), *map(str, args)]
-    if ranks > 1:
-        cmd = [MPIEXEC, "-n", str(ranks), "--oversubscribe"] + cmd
-    p = subprocess.run(cmd, capture_output=True, text=True, env=ENV, timeout=900, cwd=cwd)
-    if p.returncode != expect:
-        raise AssertionError(f"{' '.join(cmd)}: exit {p.returncode}, expected {expect}\n{p.stdout}\n{p.stderr}")
-    return p
+    """A tool run in cwd; the exit code must be `expect`, under mpirun too."""
+    return mpi_test_util.run(name, *args, ranks=ranks, expect=expect, cwd=cwd, exact=True)
 
 
 def objects(path):
@@ -92,11 +86,7 @@ class ParallelOutput(unittest.TestCase):
     def setUpClass(cls):
         os.makedirs(os.path.join(TMP, "fail"), exist_ok=True)
         run(TMP, "box-mesh", "--size", "2,1,1", "--cells", "16,8,8", "-o", "duct.h5", "--quiet")
-        if not os.path.exists(os.path.join(TMP, "patch3d.msh")):
-            subprocess.run(["gmsh", "-3", "-format", "msh41", "-v", "1", "-setnumber", "h_lower", "0.2",
-                            "-setnumber", "h_upper", "0.17", os.path.join(SRC, "data", "meshes", "contact", "patch3d.geo"),
-                            "-o", "patch3d.tmp.msh"], check=True, stdout=subprocess.DEVNULL, cwd=TMP)
-            os.replace(os.path.join(TMP, "patch3d.tmp.msh"), os.path.join(TMP, "patch3d.msh"))
+        patch_mesh(TMP)
 
     def both(self, tool, args):
         """The same command (the same -o name, in TOOL_serial/ and TOOL_mpi/) on 1 and 2 ranks."""

@@ -4,18 +4,13 @@ channel) and solve-contact (3D contact patch test) with --linear-solver petsc, s
 contact patch force equal to the applied load; PETSc options pass through; failures keep their
 exit codes. Without PETSc: the PETSc options are a usage error. Figures are printed."""
 import os
-import subprocess
+import sys
 import unittest
 
-import h5py
-import numpy as np
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from mpi_test_util import PETSC, datasets, patch_mesh, rel, run, scratch  # noqa: E402
 
-BIN = os.environ.get("FRACFSI_BIN", "build/bin")
-SRC = os.environ.get("FRACFSI_SOURCE", os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..")))
-TMP = os.path.abspath(os.path.join(os.environ.get("FRACFSI_TMP", "/tmp"), "la_petsc"))
-PETSC = os.environ.get("FRACFSI_PETSC", "OFF") == "ON"
-MPIEXEC = os.environ.get("FRACFSI_MPIEXEC") or "mpirun"
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMP_NUM_THREADS="1")
+TMP = scratch("la_petsc")
 os.makedirs(TMP, exist_ok=True)
 
 DUCT = ["--density", "1", "--viscosity", "1", "--no-slip", "bottom,top,front,back", "--pressure", "left=1",
@@ -28,27 +23,12 @@ CONTACT = ["--young", repr(E), "--poisson", "0", "--displace", "bottom=free,0,fr
            "--contact", "lower_top:upper_bottom"]
 
 
-def run(name, *args, ranks=1, expect=0):
-    cmd = [os.path.join(BIN, name), *map(str, args)]
-    if ranks > 1:
-        cmd = [MPIEXEC, "-n", str(ranks), "--oversubscribe"] + cmd
-    p = subprocess.run(cmd, capture_output=True, text=True, env=ENV, timeout=900)
-    if (p.returncode != 0) != (expect != 0) or (expect != 0 and ranks == 1 and p.returncode != expect):
-        raise AssertionError(f"{' '.join(cmd)}: exit {p.returncode}, expected {expect}\n{p.stdout}\n{p.stderr}")
-    return p
-
-
 def path(name):
     return os.path.join(TMP, name)
 
 
 def fields(f, *names):
-    with h5py.File(f) as h:
-        return [h["fields"][n][()] for n in names]
-
-
-def rel(a, b):
-    return float(np.abs(a - b).max() / max(np.abs(b).max(), 1e-300))
+    return datasets(f, *("fields/" + n for n in names))
 
 
 @unittest.skipUnless(PETSC, "built without PETSc")
@@ -112,12 +92,7 @@ class PetscFluid(unittest.TestCase):
 class PetscContact(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.msh = path("patch3d.msh")
-        if not os.path.exists(cls.msh):
-            subprocess.run(["gmsh", "-3", "-format", "msh41", "-v", "1", "-setnumber", "h_lower", "0.2",
-                            "-setnumber", "h_upper", "0.17", os.path.join(SRC, "data", "meshes", "contact", "patch3d.geo"),
-                            "-o", cls.msh + ".tmp.msh"], check=True, stdout=subprocess.DEVNULL)
-            os.replace(cls.msh + ".tmp.msh", cls.msh)
+        cls.msh = patch_mesh(TMP)
 
     def test_patch_3d_serial_and_two_ranks(self):
         ref = path("patch_ref.h5")

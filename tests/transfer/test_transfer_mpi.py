@@ -5,31 +5,22 @@ round-off (1e-13 relative: only the summation order of rows on the partition bou
 distribution is recorded in /results/transfer. Cases: unstructured tets in a hex box (3D volume, dual
 and the indicator T.1), triangles in a quad box (2D, dual and l2), the mortar operator of the 3D
 contact patch. Skipped when built without PETSc."""
+import functools
 import os
-import subprocess
+import sys
 import unittest
 
 import h5py
 import numpy as np
 
-BIN = os.environ.get("FRACFSI_BIN", "build/bin")
-SRC = os.environ.get("FRACFSI_SOURCE", os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..")))
-TMP = os.path.abspath(os.path.join(os.environ.get("FRACFSI_TMP", "/tmp"), "transfer_mpi"))
-PETSC = os.environ.get("FRACFSI_PETSC", "OFF") == "ON"
-MPIEXEC = os.environ.get("FRACFSI_MPIEXEC") or "mpirun"
-ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMP_NUM_THREADS="1")
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import mpi_test_util  # noqa: E402
+from mpi_test_util import PETSC, patch_mesh, scratch  # noqa: E402
+
+TMP = scratch("transfer_mpi")
 os.makedirs(TMP, exist_ok=True)
+run = functools.partial(mpi_test_util.run, timeout=600)
 RTOL = 1e-13
-
-
-def run(name, *args, ranks=1, expect=0):
-    cmd = [os.path.join(BIN, name), *map(str, args)]
-    if ranks > 1:
-        cmd = [MPIEXEC, "-n", str(ranks), "--oversubscribe"] + cmd
-    p = subprocess.run(cmd, capture_output=True, text=True, env=ENV, timeout=600)
-    if (p.returncode != 0) != (expect != 0) or (expect != 0 and ranks == 1 and p.returncode != expect):
-        raise AssertionError(f"{' '.join(cmd)}: exit {p.returncode}, expected {expect}\n{p.stdout}\n{p.stderr}")
-    return p
 
 
 def path(name):
@@ -50,12 +41,7 @@ def read(f):
 class TransferMpi(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.patch = path("patch3d.msh")
-        if not os.path.exists(cls.patch):
-            subprocess.run(["gmsh", "-3", "-format", "msh41", "-v", "1", "-setnumber", "h_lower", "0.2",
-                            "-setnumber", "h_upper", "0.17", os.path.join(SRC, "data", "meshes", "contact", "patch3d.geo"),
-                            "-o", cls.patch + ".tmp.msh"], check=True, stdout=subprocess.DEVNULL)
-            os.replace(cls.patch + ".tmp.msh", cls.patch)
+        cls.patch = patch_mesh(TMP)
         # fluid boxes cutting the solids at non-matching positions
         run("box-mesh", "--size", "0.8,0.9,0.7", "--origin", "0.13,0.07,0.21", "--cells", "9,10,8",
             "-o", path("hex3d.h5"), "--quiet")
