@@ -1,6 +1,7 @@
 #include "base/parallel.hpp"
 
 #include <cstdlib>
+#include <stdexcept>
 #include <type_traits>
 
 #include "base/error.hpp"
@@ -151,6 +152,36 @@ std::vector<T> allgather(const std::vector<T>& local, [[maybe_unused]] int mpi_t
   return local;
 }
 }  // namespace
+
+namespace {
+template <class T>
+std::vector<T> alltoall(const std::vector<std::vector<T>>& send, [[maybe_unused]] int mpi_type) {
+  const int size = mpi_size();
+  if (int(send.size()) != size) throw std::invalid_argument("mpi_alltoall: one send buffer per rank");
+#ifdef FRACFSI_HAVE_PETSC
+  if (size > 1) {
+    const MPI_Datatype type = mpi_type == 0 ? MPI_DOUBLE : MPI_LONG_LONG;
+    std::vector<int> scount(static_cast<std::size_t>(size)), rcount(scount), sdispl(scount), rdispl(scount);
+    std::vector<T> flat;
+    for (int r = 0; r < size; ++r) {
+      sdispl[std::size_t(r)] = int(flat.size());
+      scount[std::size_t(r)] = int(send[std::size_t(r)].size());
+      flat.insert(flat.end(), send[std::size_t(r)].begin(), send[std::size_t(r)].end());
+    }
+    MPI_Alltoall(scount.data(), 1, MPI_INT, rcount.data(), 1, MPI_INT, PETSC_COMM_WORLD);
+    for (int r = 1; r < size; ++r) rdispl[std::size_t(r)] = rdispl[std::size_t(r) - 1] + rcount[std::size_t(r) - 1];
+    std::vector<T> recv(std::size_t(rdispl.back() + rcount.back()));
+    MPI_Alltoallv(flat.data(), scount.data(), sdispl.data(), type, recv.data(), rcount.data(), rdispl.data(), type,
+                  PETSC_COMM_WORLD);
+    return recv;
+  }
+#endif
+  return send[0];
+}
+}  // namespace
+
+std::vector<double> mpi_alltoall(const std::vector<std::vector<double>>& send) { return alltoall(send, 0); }
+std::vector<long long> mpi_alltoall(const std::vector<std::vector<long long>>& send) { return alltoall(send, 1); }
 
 std::vector<double> mpi_allgather(const std::vector<double>& local) { return allgather(local, 0); }
 std::vector<long long> mpi_allgather(const std::vector<long long>& local) { return allgather(local, 1); }

@@ -46,6 +46,9 @@ double mpi_sum(double v);
 // Every rank's `local` concatenated in rank order, on every rank.
 std::vector<double> mpi_allgather(const std::vector<double>& local);
 std::vector<long long> mpi_allgather(const std::vector<long long>& local);
+// send[r] goes to rank r; returns what every rank sent to this one, concatenated in rank order.
+std::vector<double> mpi_alltoall(const std::vector<std::vector<double>>& send);
+std::vector<long long> mpi_alltoall(const std::vector<std::vector<long long>>& send);
 // Rank `root`'s value on every rank.
 void mpi_broadcast(std::string& s, int root = 0);
 void mpi_broadcast(double* data, std::size_t n, int root = 0);

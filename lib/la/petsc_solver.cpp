@@ -1,6 +1,6 @@
 #include "la/petsc_solver.hpp"
 
-#include <cstdint>
+#include <algorithm>
 #include <cstdio>
 
 #include "base/error.hpp"
@@ -37,17 +37,6 @@ bool partial_looks_spd(const SparseMatrix& A) {
   return mpi_max(ok ? 0.0 : 1.0) == 0.0;
 }
 
-// FNV-1a over the pattern arrays: a changed pattern needs a new COO preallocation.
-std::uint64_t pattern_hash(const SparseMatrix& A) {
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&](const int* p, Eigen::Index n) {
-    for (Eigen::Index k = 0; k < n; ++k) h = (h ^ std::uint64_t(std::uint32_t(p[k]))) * 1099511628211ull;
-  };
-  mix(A.outerIndexPtr(), A.outerSize() + 1);
-  mix(A.innerIndexPtr(), A.nonZeros());
-  return h;
-}
-
 class PetscSolver : public LinearSolver {
  public:
   explicit PetscSolver(const SolverOptions& opt) : opt_(opt) {}
@@ -62,36 +51,18 @@ class PetscSolver : public LinearSolver {
     petsc_initialize();
     layout(A.rows());
     const bool spd = la_detail::looks_spd(A);
-    if (!permuted_) {
-      destroy_matrix();
-      const Eigen::SparseMatrix<double, Eigen::RowMajor, int> R = A.middleRows(rstart_, nloc_);
-      std::vector<PetscInt> ia(std::size_t(nloc_) + 1), ja(std::size_t(R.nonZeros()));
-      std::vector<PetscScalar> va(ja.size());
-      for (PetscInt i = 0, k = 0; i < nloc_; ++i) {
-        ia[std::size_t(i)] = k;
-        for (Eigen::SparseMatrix<double, Eigen::RowMajor, int>::InnerIterator it(R, int(i)); it; ++it, ++k)
-          ja[std::size_t(k)] = it.col(), va[std::size_t(k)] = it.value();
-      }
-      ia[std::size_t(nloc_)] = PetscInt(R.nonZeros());
-      create_matrix();
-      check(MatSeqAIJSetPreallocationCSR(M_, ia.data(), ja.data(), va.data()), "MatSeqAIJSetPreallocationCSR");
-      check(MatMPIAIJSetPreallocationCSR(M_, ia.data(), ja.data(), va.data()), "MatMPIAIJSetPreallocationCSR");
-    } else {  // a node partition: the owned rows in the permuted numbering, as COO
-      SparseMatrix own = A;
-      own.prune([&](const Eigen::Index& row, const Eigen::Index&, const double&) { return owned(row); });
-      set_coo(own);
-    }
+    set_rows(A, false);
     setup_ksp(spd, sw);
   }
 
-  // Distributed assembly: the sum of the ranks' partial matrices (COO, off-rank entries moved by PETSc).
+  // Distributed assembly: the sum of the ranks' partial matrices (part-boundary rows sent to their owner).
   void factorize_partial(const SparseMatrix& local) override {
     la_detail::Stopwatch sw;
     la_detail::check_matrix(local, "petsc");
     petsc_initialize();
     layout(local.rows());
     const bool spd = partial_looks_spd(local);
-    set_coo(local);
+    set_rows(local, true);
     setup_ksp(spd, sw);
   }
 
@@ -169,15 +140,15 @@ class PetscSolver : public LinearSolver {
         const PetscInt p = next[std::size_t(opt_.node_rank[std::size_t(k)])]++;
         perm_[std::size_t(k)] = p, iperm_[std::size_t(p)] = k;
       }
-      rstart_ = bs_ * first[std::size_t(rank)];
-      nloc_ = bs_ * (first[std::size_t(rank) + 1] - first[std::size_t(rank)]);
+      first_ = first;
     } else {  // rank r owns nodes [r*q + min(r, m), ...) of q = nb/size, m = nb%size
       const PetscInt q = nb / size, m = nb % size;
-      rstart_ = bs_ * (rank * q + std::min<PetscInt>(rank, m));
-      nloc_ = bs_ * (q + (rank < m ? 1 : 0));
+      first_.assign(std::size_t(size) + 1, 0);
+      for (int r = 0; r < size; ++r) first_[std::size_t(r) + 1] = first_[std::size_t(r)] + q + (r < m ? 1 : 0);
     }
+    rstart_ = bs_ * first_[std::size_t(rank)];
+    nloc_ = bs_ * (first_[std::size_t(rank) + 1] - first_[std::size_t(rank)]);
     destroy_matrix();
-    coo_hash_ = 0;
   }
   PetscInt new_of_old(Eigen::Index i) const {
     return permuted_ ? bs_ * perm_[std::size_t(i / bs_)] + PetscInt(i % bs_) : PetscInt(i);
@@ -186,31 +157,66 @@ class PetscSolver : public LinearSolver {
     const PetscInt g = rstart_ + i;
     return permuted_ ? Eigen::Index(bs_ * iperm_[std::size_t(g / bs_)] + g % bs_) : Eigen::Index(g);
   }
-  bool owned(Eigen::Index i) const {
-    const PetscInt g = new_of_old(i);
-    return g >= rstart_ && g < rstart_ + nloc_;
-  }
   void create_matrix() {
     check(MatCreate(PETSC_COMM_WORLD, &M_), "MatCreate");
     check(MatSetSizes(M_, nloc_, nloc_, n_, n_), "MatSetSizes");
     check(MatSetType(M_, MATAIJ), "MatSetType");
     check(MatSetBlockSize(M_, bs_), "MatSetBlockSize");
   }
-  // The matrix from this rank's entries (global numbering), summed over the ranks; the COO pattern
-  // is reused while the entries' pattern does not change (Newton steps).
-  void set_coo(const SparseMatrix& A) {
-    const std::uint64_t h = pattern_hash(A) ^ std::uint64_t(A.nonZeros());
-    if (!M_ || h != coo_hash_) {
-      destroy_matrix();
-      create_matrix();
-      std::vector<PetscInt> ci(std::size_t(A.nonZeros())), cj(ci.size());
-      for (int j = 0, k = 0; j < A.outerSize(); ++j)
-        for (SparseMatrix::InnerIterator it(A, j); it; ++it, ++k)
-          ci[std::size_t(k)] = new_of_old(it.row()), cj[std::size_t(k)] = new_of_old(j);
-      check(MatSetPreallocationCOO(M_, PetscCount(ci.size()), ci.data(), cj.data()), "MatSetPreallocationCOO");
-      coo_hash_ = h;
+  // This rank's rows (PETSc numbering) as sorted CSR, preallocated exactly: its own entries of them
+  // and, when `partial`, the entries the other ranks assembled for them (rows of nodes on the part
+  // boundary), summed; without `partial` A is the whole matrix and the other rows are skipped.
+  void set_rows(const SparseMatrix& A, bool partial) {
+    const int size = mpi_size();
+    const Eigen::SparseMatrix<double, Eigen::RowMajor, int> R = A;
+    using RowIt = Eigen::SparseMatrix<double, Eigen::RowMajor, int>::InnerIterator;
+    auto owner = [&](PetscInt g) {
+      return int(std::upper_bound(first_.begin(), first_.end(), g / bs_) - first_.begin()) - 1;
+    };
+    std::vector<long long> ridx;  // received (row, col) pairs
+    std::vector<double> rval;
+    if (partial && size > 1) {
+      std::vector<std::vector<long long>> sidx(static_cast<std::size_t>(size));
+      std::vector<std::vector<double>> sval(static_cast<std::size_t>(size));
+      for (int i = 0; i < R.outerSize(); ++i) {
+        const PetscInt g = new_of_old(i);
+        if (g >= rstart_ && g < rstart_ + nloc_) continue;
+        const std::size_t r = std::size_t(owner(g));
+        for (RowIt it(R, i); it; ++it)
+          sidx[r].push_back(g), sidx[r].push_back(new_of_old(it.col())), sval[r].push_back(it.value());
+      }
+      ridx = mpi_alltoall(sidx);
+      rval = mpi_alltoall(sval);
     }
-    check(MatSetValuesCOO(M_, A.valuePtr(), INSERT_VALUES), "MatSetValuesCOO");
+    // received entries bucketed by local row
+    std::vector<std::size_t> rstart(std::size_t(nloc_) + 1, 0), rorder(rval.size());
+    for (std::size_t k = 0; k < rval.size(); ++k) ++rstart[std::size_t(ridx[2 * k] - rstart_) + 1];
+    for (PetscInt i = 0; i < nloc_; ++i) rstart[std::size_t(i) + 1] += rstart[std::size_t(i)];
+    {
+      std::vector<std::size_t> fill(rstart.begin(), rstart.end() - 1);
+      for (std::size_t k = 0; k < rval.size(); ++k) rorder[fill[std::size_t(ridx[2 * k] - rstart_)]++] = k;
+    }
+    std::vector<PetscInt> ia(std::size_t(nloc_) + 1, 0), ja;
+    std::vector<PetscScalar> va;
+    ja.reserve(std::size_t(double(R.nonZeros()) / std::max(1, size) * 1.1));
+    va.reserve(ja.capacity());
+    std::vector<std::pair<PetscInt, double>> row;
+    for (PetscInt i = 0; i < nloc_; ++i) {
+      row.clear();
+      for (RowIt it(R, int(old_of_local(i))); it; ++it) row.emplace_back(new_of_old(it.col()), it.value());
+      for (std::size_t k = rstart[std::size_t(i)]; k < rstart[std::size_t(i) + 1]; ++k)
+        row.emplace_back(PetscInt(ridx[2 * rorder[k] + 1]), rval[rorder[k]]);
+      std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      for (std::size_t k = 0; k < row.size(); ++k) {
+        if (k > 0 && row[k].first == row[k - 1].first) va.back() += row[k].second;
+        else ja.push_back(row[k].first), va.push_back(row[k].second);
+      }
+      ia[std::size_t(i) + 1] = PetscInt(ja.size());
+    }
+    destroy_matrix();
+    create_matrix();
+    check(MatSeqAIJSetPreallocationCSR(M_, ia.data(), ja.data(), va.data()), "MatSeqAIJSetPreallocationCSR");
+    check(MatMPIAIJSetPreallocationCSR(M_, ia.data(), ja.data(), va.data()), "MatMPIAIJSetPreallocationCSR");
   }
   void setup_ksp(bool spd, const la_detail::Stopwatch& sw) {
     if (!b_) {
@@ -294,8 +300,7 @@ class PetscSolver : public LinearSolver {
   KSP ksp_ = nullptr;
   PetscInt n_ = -1, bs_ = 0, rstart_ = 0, nloc_ = 0;
   bool permuted_ = false;
-  std::vector<PetscInt> perm_, iperm_;
-  std::uint64_t coo_hash_ = 0;
+  std::vector<PetscInt> perm_, iperm_, first_;  // first_: first PETSc node of each rank, and the end
   SolveInfo info_;
 };
 
