@@ -141,7 +141,7 @@ for r in rows:
           f"{r['petsc_2rank_solve_s']:7.2f} {r['wall_speedup_1_to_2']:6.2f} {r['solve_speedup_1_to_2']:6.2f}")
 for r in rows:
     print(f"  {r['solve']}: {r['summary']}")
-print("seconds, median of 3; wall: the whole tool run (read, assemble - replicated on every rank -, solve, write); "
+print("seconds, median of 3; wall: the whole tool run (read, assembly - split over the ranks -, solve, parallel write); "
       "solve: fluid /results/seconds_linear_solve, contact the Newton steps, transfer the assembly alone "
       "(/results/transfer/seconds, slowest rank); transfer's '1 rank' is the serial tool under mpirun -n 1 "
       "(docs/scale.md)")
