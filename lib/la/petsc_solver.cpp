@@ -168,7 +168,7 @@ class PetscSolver : public LinearSolver {
   // boundary), summed; without `partial` A is the whole matrix and the other rows are skipped.
   void set_rows(const SparseMatrix& A, bool partial) {
     const int size = mpi_size();
-    const Eigen::SparseMatrix<double, Eigen::RowMajor, int> R = A;
+    Eigen::SparseMatrix<double, Eigen::RowMajor, int> R = A;
     using RowIt = Eigen::SparseMatrix<double, Eigen::RowMajor, int>::InnerIterator;
     auto owner = [&](PetscInt g) {
       return int(std::upper_bound(first_.begin(), first_.end(), g / bs_) - first_.begin()) - 1;
@@ -213,6 +213,7 @@ class PetscSolver : public LinearSolver {
       }
       ia[std::size_t(i) + 1] = PetscInt(ja.size());
     }
+    R = {};  // before PETSc's copy of the rows: one matrix fewer at the peak
     destroy_matrix();
     create_matrix();
     check(MatSeqAIJSetPreallocationCSR(M_, ia.data(), ja.data(), va.data()), "MatSeqAIJSetPreallocationCSR");
