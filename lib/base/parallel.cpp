@@ -128,11 +128,6 @@ void mpi_sum(double* data, std::size_t n) {
 #endif
 }
 
-double mpi_sum(double v) {
-  mpi_sum(&v, 1);
-  return v;
-}
-
 namespace {
 template <class T>
 std::vector<T> allgather(const std::vector<T>& local, [[maybe_unused]] int mpi_type) {

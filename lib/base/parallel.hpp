@@ -42,7 +42,6 @@ double mpi_max(double v);
 void mpi_barrier();
 // data[i] = sum over the ranks of data[i], in place, on every rank.
 void mpi_sum(double* data, std::size_t n);
-double mpi_sum(double v);
 // Every rank's `local` concatenated in rank order, on every rank.
 std::vector<double> mpi_allgather(const std::vector<double>& local);
 std::vector<long long> mpi_allgather(const std::vector<long long>& local);

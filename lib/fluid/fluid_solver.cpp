@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "base/error.hpp"
-#include "base/parallel.hpp"
 #include "base/format.hpp"
+#include "base/parallel.hpp"
 #include "fe/assembly.hpp"
 #include "fe/dirichlet.hpp"
 #include "fe/geometry.hpp"
@@ -48,12 +48,12 @@ void FluidSolver::setup() {
   AssemblyOptions ao;
   ao.components = c;
   distributed_ = prm_.linear_solver == "petsc";
-  local_sets_ = cell_sets(mesh_);
   if (distributed_) {
     partition_ = partition_mesh(mesh_, mpi_size());
     local_sets_ = part_cell_sets(mesh_, partition_.cell_part, mpi_rank());
     if (partition_.parts > 1) decide("partition", partition_.describe() + "; each rank assembles its cells");
   } else {
+    local_sets_ = cell_sets(mesh_);
     pattern_ = sparsity_pattern(mesh_, ao);
   }
   orientation_ = facet_orientation(mesh_);

@@ -44,27 +44,10 @@ class PetscSolver : public LinearSolver {
 
   bool supports_partial() const override { return true; }
 
-  // Replicated matrix: every rank holds the whole A and inserts its own rows (CSR preallocation).
-  void factorize(const SparseMatrix& A) override {
-    la_detail::Stopwatch sw;
-    la_detail::check_matrix(A, "petsc");
-    petsc_initialize();
-    layout(A.rows());
-    const bool spd = la_detail::looks_spd(A);
-    set_rows(A, false);
-    setup_ksp(spd, sw);
-  }
-
+  // Replicated matrix: every rank holds the whole A and inserts its own rows.
+  void factorize(const SparseMatrix& A) override { setup(A, false); }
   // Distributed assembly: the sum of the ranks' partial matrices (part-boundary rows sent to their owner).
-  void factorize_partial(const SparseMatrix& local) override {
-    la_detail::Stopwatch sw;
-    la_detail::check_matrix(local, "petsc");
-    petsc_initialize();
-    layout(local.rows());
-    const bool spd = partial_looks_spd(local);
-    set_rows(local, true);
-    setup_ksp(spd, sw);
-  }
+  void factorize_partial(const SparseMatrix& local) override { setup(local, true); }
 
   Vector solve(const Vector& b) override {
     if (!M_) throw SolverError("petsc: solve() without factorize()");
@@ -214,12 +197,20 @@ class PetscSolver : public LinearSolver {
       ia[std::size_t(i) + 1] = PetscInt(ja.size());
     }
     R = {};  // before PETSc's copy of the rows: one matrix fewer at the peak
-    destroy_matrix();
+    if (M_) MatDestroy(&M_);  // the vectors and the gather keep the layout
     create_matrix();
     check(MatSeqAIJSetPreallocationCSR(M_, ia.data(), ja.data(), va.data()), "MatSeqAIJSetPreallocationCSR");
     check(MatMPIAIJSetPreallocationCSR(M_, ia.data(), ja.data(), va.data()), "MatMPIAIJSetPreallocationCSR");
   }
-  void setup_ksp(bool spd, const la_detail::Stopwatch& sw) {
+  // The matrix from A (set_rows), the vectors for its layout, the KSP (its type chosen by the
+  // first matrix) and the preconditioner.
+  void setup(const SparseMatrix& A, bool partial) {
+    la_detail::Stopwatch sw;
+    la_detail::check_matrix(A, "petsc");
+    petsc_initialize();
+    layout(A.rows());
+    const bool spd = !ksp_ && (partial ? partial_looks_spd(A) : la_detail::looks_spd(A));
+    set_rows(A, partial);
     if (!b_) {
       check(MatCreateVecs(M_, &x_, &b_), "MatCreateVecs");
       check(VecDuplicate(b_, &r_), "VecDuplicate");
@@ -228,7 +219,7 @@ class PetscSolver : public LinearSolver {
     if (!ksp_) create_ksp(spd);
     check(KSPSetOperators(ksp_, M_, M_), "KSPSetOperators");
     check(KSPSetUp(ksp_), "KSPSetUp (preconditioner)");
-    scale_free_pivots();
+    no_absolute_pivot_test();
     KSPType kt;
     PCType pt;
     PC pc;
@@ -241,10 +232,10 @@ class PetscSolver : public LinearSolver {
     info_.setup_seconds = sw.seconds();
   }
   // ILU(0) of the block-Jacobi blocks: PETSc's zero-pivot test is absolute (2.2e-14), and the PSPG
-  // pressure rows of the fluid inside a solid are ~1e-15 in SI units (DIVERGED_PC_FAILED on the 3D
-  // benchmark); no pivot test, a true zero pivot shows as a non-finite or unconverged solve.
+  // pressure rows of the fluid inside a solid are about 1e-14 in SI units (DIVERGED_PC_FAILED on the
+  // 3D benchmark); no pivot test, a true zero pivot shows as a non-finite or unconverged solve.
   // -sub_pc_factor_zeropivot given: that value.
-  void scale_free_pivots() {
+  void no_absolute_pivot_test() {
     PC pc;
     PetscBool is_bjacobi = PETSC_FALSE, given = PETSC_FALSE;
     KSPGetPC(ksp_, &pc);

@@ -1,7 +1,5 @@
 #include "transfer/rank_distribution.hpp"
 
-#include <time.h>
-
 #include <algorithm>
 #include <numeric>
 #include <utility>
@@ -130,12 +128,6 @@ void sum_over_ranks(double* data, std::size_t n) {
     for (std::size_t r = 1; r < all.size() / n; ++r) s += all[r * n + i];
     data[i] = s;
   }
-}
-
-double thread_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
 void reduce_stats(TransferStats& s, double work_seconds, double work_cpu_seconds, double total_seconds) {

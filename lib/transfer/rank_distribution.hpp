@@ -32,10 +32,6 @@ void sum_over_ranks(CsrMatrix& A);
 // data[i] summed over the ranks in rank order, the same on every rank. Collective.
 void sum_over_ranks(double* data, std::size_t n);
 
-// CPU seconds of the calling thread (CLOCK_THREAD_CPUTIME_ID): the work of a rank without the
-// waiting for a core on a loaded machine.
-double thread_cpu_seconds();
-
 // Collective: pair counts and overlap measure summed, phase seconds the slowest rank's; ranks,
 // candidate pairs, work_seconds and work_cpu_seconds (the rank's own items) per rank; `seconds` the
 // slowest rank's total_seconds (whole assembly, with the sums and T). One rank: the per-rank entries.
