@@ -8,6 +8,12 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 add_compile_options(-Wall -Wextra)
+# ccache, when installed, for rebuilds (set CCACHE_BASEDIR to share hits across checkouts).
+find_program(FRACFSI_CCACHE ccache)
+if(FRACFSI_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${FRACFSI_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${FRACFSI_CCACHE})
+endif()
 
 # --- dependencies (all from Debian packages; `make deps` installs them) ---------------------
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -60,8 +66,7 @@ add_library(fracfsi STATIC ${FRACFSI_LIB_SOURCES})
 target_include_directories(fracfsi PUBLIC ${PROJECT_SOURCE_DIR}/lib ${SUITESPARSE_INCLUDE_DIR}
                                           ${GMSH_INCLUDE_DIR})
 target_include_directories(fracfsi SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
-target_compile_definitions(fracfsi PUBLIC FRACFSI_VERSION="${PROJECT_VERSION}"
-                                          FRACFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(fracfsi PUBLIC FRACFSI_VERSION="${PROJECT_VERSION}")
 target_link_libraries(fracfsi PUBLIC Eigen3::Eigen ${HDF5_C_LIBRARIES} ${CHOLMOD_LIB} ${UMFPACK_LIB}
                                      ${AMD_LIB} ${COLAMD_LIB} ${SSCONFIG_LIB} ${OPENBLAS_LIB} ${GMSH_LIB} ${METIS_LIB})
 # Scene files (fsi-step --scene, docs/scene-file.md): toml11, header-only (Debian libtoml11-dev);
@@ -107,6 +112,7 @@ foreach(dir ${FRACFSI_TEST_DIRS})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${label}_${name} ${src})
     target_link_libraries(${label}_${name} PRIVATE fracfsi GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${label}_${name} PRIVATE FRACFSI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     set_target_properties(${label}_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
     gtest_discover_tests(${label}_${name} TEST_PREFIX "${label}." PROPERTIES LABELS ${label}
                          WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)

@@ -24,7 +24,8 @@ print(f"demo:   velocity L2 difference in the channels {100 * s['velocity_l2']['
       f"times FD {s['times']['fd_total']:.1f} s, BF {s['times']['bf_total']:.1f} s")
 PY
 # What the files hold (docs/hdf5-layout.md): the refined fluid mesh with its FD solution, and T_fsi.
-"$BUILD/bin/fracfsi-info" "$OUT/fd.h5" "$OUT/transfer.h5" | grep -v "^    " | head -70
+# (sed reads its whole input: `head` closing the pipe early is SIGPIPE, exit 141 under pipefail)
+"$BUILD/bin/fracfsi-info" "$OUT/fd.h5" "$OUT/transfer.h5" | sed -n '/^    /!p' | sed -n '1,70p'
 echo "demo: summary   $OUT/summary.json"
 echo "demo: figures   $OUT/velocity_fd_vs_bf.png $OUT/profiles.png"
 echo "demo: ParaView  $OUT/fd.xdmf (FD velocity, pressure), $OUT/bf.xdmf (body-fitted), $OUT/solid.xdmf"
