@@ -10,7 +10,7 @@
 #include "io/mesh_io.hpp"
 #include "io/operator_io.hpp"
 #include "io/output_file.hpp"
-#include "mesh/refine_indicator.hpp"
+#include "transfer/refine_indicator.hpp"
 
 using namespace fracfsi;
 

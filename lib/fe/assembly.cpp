@@ -5,6 +5,7 @@
 
 #include "base/error.hpp"
 #include "base/parallel.hpp"
+#include "mesh/lookup.hpp"
 #include "mesh/partition.hpp"
 
 namespace fracfsi {
@@ -83,9 +84,7 @@ std::vector<ElementSet> cell_sets(const Mesh& mesh, const std::string& region) {
     }
     return sets;
   }
-  const auto it = mesh.regions.find(region);
-  if (it == mesh.regions.end()) throw InputError("mesh has no region '" + region + "'");
-  return group_by_block(mesh, mesh.cells, it->second, false);
+  return group_by_block(mesh, mesh.cells, region_cells(mesh, region), false);
 }
 
 std::vector<ElementSet> part_cell_sets(const Mesh& mesh, const std::vector<int>& cell_part, int part) {
@@ -97,9 +96,7 @@ std::vector<ElementSet> part_cell_sets(const Mesh& mesh, const std::vector<int>&
 }
 
 std::vector<ElementSet> boundary_sets(const Mesh& mesh, const std::string& boundary) {
-  const auto it = mesh.boundaries.find(boundary);
-  if (it == mesh.boundaries.end()) throw InputError("mesh has no boundary '" + boundary + "'");
-  return group_by_block(mesh, mesh.facets, it->second, true);
+  return group_by_block(mesh, mesh.facets, boundary_facets(mesh, boundary), true);
 }
 
 void for_each_element(const Mesh& mesh, const std::vector<ElementSet>& sets, int order, const CellVisitor& visit) {

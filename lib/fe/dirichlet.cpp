@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "base/error.hpp"
+#include "mesh/lookup.hpp"
 
 namespace fracfsi {
 
@@ -14,9 +15,7 @@ std::vector<Index> boundary_nodes(const Mesh& mesh, const std::string& boundary)
 std::vector<Index> boundary_nodes(const Mesh& mesh, const std::vector<std::string>& boundaries) {
   std::vector<Index> nodes;
   for (const std::string& name : boundaries) {
-    const auto it = mesh.boundaries.find(name);
-    if (it == mesh.boundaries.end()) throw InputError("mesh has no boundary '" + name + "'");
-    for (Index id : it->second) {
+    for (Index id : boundary_facets(mesh, name)) {
       const auto [b, r] = mesh.locate_facet(id);
       const Connectivity& c = mesh.facets[b].conn;
       for (Index a = 0; a < c.cols(); ++a) nodes.push_back(c(r, a));

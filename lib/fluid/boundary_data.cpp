@@ -10,6 +10,7 @@
 #include "fe/lagrange.hpp"
 #include "fe/quadrature.hpp"
 #include "la/linear_solver.hpp"
+#include "mesh/lookup.hpp"
 
 namespace fracfsi {
 
@@ -38,50 +39,11 @@ FacetPoint facet_point(CellType type, const NodeCoords& X, const Eigen::Vector3d
 
 }  // namespace
 
-std::vector<double> facet_orientation(const Mesh& mesh) {
-  // node -> cells
-  std::vector<std::vector<std::pair<int, Index>>> cells_of(size_t(mesh.num_points()));
-  for (int b = 0; b < int(mesh.cells.size()); ++b) {
-    if (cell_dim(mesh.cells[b].type) != mesh.dim) continue;
-    const Connectivity& c = mesh.cells[b].conn;
-    for (Index r = 0; r < c.rows(); ++r)
-      for (Index a = 0; a < c.cols(); ++a) cells_of[size_t(c(r, a))].push_back({b, r});
-  }
-  std::vector<double> sign(size_t(mesh.num_facets()), 1.0);
-  Index id = 0;
-  for (const CellBlock& fb : mesh.facets) {
-    for (Index r = 0; r < fb.size(); ++r, ++id) {
-      const Index n0 = fb.conn(r, 0);
-      bool found = false;
-      for (const auto& [b, cr] : cells_of[size_t(n0)]) {
-        const Connectivity& c = mesh.cells[b].conn;
-        bool all = true;
-        for (Index a = 0; a < fb.conn.cols() && all; ++a) {
-          bool in = false;
-          for (Index k = 0; k < c.cols(); ++k) in = in || c(cr, k) == fb.conn(r, a);
-          all = in;
-        }
-        if (!all) continue;
-        const NodeCoords Xf = cell_coordinates(mesh, fb, r), Xc = cell_coordinates(mesh, mesh.cells[b], cr);
-        const Eigen::Vector3d n = facet_normal(fb.type, Xf, reference_centroid(fb.type));
-        const Eigen::Vector3d out = vertex_centroid(Xf) - vertex_centroid(Xc);
-        sign[size_t(id)] = n.dot(out) < 0 ? -1.0 : 1.0;
-        found = true;
-        break;
-      }
-      if (!found) throw InputError("boundary facet " + std::to_string(id) + " bounds no cell of the mesh");
-    }
-  }
-  return sign;
-}
-
 std::map<Index, Eigen::Vector3d> nodal_normals(const Mesh& mesh, const std::vector<std::string>& boundaries,
                                                const std::vector<double>& orientation) {
   std::map<Index, Eigen::Vector3d> nn;
   for (const std::string& name : boundaries) {
-    const auto it = mesh.boundaries.find(name);
-    if (it == mesh.boundaries.end()) throw InputError("mesh has no boundary '" + name + "'");
-    for (Index id : it->second) {
+    for (Index id : boundary_facets(mesh, name)) {
       const auto [b, r] = mesh.locate_facet(id);
       const CellBlock& fb = mesh.facets[b];
       const NodeCoords X = cell_coordinates(mesh, fb, r);
@@ -100,11 +62,10 @@ std::map<Index, Eigen::Vector3d> nodal_normals(const Mesh& mesh, const std::vect
 
 Eigen::Vector3d boundary_normal(const Mesh& mesh, const std::string& boundary, const std::vector<double>& orientation,
                                 double* measure) {
-  const auto it = mesh.boundaries.find(boundary);
-  if (it == mesh.boundaries.end()) throw InputError("mesh has no boundary '" + boundary + "'");
+  const std::vector<Index>& facets = boundary_facets(mesh, boundary);
   Eigen::Vector3d n = Eigen::Vector3d::Zero();
   double area = 0;
-  for (Index id : it->second) {
+  for (Index id : facets) {
     const auto [b, r] = mesh.locate_facet(id);
     const CellBlock& fb = mesh.facets[b];
     const NodeCoords X = cell_coordinates(mesh, fb, r);
@@ -117,12 +78,11 @@ Eigen::Vector3d boundary_normal(const Mesh& mesh, const std::string& boundary, c
 }
 
 std::map<Index, double> developed_profile(const Mesh& mesh, const std::string& boundary) {
-  const auto it = mesh.boundaries.find(boundary);
-  if (it == mesh.boundaries.end()) throw InputError("mesh has no boundary '" + boundary + "'");
+  const std::vector<Index>& facets = boundary_facets(mesh, boundary);
   // Local numbering of the boundary's nodes; rim = facet edges (3D) / end points (2D) used once.
   std::map<Index, int> local;
   std::map<std::pair<Index, Index>, int> edge_count;
-  for (Index id : it->second) {
+  for (Index id : facets) {
     const auto [b, r] = mesh.locate_facet(id);
     const CellBlock& fb = mesh.facets[b];
     const int nn = int(fb.conn.cols());
@@ -143,7 +103,7 @@ std::map<Index, double> developed_profile(const Mesh& mesh, const std::string& b
   const int n = int(local.size());
   std::vector<Eigen::Triplet<double>> t;
   Vector F = Vector::Zero(n);
-  for (Index id : it->second) {
+  for (Index id : facets) {
     const auto [b, r] = mesh.locate_facet(id);
     const CellBlock& fb = mesh.facets[b];
     const NodeCoords X = cell_coordinates(mesh, fb, r);
@@ -175,9 +135,8 @@ std::map<Index, double> developed_profile(const Mesh& mesh, const std::string& b
 
 void add_pressure_traction(const Mesh& mesh, const std::string& boundary, double p, const std::vector<double>& orientation,
                            int components, Vector& F) {
-  const auto it = mesh.boundaries.find(boundary);
-  if (it == mesh.boundaries.end()) throw InputError("mesh has no boundary '" + boundary + "'");
-  for (Index id : it->second) {
+  const std::vector<Index>& facets = boundary_facets(mesh, boundary);
+  for (Index id : facets) {
     const auto [b, r] = mesh.locate_facet(id);
     const CellBlock& fb = mesh.facets[b];
     const NodeCoords X = cell_coordinates(mesh, fb, r);

@@ -9,13 +9,9 @@
 
 #include "la/types.hpp"
 #include "mesh/mesh.hpp"
+#include "mesh/orientation.hpp"  // facet_orientation
 
 namespace fracfsi {
-
-// +1 or -1 per global facet id: the factor that makes facet_normal() point out of the adjacent
-// cell (meshes from other tools need not orient their facets). InputError for a facet that
-// bounds no cell.
-std::vector<double> facet_orientation(const Mesh& mesh);
 
 // Area-weighted mean outward unit normal at every node of the named boundaries.
 std::map<Index, Eigen::Vector3d> nodal_normals(const Mesh& mesh, const std::vector<std::string>& boundaries,

@@ -9,6 +9,7 @@
 #include "fe/assembly.hpp"
 #include "fe/geometry.hpp"
 #include "fe/lagrange.hpp"
+#include "mesh/lookup.hpp"
 
 namespace fracfsi {
 
@@ -38,10 +39,8 @@ double vn_at(const Mesh& m, const CellBlock& b, Index r, const Eigen::MatrixXd& 
 
 double boundary_flow_rate(const Mesh& mesh, const Eigen::MatrixXd& v, const std::string& boundary,
                           const std::vector<double>& orientation) {
-  const auto it = mesh.boundaries.find(boundary);
-  if (it == mesh.boundaries.end()) throw InputError("mesh has no boundary '" + boundary + "'");
   double q = 0;
-  for (Index id : it->second) {
+  for (Index id : boundary_facets(mesh, boundary)) {
     const auto [b, r] = mesh.locate_facet(id);
     const CellBlock& fb = mesh.facets[b];
     ElementValues ev(mesh, fb, 2);  // cheap for facets; one per facet keeps the code simple

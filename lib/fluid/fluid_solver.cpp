@@ -15,6 +15,7 @@
 #include "fluid/boundary_data.hpp"
 #include "fluid/ns_element.hpp"
 #include "la/solver_checks.hpp"
+#include "mesh/lookup.hpp"
 
 namespace fracfsi {
 
@@ -74,9 +75,8 @@ void FluidSolver::setup() {
   // Pressure level: fixed at one node when no boundary is left to a traction (all Dirichlet/slip).
   std::set<Index> covered;
   auto cover = [&](const std::string& name) {
-    const auto it = mesh_.boundaries.find(name);
-    if (it == mesh_.boundaries.end()) throw InputError("mesh has no boundary '" + name + "'");
-    covered.insert(it->second.begin(), it->second.end());
+    const std::vector<Index>& facets = boundary_facets(mesh_, name);
+    covered.insert(facets.begin(), facets.end());
   };
   for (const auto& n : bc_.no_slip) cover(n);
   for (const auto& n : bc_.free_slip) cover(n);

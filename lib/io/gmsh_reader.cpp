@@ -2,7 +2,6 @@
 
 #include <gmsh.h>
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -22,6 +21,7 @@
 #include <unordered_map>
 
 #include "base/error.hpp"
+#include "mesh/from_elements.hpp"
 
 namespace fracfsi {
 
@@ -836,108 +836,6 @@ RawMesh Parser::parse() {
 // ------------------------------------------------------------------------------------------------
 // RawMesh -> Mesh (shared by both front ends).
 
-double signed_measure(const Points& p, CellType t, const Index* c) {
-  auto P = [&](int a) { return Eigen::Vector3d(p.row(c[a]).transpose()); };
-  switch (t) {
-    case CellType::Triangle: {
-      const Eigen::Vector3d a = P(1) - P(0), b = P(2) - P(0);
-      return 0.5 * (a.x() * b.y() - a.y() * b.x());
-    }
-    case CellType::Quadrilateral: {
-      double s = 0;
-      for (int k = 0; k < 4; ++k) s += p(c[k], 0) * p(c[(k + 1) % 4], 1) - p(c[(k + 1) % 4], 0) * p(c[k], 1);
-      return 0.5 * s;
-    }
-    case CellType::Tetrahedron: return (P(1) - P(0)).dot((P(2) - P(0)).cross(P(3) - P(0))) / 6.0;
-    case CellType::Hexahedron: {
-      // Jacobian of the trilinear map at the cell centre (sign only).
-      const Eigen::Vector3d dx = P(1) - P(0) + P(2) - P(3) + P(5) - P(4) + P(6) - P(7);
-      const Eigen::Vector3d dy = P(3) - P(0) + P(2) - P(1) + P(7) - P(4) + P(6) - P(5);
-      const Eigen::Vector3d dz = P(4) - P(0) + P(5) - P(1) + P(6) - P(2) + P(7) - P(3);
-      return dx.dot(dy.cross(dz));
-    }
-    default: return 1.0;
-  }
-}
-
-void orient_positive(const Points& p, CellBlock& b) {
-  for (Index r = 0; r < b.size(); ++r) {
-    Index* c = b.conn.row(r).data();
-    if (!(signed_measure(p, b.type, c) < 0)) continue;
-    switch (b.type) {
-      case CellType::Triangle:
-      case CellType::Tetrahedron: std::swap(c[1], c[2]); break;
-      case CellType::Quadrilateral: std::swap(c[1], c[3]); break;
-      case CellType::Hexahedron:
-        for (int k = 0; k < 4; ++k) std::swap(c[k], c[k + 4]);
-        break;
-      default: break;
-    }
-  }
-}
-
-// gmsh orients a facet by its geometric entity (a z = 0 face of a box usually points into the
-// volume); fracfsi wants boundary facets outward (counter-clockwise seen from outside, as box.cpp
-// and fe/geometry.hpp assume). A facet on exactly one cell is flipped if it faces that cell's
-// centroid; facets on two cells (interfaces, fractures) or on none keep the file's order.
-void orient_facets_outward(Mesh& m) {
-  const Index np = m.num_points();
-  // node -> cells (CSR), cells as (block, row)
-  std::vector<Index> start(std::size_t(np) + 1, 0);
-  for (const auto& b : m.cells)
-    for (Index i = 0; i < b.conn.size(); ++i) ++start[std::size_t(b.conn.data()[i]) + 1];
-  for (std::size_t i = 0; i < std::size_t(np); ++i) start[i + 1] += start[i];
-  std::vector<std::pair<int, Index>> adj(std::size_t(start.back()));
-  std::vector<Index> fill(start.begin(), start.end() - 1);
-  for (int k = 0; k < int(m.cells.size()); ++k)
-    for (Index r = 0; r < m.cells[std::size_t(k)].size(); ++r)
-      for (Index a = 0; a < m.cells[std::size_t(k)].conn.cols(); ++a)
-        adj[std::size_t(fill[std::size_t(m.cells[std::size_t(k)].conn(r, a))]++)] = {k, r};
-  auto P = [&](Index n) { return Eigen::Vector3d(m.points.row(n).transpose()); };
-  for (auto& fb : m.facets) {
-    const Index nf = fb.conn.cols();
-    for (Index r = 0; r < fb.size(); ++r) {
-      Index* f = fb.conn.row(r).data();
-      int found = 0;
-      std::pair<int, Index> cell{-1, -1};
-      for (Index j = start[std::size_t(f[0])]; j < start[std::size_t(f[0]) + 1] && found < 2; ++j) {
-        const auto [k, cr] = adj[std::size_t(j)];
-        const auto& cb = m.cells[std::size_t(k)];
-        const Index* c = cb.conn.row(cr).data();
-        bool all = true;
-        for (Index a = 1; a < nf && all; ++a) all = std::find(c, c + cb.conn.cols(), f[a]) != c + cb.conn.cols();
-        if (all && (found == 0 || cell != std::make_pair(k, cr))) {
-          ++found;
-          cell = {k, cr};
-        }
-      }
-      if (found != 1) continue;
-      const auto& cb = m.cells[std::size_t(cell.first)];
-      Eigen::Vector3d cc = Eigen::Vector3d::Zero(), fc = Eigen::Vector3d::Zero();
-      for (Index a = 0; a < cb.conn.cols(); ++a) cc += P(cb.conn(cell.second, a));
-      for (Index a = 0; a < nf; ++a) fc += P(f[a]);
-      cc /= double(cb.conn.cols());
-      fc /= double(nf);
-      Eigen::Vector3d n;
-      if (fb.type == CellType::Line) {
-        const Eigen::Vector3d t = P(f[1]) - P(f[0]);
-        n = Eigen::Vector3d(t.y(), -t.x(), 0);
-      } else if (fb.type == CellType::Triangle) {
-        n = (P(f[1]) - P(f[0])).cross(P(f[2]) - P(f[0]));
-      } else {
-        n = (P(f[2]) - P(f[0])).cross(P(f[3]) - P(f[1]));
-      }
-      if (n.dot(fc - cc) >= 0) continue;
-      if (fb.type == CellType::Line)
-        std::swap(f[0], f[1]);
-      else if (fb.type == CellType::Triangle)
-        std::swap(f[1], f[2]);
-      else
-        std::swap(f[1], f[3]);
-    }
-  }
-}
-
 Mesh assemble(RawMesh& raw, const std::string& name, const Locator& where) {
   if (raw.elems.empty()) fail(name, "", "the mesh has no elements (expected 2D or 3D cells)");
   int dim = 0;
@@ -1027,13 +925,17 @@ Mesh assemble(RawMesh& raw, const std::string& name, const Locator& where) {
     return std::ptrdiff_t(*it);
   };
 
-  // Resolve the nodes of the kept elements; mark used nodes.
-  std::vector<Index> raw_index(raw.conn.size(), -1);
-  std::vector<char> used(nraw, 0);
+  // Resolve the nodes of the kept elements. The clean-up (renumbering, physical groups to
+  // regions and boundaries, orientation) is mesh's (mesh/from_elements.hpp).
+  ElementList list;
+  list.dim = dim;
   for (std::size_t i : keep) {
     if (rep[i] != i) continue;
     const auto& e = raw.elems[i];
     const int nn = gmsh_type(e.type)->nodes;
+    CellType ct = CellType::Triangle;
+    fracfsi_type(e.type, ct);  // a kept element's type is known
+    list.elements.push_back({ct, e.group, list.nodes.size()});
     for (int k = 0; k < nn; ++k) {
       const std::uint64_t tag = raw.conn[e.first + std::size_t(k)];
       const std::ptrdiff_t idx = lookup(tag);
@@ -1045,85 +947,24 @@ Mesh assemble(RawMesh& raw, const std::string& name, const Locator& where) {
         if (raw.conn[e.first + std::size_t(j)] == tag)
           fail(name, where(e.pos),
                "element " + std::to_string(e.tag) + " lists node " + std::to_string(tag) + " twice");
-      raw_index[e.first + std::size_t(k)] = Index(idx);
-      used[std::size_t(idx)] = 1;
+      list.nodes.push_back(std::size_t(idx));
     }
   }
-
-  // Dense renumbering in ascending tag order, keeping only used nodes.
-  std::vector<Index> new_id(nraw, -1);
-  Index npts = 0;
-  for (std::size_t i : by_tag)
-    if (used[i]) new_id[i] = npts++;
-  Mesh mesh;
-  mesh.dim = dim;
-  mesh.points.resize(npts, 3);
-  for (std::size_t i = 0; i < nraw; ++i)
-    if (new_id[i] >= 0)
-      for (int k = 0; k < 3; ++k) mesh.points(new_id[i], k) = raw.xyz[3 * i + std::size_t(k)];
-
-  if (dim == 2 && npts > 0) {
-    const double xext = mesh.points.col(0).maxCoeff() - mesh.points.col(0).minCoeff();
-    const double yext = mesh.points.col(1).maxCoeff() - mesh.points.col(1).minCoeff();
-    const double zmax = mesh.points.col(2).cwiseAbs().maxCoeff();
-    if (zmax > 1e-8 * std::max(xext, yext)) {
-      std::ostringstream os;
-      os << "a 2D mesh must lie in the plane z = 0, but nodes have |z| up to " << zmax << " (x/y extent "
-         << std::max(xext, yext) << "); surface meshes in 3D are not supported";
-      fail(name, "", os.str());
+  list.node_tags = std::move(raw.node_tags);
+  list.xyz = std::move(raw.xyz);
+  auto set_names = [&](const std::vector<int>& tags, int bdim, const char* prefix) {
+    std::vector<std::string> names;
+    for (int tag : tags) {
+      const auto it = raw.names.find({bdim, tag});
+      names.push_back(it != raw.names.end() && !it->second.empty() ? it->second : prefix + std::to_string(tag));
     }
-    mesh.points.col(2).setZero();
-  }
-
-  // Cell and facet blocks, regions and boundaries.
-  auto build = [&](int bdim, std::vector<CellBlock>& blocks, std::map<std::string, std::vector<Index>>& sets,
-                   const char* prefix) {
-    const std::vector<CellType> order = bdim == 3   ? std::vector<CellType>{CellType::Tetrahedron, CellType::Hexahedron}
-                                        : bdim == 2 ? std::vector<CellType>{CellType::Triangle, CellType::Quadrilateral}
-                                                    : std::vector<CellType>{CellType::Line};
-    bool any_group = false;
-    Index offset = 0;
-    for (CellType ct : order) {
-      std::vector<std::size_t> members;
-      for (std::size_t i : keep) {
-        CellType t;
-        if (rep[i] == i && fracfsi_type(raw.elems[i].type, t) && t == ct) members.push_back(i);
-      }
-      if (members.empty()) continue;
-      CellBlock blk;
-      blk.type = ct;
-      const int nn = nodes_per_cell(ct);
-      blk.conn.resize(Index(members.size()), nn);
-      for (std::size_t r = 0; r < members.size(); ++r) {
-        const auto& e = raw.elems[members[r]];
-        for (int k = 0; k < nn; ++k) blk.conn(Index(r), k) = new_id[std::size_t(raw_index[e.first + std::size_t(k)])];
-        for (int tag : raw.groups[std::size_t(e.group)]) {
-          const auto it = raw.names.find({bdim, tag});
-          const std::string set =
-              it != raw.names.end() && !it->second.empty() ? it->second : prefix + std::to_string(tag);
-          sets[set].push_back(offset + Index(r));
-          any_group = true;
-        }
-      }
-      if (bdim == dim) orient_positive(mesh.points, blk);
-      offset += blk.size();
-      blocks.push_back(std::move(blk));
-    }
-    for (auto& [set, ids] : sets) {
-      std::sort(ids.begin(), ids.end());
-      ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-    }
-    return any_group;
+    return names;
   };
-  const bool cells_grouped = build(dim, mesh.cells, mesh.regions, "region_");
-  build(dim - 1, mesh.facets, mesh.boundaries, "boundary_");
-  orient_facets_outward(mesh);
-  if (!cells_grouped) {
-    std::vector<Index> all(std::size_t(mesh.num_cells()));
-    for (Index c = 0; c < mesh.num_cells(); ++c) all[std::size_t(c)] = c;
-    mesh.regions["domain"] = std::move(all);
+  for (const auto& tags : raw.groups) {
+    list.cell_sets.push_back(set_names(tags, dim, "region_"));
+    list.facet_sets.push_back(set_names(tags, dim - 1, "boundary_"));
   }
-  return mesh;
+  return mesh_from_elements(list, name);
 }
 
 }  // namespace

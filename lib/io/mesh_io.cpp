@@ -200,20 +200,4 @@ Field read_field(const h5::File& f, const std::string& name, const Mesh& m, cons
   return fld;
 }
 
-static const std::vector<Index>& lookup(const std::map<std::string, std::vector<Index>>& sets, const std::string& name,
-                                        const std::string& source, const char* what) {
-  auto it = sets.find(name);
-  if (it != sets.end()) return it->second;
-  std::string known;
-  for (const auto& [n, ids] : sets) known += (known.empty() ? "" : ", ") + n;
-  throw InputError(source + ": unknown " + what + " '" + name + "' (known: " + (known.empty() ? "none" : known) + ")");
-}
-
-const std::vector<Index>& region_cells(const Mesh& m, const std::string& name, const std::string& source) {
-  return lookup(m.regions, name, source, "region");
-}
-const std::vector<Index>& boundary_facets(const Mesh& m, const std::string& name, const std::string& source) {
-  return lookup(m.boundaries, name, source, "boundary");
-}
-
 }  // namespace fracfsi

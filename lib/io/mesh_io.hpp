@@ -7,6 +7,7 @@
 
 #include "io/h5file.hpp"
 #include "mesh/field.hpp"
+#include "mesh/lookup.hpp"  // region_cells, boundary_facets (by name, with the file as context)
 #include "mesh/mesh.hpp"
 
 namespace fracfsi {
@@ -22,9 +23,5 @@ Field read_field(const h5::File& f, const std::string& name, const Mesh& m,
                  const std::string& root = "");  // checks size vs mesh
 std::vector<std::string> field_names(const h5::File& f, const std::string& root = "");
 bool has_field(const h5::File& f, const std::string& name, const std::string& root = "");
-
-// Looks up a region/boundary by name; InputError listing the known names if absent.
-const std::vector<Index>& region_cells(const Mesh& m, const std::string& name, const std::string& source);
-const std::vector<Index>& boundary_facets(const Mesh& m, const std::string& name, const std::string& source);
 
 }  // namespace fracfsi

@@ -1,7 +1,8 @@
 #include "mesh/box.hpp"
 
-#include <Eigen/Dense>
 #include <stdexcept>
+
+#include "mesh/orientation.hpp"
 
 namespace fracfsi {
 
@@ -11,21 +12,6 @@ namespace {
 // diagonals run lowest -> highest corner on every face and neighbouring cells conform.
 const int kKuhnTets[6][4] = {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6},
                              {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6}};
-
-void orient_positive(const Points& p, Connectivity& c) {
-  for (Index e = 0; e < c.rows(); ++e) {
-    double det;
-    if (c.cols() == 3) {
-      Eigen::Vector3d a = p.row(c(e, 1)) - p.row(c(e, 0)), b = p.row(c(e, 2)) - p.row(c(e, 0));
-      det = a.x() * b.y() - a.y() * b.x();
-    } else {
-      Eigen::Matrix3d J;
-      for (int k = 0; k < 3; ++k) J.col(k) = (p.row(c(e, k + 1)) - p.row(c(e, 0))).transpose();
-      det = J.determinant();
-    }
-    if (det < 0) std::swap(c(e, 1), c(e, 2));
-  }
-}
 
 }  // namespace
 
@@ -86,7 +72,7 @@ Mesh make_box(const BoxSpec& s) {
           }
         }
   }
-  if (s.simplex) orient_positive(m.points, cells.conn);
+  if (s.simplex) orient_cells_positive(m.points, cells);
   m.cells.push_back(std::move(cells));
   std::vector<Index> all(m.num_cells());
   for (Index c = 0; c < m.num_cells(); ++c) all[c] = c;

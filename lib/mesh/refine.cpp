@@ -331,61 +331,84 @@ Index RefinementForest::uniform_node_count(int level) const {
   return n + coarse_faces_ * m * m + Index(conn_.rows()) * m * m * m;
 }
 
+// The nodes of the refined mesh by key: the coarse points keep their numbers, new nodes follow in
+// order of appearance.
+struct RefinementForest::NodeTable {
+  const RefinementForest& forest;
+  std::unordered_map<Key, Index, KeyHash> node;
+  std::vector<std::array<double, 3>> pts;
+
+  explicit NodeTable(const RefinementForest& f) : forest(f) {
+    node.reserve(f.leaves_.size() * 2 + size_t(f.points_.rows()));
+    pts.reserve(node.bucket_count());
+    for (Index i = 0; i < f.points_.rows(); ++i) {
+      Key k;
+      k.type = kVertex;
+      k.id[0] = i;
+      node.emplace(k, i);
+      pts.push_back({f.points_(i, 0), f.points_(i, 1), f.points_(i, 2)});
+    }
+  }
+  // Node number of the point at quarter offsets q of leaf lf (inserted if new and `insert`; -1 if absent).
+  Index at(const Leaf& lf, const std::array<int, 3>& q, bool insert) {
+    const int sh = kKeyLevel - lf.level - 2;
+    std::array<std::int64_t, 3> p{0, 0, 0};
+    for (int a = 0; a < forest.dim_; ++a) p[a] = (std::int64_t(lf.ijk[a]) * 4 + q[a]) << sh;
+    const Key k = forest.key(lf.coarse, p);
+    auto it = node.find(k);
+    if (it != node.end()) return it->second;
+    if (!insert) return -1;
+    const Index id = Index(pts.size());
+    node.emplace(k, id);
+    pts.push_back(forest.position(lf.coarse, p));
+    return id;
+  }
+};
+
 Mesh RefinementForest::mesh() const {
   // Hanging nodes are found at the edge midpoints / face centres of leaves: only 2:1 balanced
   // forests have no others (deeper ones would leave quarter points unconstrained).
   if (!balanced_) throw std::logic_error("RefinementForest::mesh: call balance() after refine()");
   Mesh out;
   out.dim = dim_;
-  const int nc = nodes_per_cell(type_);
-  // 1. Nodes: the coarse points keep their numbers, new nodes follow in order of appearance.
-  std::unordered_map<Key, Index, KeyHash> node;
-  node.reserve(leaves_.size() * 2 + size_t(points_.rows()));
-  std::vector<std::array<double, 3>> pts;
-  pts.reserve(node.bucket_count());
-  for (Index i = 0; i < points_.rows(); ++i) {
-    Key k;
-    k.type = kVertex;
-    k.id[0] = i;
-    node.emplace(k, i);
-    pts.push_back({points_(i, 0), points_(i, 1), points_(i, 2)});
-  }
-  // Node number of the point at quarter offsets q of leaf lf (inserted if new and `insert`; -1 if absent).
-  auto node_at = [&](const Leaf& lf, const std::array<int, 3>& q, bool insert) -> Index {
-    const int sh = kKeyLevel - lf.level - 2;
-    std::array<std::int64_t, 3> p{0, 0, 0};
-    for (int a = 0; a < dim_; ++a) p[a] = (std::int64_t(lf.ijk[a]) * 4 + q[a]) << sh;
-    const Key k = key(lf.coarse, p);
-    auto it = node.find(k);
-    if (it != node.end()) return it->second;
-    if (!insert) return -1;
-    const Index id = Index(pts.size());
-    node.emplace(k, id);
-    pts.push_back(position(lf.coarse, p));
-    return id;
-  };
+  NodeTable nodes(*this);  // 1. nodes
+  CellBlock cells = refined_cells(nodes);
+  out.constraints = hanging_constraints(nodes);
+  out.points.resize(Index(nodes.pts.size()), 3);
+  for (size_t i = 0; i < nodes.pts.size(); ++i)
+    for (int d = 0; d < 3; ++d) out.points(Index(i), d) = nodes.pts[i][size_t(d)];
+  out.cells.push_back(std::move(cells));
+  out.regions = refined_regions();
+  if (!facets_.empty()) refined_facets(nodes, out);
+  return out;
+}
 
-  // 2. Cells.
+// 2. Cells: one per leaf, in leaves() order.
+CellBlock RefinementForest::refined_cells(NodeTable& nodes) const {
+  const int nc = nodes_per_cell(type_);
   CellBlock cells;
   cells.type = type_;
   cells.conn.resize(Index(leaves_.size()), nc);
   for (size_t i = 0; i < leaves_.size(); ++i)
     for (int m = 0; m < nc; ++m) {
       const std::array<int, 3> b{m & 1, (m >> 1) & 1, (m >> 2) & 1};
-      cells.conn(Index(i), corner(b)) = node_at(leaves_[i], {4 * b[0], 4 * b[1], 4 * b[2]}, true);
+      cells.conn(Index(i), corner(b)) = nodes.at(leaves_[i], {4 * b[0], 4 * b[1], 4 * b[2]}, true);
     }
+  return cells;
+}
 
-  // 3. Hanging nodes: an edge midpoint or (3D) face centre of a leaf that is a vertex of another
-  // leaf; its masters are the corners of that edge/face (2:1 balance: no deeper nesting in one leaf).
+// 3a. Hanging nodes: an edge midpoint or (3D) face centre of a leaf that is a vertex of another
+// leaf; its masters are the corners of that edge/face (2:1 balance: no deeper nesting in one leaf).
+std::unordered_map<Index, std::vector<Index>> RefinementForest::hanging_nodes(NodeTable& nodes) const {
   std::unordered_map<Index, std::vector<Index>> hanging;  // node -> direct masters (weights 1/size)
   const int finest = finest_level();
   for (const auto& lf : leaves_) {
     if (lf.level == finest) continue;  // no finer neighbour, nothing hangs on its edges
     auto probe = [&](const std::array<int, 3>& mid, const std::vector<std::array<int, 3>>& corners) {
-      const Index h = node_at(lf, mid, false);
+      const Index h = nodes.at(lf, mid, false);
       if (h < 0 || hanging.count(h)) return;
       std::vector<Index> ms;
-      for (const auto& c : corners) ms.push_back(node_at(lf, c, false));
+      for (const auto& c : corners) ms.push_back(nodes.at(lf, c, false));
       hanging.emplace(h, std::move(ms));
     };
     // Edges: free axis a, the other axes at 0 or 4 quarters.
@@ -415,7 +438,13 @@ Mesh RefinementForest::mesh() const {
           probe(qm, cs);
         }
   }
-  // Chains (a master hanging on a coarser leaf): substitute until only free masters remain.
+  return hanging;
+}
+
+// 3b. The constraints of the hanging nodes, by ascending node. Chains (a master hanging on a coarser
+// leaf) are substituted until only free masters remain.
+std::vector<NodeConstraint> RefinementForest::hanging_constraints(NodeTable& nodes) const {
+  const std::unordered_map<Index, std::vector<Index>> hanging = hanging_nodes(nodes);
   std::unordered_map<Index, std::map<Index, double>> resolved;
   std::function<const std::map<Index, double>&(Index, int)> expand = [&](Index h, int depth) -> const std::map<Index, double>& {
     auto it = resolved.find(h);
@@ -437,98 +466,101 @@ Mesh RefinementForest::mesh() const {
   order.reserve(hanging.size());
   for (const auto& hm : hanging) order.push_back(hm.first);
   std::sort(order.begin(), order.end());
+  std::vector<NodeConstraint> out;
   for (Index h : order) {
     const auto& w = expand(h, 0);
     NodeConstraint c;
     c.node = h;
     for (const auto& [m, ww] : w) c.masters.push_back(m), c.weights.push_back(ww);
-    out.constraints.push_back(std::move(c));
-  }
-
-  out.points.resize(Index(pts.size()), 3);
-  for (size_t i = 0; i < pts.size(); ++i)
-    for (int d = 0; d < 3; ++d) out.points(Index(i), d) = pts[i][size_t(d)];
-  out.cells.push_back(std::move(cells));
-
-  // 4. Regions: a leaf belongs to its coarse cell's regions.
-  {
-    std::vector<std::vector<std::string>> names(size_t(conn_.rows()));
-    for (const auto& [name, ids] : regions_) {
-      out.regions[name];
-      for (Index c : ids) names[size_t(c)].push_back(name);
-    }
-    for (size_t i = 0; i < leaves_.size(); ++i)
-      for (const auto& name : names[size_t(leaves_[i].coarse)]) out.regions[name].push_back(Index(i));
-  }
-
-  // 5. Boundary facets: the leaf faces on each coarse facet, oriented like it, numbered by coarse facet.
-  if (!facets_.empty()) {
-    std::vector<std::vector<std::pair<int, Index>>> on_cell(size_t(conn_.rows()));  // (2*axis+side, facet)
-    for (size_t id = 0; id < facets_.size(); ++id)
-      on_cell[size_t(facets_[id].cell)].push_back({2 * facets_[id].axis + facets_[id].side, Index(id)});
-    const int nfn = nodes_per_cell(facet_type_);
-    std::vector<std::vector<std::array<Index, 4>>> sub(facets_.size());
-    for (const auto& lf : leaves_) {
-      const auto& list = on_cell[size_t(lf.coarse)];
-      if (list.empty()) continue;
-      const std::int32_t last = (std::int32_t(1) << lf.level) - 1;
-      for (const auto& [fs, id] : list) {
-        const int f = fs / 2, s = fs % 2;
-        if (lf.ijk[f] != (s ? last : 0)) continue;
-        std::array<Index, 4> nodes{-1, -1, -1, -1};
-        if (dim_ == 2) {
-          const int a = 1 - f;
-          for (int t = 0; t < 2; ++t) {
-            std::array<int, 3> q{0, 0, 0};
-            q[f] = 4 * s, q[a] = 4 * t;
-            nodes[size_t(t)] = node_at(lf, q, false);
-          }
-          const auto& o = facets_[size_t(id)].orient;
-          double dot = 0;
-          for (int d = 0; d < 3; ++d) dot += o[d] * (pts[size_t(nodes[1])][d] - pts[size_t(nodes[0])][d]);
-          if (dot < 0) std::swap(nodes[0], nodes[1]);
-        } else {
-          const int a = f == 0 ? 1 : 0, b = f == 2 ? 1 : 2;
-          const int cyc[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-          for (int t = 0; t < 4; ++t) {
-            std::array<int, 3> q{0, 0, 0};
-            q[f] = 4 * s, q[a] = 4 * cyc[t][0], q[b] = 4 * cyc[t][1];
-            nodes[size_t(t)] = node_at(lf, q, false);
-          }
-          Eigen::Vector3d x[4];
-          for (int t = 0; t < 4; ++t) x[t] = Eigen::Vector3d(pts[size_t(nodes[t])].data());
-          const Eigen::Vector3d nrm = (x[2] - x[0]).cross(x[3] - x[1]);
-          const auto& o = facets_[size_t(id)].orient;
-          if (nrm.x() * o[0] + nrm.y() * o[1] + nrm.z() * o[2] < 0) std::swap(nodes[1], nodes[3]);
-        }
-        sub[size_t(id)].push_back(nodes);
-      }
-    }
-    CellBlock fb;
-    fb.type = facet_type_;
-    Index total = 0;
-    for (const auto& s : sub) total += Index(s.size());
-    fb.conn.resize(total, nfn);
-    std::vector<Index> first(sub.size() + 1, 0);
-    Index r = 0;
-    for (size_t id = 0; id < sub.size(); ++id) {
-      first[id] = r;
-      for (const auto& nodes : sub[id]) {
-        for (int t = 0; t < nfn; ++t) fb.conn(r, t) = nodes[size_t(t)];
-        ++r;
-      }
-    }
-    first[sub.size()] = r;
-    out.facets.push_back(std::move(fb));
-    for (const auto& [name, ids] : boundaries_) {
-      std::vector<Index> refined;
-      for (Index id : ids)
-        for (Index k = first[size_t(id)]; k < first[size_t(id) + 1]; ++k) refined.push_back(k);
-      std::sort(refined.begin(), refined.end());
-      out.boundaries[name] = std::move(refined);
-    }
+    out.push_back(std::move(c));
   }
   return out;
+}
+
+// 4. Regions: a leaf belongs to its coarse cell's regions.
+std::map<std::string, std::vector<Index>> RefinementForest::refined_regions() const {
+  std::map<std::string, std::vector<Index>> regions;
+  std::vector<std::vector<std::string>> names(size_t(conn_.rows()));
+  for (const auto& [name, ids] : regions_) {
+    regions[name];
+    for (Index c : ids) names[size_t(c)].push_back(name);
+  }
+  for (size_t i = 0; i < leaves_.size(); ++i)
+    for (const auto& name : names[size_t(leaves_[i].coarse)]) regions[name].push_back(Index(i));
+  return regions;
+}
+
+// 5a. The nodes of the face (axis f, side s) of leaf lf, ordered like coarse facet `id`.
+std::array<Index, 4> RefinementForest::leaf_facet(NodeTable& nodes, const Leaf& lf, int f, int s, Index id) const {
+  std::array<Index, 4> fn{-1, -1, -1, -1};
+  const auto& pts = nodes.pts;
+  const auto& o = facets_[size_t(id)].orient;
+  if (dim_ == 2) {
+    const int a = 1 - f;
+    for (int t = 0; t < 2; ++t) {
+      std::array<int, 3> q{0, 0, 0};
+      q[f] = 4 * s, q[a] = 4 * t;
+      fn[size_t(t)] = nodes.at(lf, q, false);
+    }
+    double dot = 0;
+    for (int d = 0; d < 3; ++d) dot += o[d] * (pts[size_t(fn[1])][d] - pts[size_t(fn[0])][d]);
+    if (dot < 0) std::swap(fn[0], fn[1]);
+  } else {
+    const int a = f == 0 ? 1 : 0, b = f == 2 ? 1 : 2;
+    const int cyc[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    for (int t = 0; t < 4; ++t) {
+      std::array<int, 3> q{0, 0, 0};
+      q[f] = 4 * s, q[a] = 4 * cyc[t][0], q[b] = 4 * cyc[t][1];
+      fn[size_t(t)] = nodes.at(lf, q, false);
+    }
+    Eigen::Vector3d x[4];
+    for (int t = 0; t < 4; ++t) x[t] = Eigen::Vector3d(pts[size_t(fn[t])].data());
+    const Eigen::Vector3d nrm = (x[2] - x[0]).cross(x[3] - x[1]);
+    if (nrm.x() * o[0] + nrm.y() * o[1] + nrm.z() * o[2] < 0) std::swap(fn[1], fn[3]);
+  }
+  return fn;
+}
+
+// 5b. Boundary facets: the leaf faces on each coarse facet, oriented like it, numbered by coarse facet.
+void RefinementForest::refined_facets(NodeTable& nodes, Mesh& out) const {
+  std::vector<std::vector<std::pair<int, Index>>> on_cell(size_t(conn_.rows()));  // (2*axis+side, facet)
+  for (size_t id = 0; id < facets_.size(); ++id)
+    on_cell[size_t(facets_[id].cell)].push_back({2 * facets_[id].axis + facets_[id].side, Index(id)});
+  const int nfn = nodes_per_cell(facet_type_);
+  std::vector<std::vector<std::array<Index, 4>>> sub(facets_.size());
+  for (const auto& lf : leaves_) {
+    const auto& list = on_cell[size_t(lf.coarse)];
+    if (list.empty()) continue;
+    const std::int32_t last = (std::int32_t(1) << lf.level) - 1;
+    for (const auto& [fs, id] : list) {
+      const int f = fs / 2, s = fs % 2;
+      if (lf.ijk[f] != (s ? last : 0)) continue;
+      sub[size_t(id)].push_back(leaf_facet(nodes, lf, f, s, id));
+    }
+  }
+  CellBlock fb;
+  fb.type = facet_type_;
+  Index total = 0;
+  for (const auto& s : sub) total += Index(s.size());
+  fb.conn.resize(total, nfn);
+  std::vector<Index> first(sub.size() + 1, 0);
+  Index r = 0;
+  for (size_t id = 0; id < sub.size(); ++id) {
+    first[id] = r;
+    for (const auto& fn : sub[id]) {
+      for (int t = 0; t < nfn; ++t) fb.conn(r, t) = fn[size_t(t)];
+      ++r;
+    }
+  }
+  first[sub.size()] = r;
+  out.facets.push_back(std::move(fb));
+  for (const auto& [name, ids] : boundaries_) {
+    std::vector<Index> refined;
+    for (Index id : ids)
+      for (Index k = first[size_t(id)]; k < first[size_t(id) + 1]; ++k) refined.push_back(k);
+    std::sort(refined.begin(), refined.end());
+    out.boundaries[name] = std::move(refined);
+  }
 }
 
 }  // namespace fracfsi

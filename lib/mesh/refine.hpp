@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "mesh/mesh.hpp"
@@ -82,6 +83,15 @@ class RefinementForest {
 
   Key key(Index cell, const std::array<std::int64_t, 3>& p) const;  // p in units of 2^-kKeyLevel
   std::array<double, 3> position(Index cell, const std::array<std::int64_t, 3>& p) const;
+
+  // The stages of mesh(): nodes by key, cells, hanging-node constraints, regions, boundary facets.
+  struct NodeTable;
+  CellBlock refined_cells(NodeTable& nodes) const;
+  std::unordered_map<Index, std::vector<Index>> hanging_nodes(NodeTable& nodes) const;
+  std::vector<NodeConstraint> hanging_constraints(NodeTable& nodes) const;
+  std::map<std::string, std::vector<Index>> refined_regions() const;
+  std::array<Index, 4> leaf_facet(NodeTable& nodes, const Leaf& lf, int axis, int side, Index coarse_facet) const;
+  void refined_facets(NodeTable& nodes, Mesh& out) const;
 };
 
 }  // namespace fracfsi

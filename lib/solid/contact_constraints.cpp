@@ -7,6 +7,8 @@
 #include "base/error.hpp"
 #include "fe/geometry.hpp"
 #include "fe/lagrange.hpp"
+#include "mesh/lookup.hpp"
+#include "mesh/orientation.hpp"
 
 namespace fracfsi::solid {
 
@@ -131,70 +133,26 @@ std::vector<std::pair<std::string, std::string>> contact_decisions(const Contact
   return d;
 }
 
-namespace {
-
-// Outward unit normal of a boundary facet: facet_normal, flipped away from the adjacent cell.
-struct FacetNormals {
-  explicit FacetNormals(const Mesh& m) : mesh(m), node_cells(std::size_t(m.num_points())) {
-    for (int b = 0; b < int(m.cells.size()); ++b)
-      for (Index r = 0; r < m.cells[b].size(); ++r)
-        for (Index a = 0; a < m.cells[b].conn.cols(); ++a) node_cells[m.cells[b].conn(r, a)].push_back({b, r});
-  }
-  Eigen::Vector3d operator()(const CellBlock& fb, Index row) const {
-    const NodeCoords X = cell_coordinates(mesh, fb, row);
-    const Eigen::Vector3d xi = reference_centroid(fb.type);
-    for (const auto& [b, r] : node_cells[fb.conn(row, 0)]) {
-      const auto& conn = mesh.cells[b].conn;
-      bool all = true;
-      for (Index a = 0; a < fb.conn.cols() && all; ++a) {
-        bool in = false;
-        for (Index j = 0; j < conn.cols(); ++j) in = in || conn(r, j) == fb.conn(row, a);
-        all = in;
-      }
-      if (all) {
-        const Eigen::Vector3d c = vertex_centroid(cell_coordinates(mesh, mesh.cells[b], r));
-        return outward_normal(fb.type, X, xi, c);
-      }
-    }
-    return facet_normal(fb.type, X, xi);
-  }
-  const Mesh& mesh;
-  std::vector<std::vector<std::pair<int, Index>>> node_cells;
-};
-
-std::vector<Index> facet_nodes(const Mesh& mesh, const std::string& boundary) {
-  auto it = mesh.boundaries.find(boundary);
-  if (it == mesh.boundaries.end()) throw InputError("mesh has no boundary '" + boundary + "'");
-  std::vector<Index> nodes;
-  for (Index f : it->second) {
-    const auto [b, r] = mesh.locate_facet(f);
-    for (Index a = 0; a < mesh.facets[b].conn.cols(); ++a) nodes.push_back(mesh.facets[b].conn(r, a));
-  }
-  std::sort(nodes.begin(), nodes.end());
-  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
-  return nodes;
-}
-
-}  // namespace
-
 MortarOperator matching_mortar(const Mesh& mesh, const std::string& mortar, const std::string& nonmortar,
                                double tolerance) {
   const int d = mesh.dim;
   MortarOperator op;
-  op.nonmortar_nodes = facet_nodes(mesh, nonmortar);
-  op.mortar_nodes = facet_nodes(mesh, mortar);
+  const std::vector<Index>& nonmortar_facets = boundary_facets(mesh, nonmortar);
+  op.nonmortar_nodes = facet_nodes(mesh, nonmortar_facets);
+  op.mortar_nodes = facet_nodes(mesh, boundary_facets(mesh, mortar));
   const Index ns = Index(op.nonmortar_nodes.size()), nm = Index(op.mortar_nodes.size());
   std::map<Index, Index> row_of;
   for (Index k = 0; k < ns; ++k) row_of[op.nonmortar_nodes[k]] = k;
   // lumped nodal areas D_kk = int phi_k and area-weighted normals
   op.D = Eigen::VectorXd::Zero(ns);
   op.normals = Eigen::MatrixXd::Zero(ns, 3);
-  FacetNormals normal(mesh);
-  for (Index f : mesh.boundaries.at(nonmortar)) {
-    const auto [b, r] = mesh.locate_facet(f);
+  const std::vector<double> sign = outward_signs(mesh, nonmortar_facets);
+  for (std::size_t i = 0; i < nonmortar_facets.size(); ++i) {
+    const auto [b, r] = mesh.locate_facet(nonmortar_facets[i]);
     const CellBlock& fb = mesh.facets[b];
-    const double area = element_measure(fb.type, cell_coordinates(mesh, fb, r));
-    const Eigen::Vector3d n = normal(fb, r);
+    const NodeCoords X = cell_coordinates(mesh, fb, r);
+    const double area = element_measure(fb.type, X);
+    const Eigen::Vector3d n = sign[i] * facet_normal(fb.type, X, reference_centroid(fb.type));
     for (Index a = 0; a < fb.conn.cols(); ++a) {
       const Index k = row_of.at(fb.conn(r, a));
       op.D[k] += area / double(fb.conn.cols());

@@ -2,15 +2,13 @@
 
 #include <gmsh.h>
 
-#include <Eigen/Dense>
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
-#include <unordered_map>
 
 #include "base/error.hpp"
+#include "mesh/orientation.hpp"
 #include "mesh/quality.hpp"
 
 namespace fracfsi::solid {
@@ -151,62 +149,11 @@ Mesh extract_mesh(int dim, const std::vector<EntityNames>& cells, const std::vec
 }
 
 void orient_mesh(Mesh& m) {
-  auto P = [&](Index i) { return Eigen::Vector3d(m.points(i, 0), m.points(i, 1), m.points(i, 2)); };
-  for (auto& b : m.cells)
-    for (Index r = 0; r < b.size(); ++r) {
-      double det;
-      if (b.type == CellType::Triangle) {
-        const Eigen::Vector3d e1 = P(b.conn(r, 1)) - P(b.conn(r, 0)), e2 = P(b.conn(r, 2)) - P(b.conn(r, 0));
-        det = e1.x() * e2.y() - e1.y() * e2.x();
-      } else {
-        const Eigen::Vector3d a = P(b.conn(r, 0));
-        det = (P(b.conn(r, 1)) - a).dot((P(b.conn(r, 2)) - a).cross(P(b.conn(r, 3)) - a));
-      }
-      if (det < 0) std::swap(b.conn(r, 1), b.conn(r, 2));
-    }
-  // facet key (sorted nodes) -> opposite vertex of a cell containing it
-  const int kf = m.dim == 2 ? 2 : 3;
-  struct Key {
-    std::array<Index, 3> v;
-    bool operator==(const Key& o) const { return v == o.v; }
-  };
-  struct Hash {
-    std::size_t operator()(const Key& k) const {
-      std::size_t h = 1469598103934665603ull;
-      for (Index x : k.v) h = (h ^ std::size_t(x)) * 1099511628211ull;
-      return h;
-    }
-  };
-  std::unordered_map<Key, Index, Hash> opposite;
-  for (const auto& b : m.cells) {
-    const int k = int(b.conn.cols());
-    for (Index r = 0; r < b.size(); ++r)
-      for (int skip = 0; skip < k; ++skip) {
-        Key key{{-1, -1, -1}};
-        int q = 0;
-        for (int a = 0; a < k; ++a)
-          if (a != skip) key.v[q++] = b.conn(r, a);
-        std::sort(key.v.begin(), key.v.begin() + kf);
-        opposite[key] = b.conn(r, skip);
-      }
-  }
-  for (auto& b : m.facets)
-    for (Index r = 0; r < b.size(); ++r) {
-      Key key{{-1, -1, -1}};
-      for (int a = 0; a < kf; ++a) key.v[a] = b.conn(r, a);
-      std::sort(key.v.begin(), key.v.begin() + kf);
-      auto it = opposite.find(key);
-      if (it == opposite.end()) throw SolverError("mesh: boundary facet " + std::to_string(r) + " bounds no cell");
-      const Eigen::Vector3d a = P(b.conn(r, 0)), c = P(it->second);
-      double side;
-      if (kf == 2) {
-        const Eigen::Vector3d t = P(b.conn(r, 1)) - a, w = c - a;
-        side = -(t.x() * w.y() - t.y() * w.x());  // > 0: cell on the right = normal (dy,-dx) points into it
-      } else {
-        side = (P(b.conn(r, 1)) - a).cross(P(b.conn(r, 2)) - a).dot(c - a);
-      }
-      if (side > 0) std::swap(b.conn(r, 0), b.conn(r, 1));
-    }
+  for (auto& b : m.cells) orient_cells_positive(m.points, b);
+  const std::vector<FacetCells> adj = orient_facets_outward(m);
+  for (Index f = 0; f < Index(adj.size()); ++f)
+    if (adj[std::size_t(f)].count == 0)
+      throw SolverError("mesh: boundary facet " + std::to_string(f) + " bounds no cell");
 }
 
 RegionQuality region_quality(const Mesh& m, const std::string& region) {

@@ -52,8 +52,8 @@ struct EntityNames {
 // (dimension dim - 1) boundary facets with the given names.
 Mesh extract_mesh(int dim, const std::vector<EntityNames>& cells, const std::vector<EntityNames>& facets);
 
-// Orients cells positively and each facet outward with respect to the cell it bounds
-// (SolverError if a facet bounds no cell).
+// Orients cells positively and boundary facets outward (mesh/orientation.hpp; facets on two
+// cells keep gmsh's order). SolverError if a facet bounds no cell.
 void orient_mesh(Mesh& m);
 
 struct RegionQuality {

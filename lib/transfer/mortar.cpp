@@ -9,7 +9,6 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
-#include <map>
 
 #include "base/error.hpp"
 #include "base/parallel.hpp"
@@ -18,6 +17,8 @@
 #include "geom/polygon.hpp"
 #include "geom/search.hpp"
 #include "geom/simplex_quadrature.hpp"
+#include "mesh/lookup.hpp"
+#include "mesh/orientation.hpp"
 #include "transfer/cell_evaluator.hpp"
 #include "transfer/rank_distribution.hpp"
 #include "transfer/sparse_accumulator.hpp"
@@ -41,59 +42,29 @@ struct Facet {
 
 Eigen::Vector3d point3(const Mesh& m, Index node) { return m.points.row(node).transpose(); }
 
-// Outward normals need the adjacent cell: the cell holding all the facet's nodes.
+// The facets of a boundary with their geometry; outward normals from mesh/orientation.
 std::vector<Facet> boundary_facets_of(const Mesh& m, const std::string& name, const std::string& side) {
-  auto it = m.boundaries.find(name);
-  if (it == m.boundaries.end()) {
-    std::string known;
-    for (const auto& [n, ids] : m.boundaries) known += (known.empty() ? "" : ", ") + n;
-    throw InputError("unknown " + side + " boundary '" + name + "' (known: " + (known.empty() ? "none" : known) + ")");
+  const std::vector<Index>& ids = boundary_facets(m, name, side + " side");
+  if (ids.empty()) throw InputError(side + " boundary '" + name + "' is empty");
+  for (Index f : ids) {
+    const CellType t = m.facets[size_t(m.locate_facet(f).first)].type;
+    if (cell_dim(t) != m.dim - 1)
+      throw InputError(side + " boundary '" + name + "' holds " + cell_type_name(t) + " facets in a " +
+                       std::to_string(m.dim) + "D mesh");
   }
-  if (it->second.empty()) throw InputError(side + " boundary '" + name + "' is empty");
-  std::map<Index, std::vector<Index>> node_cells;  // only the facets' nodes
+  const std::vector<double> sign = outward_signs(m, ids);
   std::vector<Facet> out;
-  for (Index f : it->second) {
-    auto [b, r] = m.locate_facet(f);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    auto [b, r] = m.locate_facet(ids[i]);
     const CellBlock& blk = m.facets[size_t(b)];
     Facet F;
     F.type = blk.type;
     F.nn = nodes_per_cell(blk.type);
-    if (cell_dim(blk.type) != m.dim - 1)
-      throw InputError(side + " boundary '" + name + "' holds " + cell_type_name(blk.type) + " facets in a " +
-                       std::to_string(m.dim) + "D mesh");
-    for (int a = 0; a < F.nn; ++a) F.nodes[a] = blk.conn(r, a), node_cells[F.nodes[a]];
+    for (int a = 0; a < F.nn; ++a) F.nodes[a] = blk.conn(r, a);
     F.X = cell_coordinates(m, blk, r);
-    out.push_back(F);
-  }
-  for (size_t bi = 0; bi < m.cells.size(); ++bi) {
-    const CellBlock& blk = m.cells[bi];
-    for (Index r = 0; r < blk.size(); ++r)
-      for (Index a = 0; a < blk.conn.cols(); ++a) {
-        auto nc = node_cells.find(blk.conn(r, a));
-        if (nc != node_cells.end()) nc->second.push_back(Index(bi) << 40 | r);
-      }
-  }
-  for (Facet& F : out) {
     F.c = Eigen::Vector3d::Zero();
     for (int a = 0; a < F.nn; ++a) F.c += point3(m, F.nodes[a]) / F.nn;
-    // adjacent cell: in every node's list
-    Eigen::Vector3d interior = F.c;
-    bool found = false;
-    for (Index cand : node_cells[F.nodes[0]]) {
-      const CellBlock& blk = m.cells[size_t(cand >> 40)];
-      const Index r = cand & ((Index(1) << 40) - 1);
-      int hits = 0;
-      for (int a = 0; a < F.nn; ++a)
-        for (Index k = 0; k < blk.conn.cols(); ++k) hits += blk.conn(r, k) == F.nodes[a];
-      if (hits == F.nn) {
-        interior.setZero();
-        for (Index k = 0; k < blk.conn.cols(); ++k) interior += point3(m, blk.conn(r, k)) / double(blk.conn.cols());
-        found = true;
-        break;
-      }
-    }
-    const Eigen::Vector3d xi = reference_centroid(F.type);
-    F.n = found ? outward_normal(F.type, F.X, xi, interior) : facet_normal(F.type, F.X, xi);
+    F.n = sign[i] * facet_normal(F.type, F.X, reference_centroid(F.type));
     if (m.dim == 2) {
       F.n.z() = 0;
       F.t1 = Eigen::Vector3d(-F.n.y(), F.n.x(), 0);
@@ -107,6 +78,7 @@ std::vector<Facet> boundary_facets_of(const Mesh& m, const std::string& name, co
       const Eigen::Vector3d p = point3(m, F.nodes[a]);
       F.box.add({p.x(), p.y(), p.z()});
     }
+    out.push_back(F);
   }
   return out;
 }

@@ -14,6 +14,7 @@
 #include "geom/cell_intersect.hpp"
 #include "geom/search.hpp"
 #include "geom/simplex_quadrature.hpp"
+#include "mesh/lookup.hpp"
 #include "transfer/affine_local_matrix.hpp"
 #include "transfer/cell_evaluator.hpp"
 #include "transfer/rank_distribution.hpp"
@@ -31,15 +32,7 @@ using Clock = std::chrono::steady_clock;
 int degree(CellType t) { return is_simplex(t) ? 1 : cell_dim(t); }
 
 std::vector<Index> selected_cells(const Mesh& m, const std::string& region, const char* what) {
-  if (!region.empty()) {
-    auto it = m.regions.find(region);
-    if (it == m.regions.end()) {
-      std::string known;
-      for (const auto& [n, ids] : m.regions) known += (known.empty() ? "" : ", ") + n;
-      throw InputError(std::string("unknown ") + what + " region '" + region + "' (known: " + known + ")");
-    }
-    return it->second;
-  }
+  if (!region.empty()) return region_cells(m, region, std::string(what) + " mesh");
   std::vector<Index> all(m.num_cells());
   for (Index c = 0; c < m.num_cells(); ++c) all[c] = c;
   return all;

@@ -1,4 +1,4 @@
-#include "mesh/refine_indicator.hpp"
+#include "transfer/refine_indicator.hpp"
 
 #include <algorithm>
 #include <chrono>
