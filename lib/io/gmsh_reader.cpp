@@ -836,6 +836,45 @@ RawMesh Parser::parse() {
 // ------------------------------------------------------------------------------------------------
 // RawMesh -> Mesh (shared by both front ends).
 
+// MSH 2 lists an element once per physical group: the representative of every element (itself,
+// or the first copy with the same type and nodes, which takes the union of the groups).
+std::vector<std::size_t> merge_duplicates(RawMesh& raw, const std::vector<std::size_t>& keep) {
+  std::vector<std::size_t> rep(raw.elems.size());
+  for (std::size_t i = 0; i < rep.size(); ++i) rep[i] = i;
+  if (!raw.merge_duplicates) return rep;
+  auto nodes_of = [&](std::size_t i) {
+    const auto& e = raw.elems[i];
+    return std::make_pair(raw.conn.begin() + std::ptrdiff_t(e.first),
+                          raw.conn.begin() + std::ptrdiff_t(e.first) + gmsh_type(e.type)->nodes);
+  };
+  auto less = [&](std::size_t a, std::size_t b) {
+    if (raw.elems[a].type != raw.elems[b].type) return raw.elems[a].type < raw.elems[b].type;
+    const auto [a0, a1] = nodes_of(a);
+    const auto [b0, b1] = nodes_of(b);
+    if (std::lexicographical_compare(a0, a1, b0, b1)) return true;
+    if (std::lexicographical_compare(b0, b1, a0, a1)) return false;
+    return a < b;
+  };
+  std::vector<std::size_t> order = keep;
+  std::sort(order.begin(), order.end(), less);
+  for (std::size_t k = 1; k < order.size(); ++k) {
+    const std::size_t a = order[k - 1], b = order[k];
+    if (raw.elems[a].type != raw.elems[b].type) continue;
+    const auto [a0, a1] = nodes_of(a);
+    const auto [b0, b1] = nodes_of(b);
+    if (!std::equal(a0, a1, b0, b1)) continue;
+    rep[b] = rep[a];
+    auto& r = raw.elems[rep[b]];
+    if (raw.elems[b].group != r.group) {
+      std::vector<int> u = raw.groups[size_t(r.group)];
+      const auto& g = raw.groups[size_t(raw.elems[b].group)];
+      u.insert(u.end(), g.begin(), g.end());
+      r.group = raw.intern(std::move(u));
+    }
+  }
+  return rep;
+}
+
 Mesh assemble(RawMesh& raw, const std::string& name, const Locator& where) {
   if (raw.elems.empty()) fail(name, "", "the mesh has no elements (expected 2D or 3D cells)");
   int dim = 0;
@@ -862,40 +901,7 @@ Mesh assemble(RawMesh& raw, const std::string& name, const Locator& where) {
   }
 
   // MSH 2 lists an element once per physical group: merge copies with the same type and nodes.
-  std::vector<std::size_t> rep(raw.elems.size());
-  for (std::size_t i = 0; i < rep.size(); ++i) rep[i] = i;
-  if (raw.merge_duplicates) {
-    auto nodes_of = [&](std::size_t i) {
-      const auto& e = raw.elems[i];
-      return std::make_pair(raw.conn.begin() + std::ptrdiff_t(e.first),
-                            raw.conn.begin() + std::ptrdiff_t(e.first) + gmsh_type(e.type)->nodes);
-    };
-    auto less = [&](std::size_t a, std::size_t b) {
-      if (raw.elems[a].type != raw.elems[b].type) return raw.elems[a].type < raw.elems[b].type;
-      const auto [a0, a1] = nodes_of(a);
-      const auto [b0, b1] = nodes_of(b);
-      if (std::lexicographical_compare(a0, a1, b0, b1)) return true;
-      if (std::lexicographical_compare(b0, b1, a0, a1)) return false;
-      return a < b;
-    };
-    std::vector<std::size_t> order = keep;
-    std::sort(order.begin(), order.end(), less);
-    for (std::size_t k = 1; k < order.size(); ++k) {
-      const std::size_t a = order[k - 1], b = order[k];
-      if (raw.elems[a].type != raw.elems[b].type) continue;
-      const auto [a0, a1] = nodes_of(a);
-      const auto [b0, b1] = nodes_of(b);
-      if (!std::equal(a0, a1, b0, b1)) continue;
-      rep[b] = rep[a];
-      auto& r = raw.elems[rep[b]];
-      if (raw.elems[b].group != r.group) {
-        std::vector<int> u = raw.groups[size_t(r.group)];
-        const auto& g = raw.groups[size_t(raw.elems[b].group)];
-        u.insert(u.end(), g.begin(), g.end());
-        r.group = raw.intern(std::move(u));
-      }
-    }
-  }
+  const std::vector<std::size_t> rep = merge_duplicates(raw, keep);
 
   // Node lookup (tag -> raw index), duplicate tags are an error.
   const std::size_t nraw = raw.node_tags.size();

@@ -95,6 +95,82 @@ Index local(const std::vector<Index>& sorted, Index node) {
   return Index(std::lower_bound(sorted.begin(), sorted.end(), node) - sorted.begin());
 }
 
+// D_kk += int_S phi_k and the nodal normals += int_S phi_k n_S over the whole facet S.
+void add_lumped_weights(const Facet& F, MortarOperator& op, ShapeVector& Ns) {
+  const QuadratureRule q = rule(F.type, 4);
+  NodeMatrix dN;
+  for (Index p = 0; p < q.size(); ++p) {
+    const Eigen::Vector3d xi = q.points.row(p).transpose();
+    shape_values(F.type, xi, Ns);
+    shape_gradients(F.type, xi, dN);
+    const double jw = q.weights(p) * jacobian_determinant(jacobian(F.X, dN.topRows(F.nn)));
+    for (int k = 0; k < F.nn; ++k) {
+      const Index r = local(op.nonmortar_nodes, F.nodes[k]);
+      op.D(r) += jw * Ns(k);
+      op.normals.row(r) += jw * Ns(k) * F.n.transpose();
+    }
+  }
+}
+
+// G projected onto S's plane along n_S and clipped against S (in S's plane frame, s2): the
+// overlap measure and quadrature points of degree q0 on the overlap (qp, replaced).
+double clip_on_plane(const Facet& F, const Facet& G, const geom::Vec2* s2, const Mesh& mm, int dim, int q0,
+                     std::vector<geom::QuadPoint>& qp, geom::Triangle2* tris) {
+  qp.clear();
+  double area = 0;
+  if (dim == 3) {
+    geom::Vec2 g2[4];
+    for (int a = 0; a < G.nn; ++a) {
+      const Eigen::Vector3d d = point3(mm, G.nodes[a]) - F.c;
+      g2[a] = {d.dot(F.t1), d.dot(F.t2)};
+    }
+    geom::Polygon2 poly;
+    area = geom::clip_convex(s2, F.nn, g2, G.nn, poly);
+    if (area > 0) {
+      const int nt = geom::triangulate(poly, tris);
+      geom::append_quadrature(tris, size_t(nt), q0, qp);
+    }
+  } else {
+    double a0 = std::min(s2[0].x, s2[1].x), a1 = std::max(s2[0].x, s2[1].x);
+    double b[2];
+    for (int a = 0; a < 2; ++a) b[a] = (point3(mm, G.nodes[a]) - F.c).dot(F.t1);
+    const double lo = std::max(a0, std::min(b[0], b[1])), hi = std::min(a1, std::max(b[0], b[1]));
+    if (hi > lo + 1e-14 * (a1 - a0)) {
+      area = hi - lo;
+      const geom::SimplexRule& r = geom::line_rule(q0);
+      for (int p = 0; p < r.size(); ++p)
+        qp.push_back({{lo + r.bary[size_t(2 * p + 1)] * (hi - lo), 0, 0}, r.w[size_t(p)] * (hi - lo)});
+    }
+  }
+  return area;
+}
+
+// Over the overlap's quadrature points x (S's plane frame) with images y = x + s n_S on G:
+// Bloc_ki = int psi_k phi^G_i(y), gloc_k = int psi_k s, mloc_k = int phi_k. es, em: reinit on S, G.
+// False if no point lies within reach.
+bool integrate_pair(const Facet& F, const Facet& G, const Eigen::MatrixXd& A, const std::vector<geom::QuadPoint>& qp,
+                    double reach, int dim, CellEvaluator& es, CellEvaluator& em, ShapeVector& Ns, ShapeVector& Nm,
+                    Eigen::MatrixXd& Bloc, Eigen::VectorXd& gloc, Eigen::VectorXd& mloc) {
+  const double cosang = F.n.dot(G.n);
+  bool any = false;
+  Bloc = Eigen::MatrixXd::Zero(F.nn, G.nn);
+  gloc = Eigen::VectorXd::Zero(F.nn), mloc = Eigen::VectorXd::Zero(F.nn);
+  for (const auto& p : qp) {
+    const Eigen::Vector3d x = F.c + p.x.x * F.t1 + (dim == 3 ? Eigen::Vector3d(p.x.y * F.t2) : Eigen::Vector3d::Zero());
+    const double s = (G.c - x).dot(G.n) / cosang;  // x + s n_S lies on G's plane
+    if (std::abs(s) > reach) continue;
+    const Eigen::Vector3d y = x + s * F.n;
+    es.values(x, Ns);
+    em.values(y, Nm);
+    Eigen::VectorXd psi = A * Ns.head(F.nn);
+    Bloc.noalias() += p.w * psi * Nm.head(G.nn).transpose();
+    gloc += p.w * s * psi;
+    mloc += p.w * Ns.head(F.nn);
+    any = true;
+  }
+  return any;
+}
+
 }  // namespace
 
 MortarOperator assemble_mortar(const Mesh& mm, const Mesh& sm, const MortarOptions& opt) {
@@ -150,21 +226,7 @@ MortarOperator assemble_mortar(const Mesh& mm, const Mesh& sm, const MortarOptio
     const int q0 = opt.quadrature_order >= 0 ? opt.quadrature_order : 2 * cell_dim(F.type) + 1;
     // 1. Dual coefficients, D and the nodal normals from the whole facet.
     const Eigen::MatrixXd A = dual_coefficients(F.type, F.X, 2 * (is_simplex(F.type) ? 1 : 2) + 2);
-    {
-      const QuadratureRule q = rule(F.type, 4);
-      NodeMatrix dN;
-      for (Index p = 0; p < q.size(); ++p) {
-        const Eigen::Vector3d xi = q.points.row(p).transpose();
-        shape_values(F.type, xi, Ns);
-        shape_gradients(F.type, xi, dN);
-        const double jw = q.weights(p) * jacobian_determinant(jacobian(F.X, dN.topRows(F.nn)));
-        for (int k = 0; k < F.nn; ++k) {
-          const Index r = local(op.nonmortar_nodes, F.nodes[k]);
-          op.D(r) += jw * Ns(k);
-          op.normals.row(r) += jw * Ns(k) * F.n.transpose();
-        }
-      }
-    }
+    add_lumped_weights(F, op, Ns);
     es.reinit(F.type, F.X);
     t_asm += seconds_since(ta);
 
@@ -187,55 +249,15 @@ MortarOperator assemble_mortar(const Mesh& mm, const Mesh& sm, const MortarOptio
       if (F.n.dot(G.n) >= -1e-3) continue;  // only facets facing S
       // 3. Project G onto S's plane along n_S and clip.
       auto ti = Clock::now();
-      qp.clear();
-      double area = 0;
-      if (dim == 3) {
-        geom::Vec2 g2[4];
-        for (int a = 0; a < G.nn; ++a) {
-          const Eigen::Vector3d d = point3(mm, G.nodes[a]) - F.c;
-          g2[a] = {d.dot(F.t1), d.dot(F.t2)};
-        }
-        geom::Polygon2 poly;
-        area = geom::clip_convex(s2, F.nn, g2, G.nn, poly);
-        if (area > 0) {
-          const int nt = geom::triangulate(poly, tris);
-          geom::append_quadrature(tris, size_t(nt), q0, qp);
-        }
-      } else {
-        double a0 = std::min(s2[0].x, s2[1].x), a1 = std::max(s2[0].x, s2[1].x);
-        double b[2];
-        for (int a = 0; a < 2; ++a) b[a] = (point3(mm, G.nodes[a]) - F.c).dot(F.t1);
-        const double lo = std::max(a0, std::min(b[0], b[1])), hi = std::min(a1, std::max(b[0], b[1]));
-        if (hi > lo + 1e-14 * (a1 - a0)) {
-          area = hi - lo;
-          const geom::SimplexRule& r = geom::line_rule(q0);
-          for (int p = 0; p < r.size(); ++p)
-            qp.push_back({{lo + r.bary[size_t(2 * p + 1)] * (hi - lo), 0, 0}, r.w[size_t(p)] * (hi - lo)});
-        }
-      }
+      const double area = clip_on_plane(F, G, s2, mm, dim, q0, qp, tris);
       t_int += seconds_since(ti);
       if (!(area > 0)) continue;
       // 4. Integrate psi_k (phi^M_i o Φ̂), psi_k s over the clipped region.
       ta = Clock::now();
       em.reinit(G.type, G.X);
-      const double cosang = F.n.dot(G.n);
-      bool any = false;
-      Eigen::MatrixXd Bloc = Eigen::MatrixXd::Zero(F.nn, G.nn);
-      Eigen::VectorXd gloc = Eigen::VectorXd::Zero(F.nn), mloc = Eigen::VectorXd::Zero(F.nn);
-      for (const auto& p : qp) {
-        const Eigen::Vector3d x = F.c + p.x.x * F.t1 + (dim == 3 ? Eigen::Vector3d(p.x.y * F.t2) : Eigen::Vector3d::Zero());
-        const double s = (G.c - x).dot(G.n) / cosang;  // x + s n_S lies on G's plane
-        if (std::abs(s) > reach) continue;
-        const Eigen::Vector3d y = x + s * F.n;
-        es.values(x, Ns);
-        em.values(y, Nm);
-        Eigen::VectorXd psi = A * Ns.head(F.nn);
-        Bloc.noalias() += p.w * psi * Nm.head(G.nn).transpose();
-        gloc += p.w * s * psi;
-        mloc += p.w * Ns.head(F.nn);
-        any = true;
-      }
-      if (any) {
+      Eigen::MatrixXd Bloc;
+      Eigen::VectorXd gloc, mloc;
+      if (integrate_pair(F, G, A, qp, reach, dim, es, em, Ns, Nm, Bloc, gloc, mloc)) {
         ++op.stats.intersecting_pairs;
         op.stats.overlap_measure += area;
         for (int k = 0; k < F.nn; ++k) {
