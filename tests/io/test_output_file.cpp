@@ -5,10 +5,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <csignal>
 
 #include "base/error.hpp"
 #include "io/mesh_io.hpp"
 #include "io/operator_io.hpp"
+#include "io/h5file.hpp"
 #include "io/output_file.hpp"
 #include "mesh/box.hpp"
 
@@ -128,4 +132,123 @@ TEST(OutputFile, RefusesNaNField) {
   Field f = point_field(m, "p", 1, "Pa");
   f.values(2, 0) = std::nan("");
   EXPECT_THROW(write_field(out.h5(), f), SolverError);
+}
+
+// ---- the output set, temporaries and their clean-up (issue 16: outputs atomic in every case) ----
+namespace {
+std::string fresh_dir(const std::string& name) {
+  const std::string d = dir() + "/" + name;
+  std::system(("rm -rf '" + d + "' && mkdir -p '" + d + "'").c_str());
+  return d;
+}
+void touch(const std::string& p) { std::ofstream(p) << "x"; }
+std::string host() {
+  char h[256] = {0};
+  gethostname(h, sizeof h - 1);
+  for (char* c = h; *c; ++c)
+    if (*c == '/' || *c == '.') *c = '_';
+  return h;
+}
+Mesh unit_square() { return make_box({2, {0, 0, 0}, {1, 1, 0}, {1, 1, 1}, false}); }
+}  // namespace
+
+TEST(OutputSet, RefusesOutputsThatNameTheSameFileOrSidecar) {
+  const std::string d = fresh_dir("outset_same");
+  EXPECT_THROW(validate_output_paths({{"--output", d + "/a.h5"}, {"--solid-output", d + "/a.h5"}}), UsageError);
+  EXPECT_THROW(validate_output_paths({{"--output", d + "/a.h5"}, {"--solid-output", d + "/./a.h5"}}), UsageError);
+  // a.h5 and a.hdf5 share the sidecar a.xdmf
+  EXPECT_THROW(validate_output_paths({{"--output", d + "/a.h5"}, {"--solid-output", d + "/a.hdf5"}}), UsageError);
+  EXPECT_NO_THROW(validate_output_paths({{"--output", d + "/a.h5"}, {"--solid-output", d + "/b.h5"}}));
+  try {
+    validate_output_paths({{"--output", d + "/a.h5"}, {"--solid-output", d + "/a.h5"}});
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("--solid-output"), std::string::npos) << e.what();
+  }
+}
+
+TEST(OutputSet, RefusesDirectoriesMissingDirectoriesAndSiblingSidecars) {
+  const std::string d = fresh_dir("outset_paths");
+  EXPECT_THROW(validate_output_paths({{"--output", d}}), UsageError);
+  EXPECT_THROW(validate_output_paths({{"--fluid-mesh", d + "/nosuchdir/f.h5"}}), InputError);
+  touch(d + "/x.h5");
+  EXPECT_THROW(validate_output_paths({{"--output", d + "/x_boundaries.h5"}}), UsageError);  // x.h5's sidecar
+  EXPECT_THROW(validate_output_paths({{"--output", d + "/x_fluid.h5"}}), UsageError);
+  EXPECT_NO_THROW(validate_output_paths({{"--output", d + "/y_boundaries.h5"}}));  // no y.h5
+}
+
+// Nothing of the set is renamed into place until all are written.
+TEST(OutputSet, CommitsAllOrNothing) {
+  const std::string d = fresh_dir("outset_commit");
+  touch(d + "/a.h5");  // an earlier result that a failed run must leave as it is
+  {
+    OutputSet outs({{"--output", d + "/a.h5"}, {"--solid-output", d + "/b.h5"}});
+    write_mesh(outs.open(d + "/a.h5").h5(), unit_square());
+    // the run fails before b.h5 is complete: the set is destroyed uncommitted
+  }
+  EXPECT_EQ(std::ifstream(d + "/a.h5").get(), 'x');
+  EXPECT_FALSE(exists(d + "/b.h5"));
+  {
+    OutputSet outs({{"--output", d + "/a.h5"}, {"--solid-output", d + "/b.h5"}});
+    write_mesh(outs.open(d + "/a.h5").h5(), unit_square());
+    write_mesh(outs.open(d + "/b.h5").h5(), unit_square());
+    Provenance p;
+    p.tool = "test_output_file";
+    outs.commit(p);
+  }
+  EXPECT_TRUE(h5::is_hdf5(d + "/a.h5"));
+  EXPECT_TRUE(exists(d + "/b.xdmf"));
+  EXPECT_EQ(std::system(("test -z \"$(ls '" + d + "' | grep tmp)\"").c_str()), 0) << "temporaries left";
+}
+
+// SIGKILL leaves a temporary: a later run of the same output removes it when its PID is dead and
+// its host is this one, and leaves a live process's and another host's alone.
+TEST(OutputFile, RemovesStaleTemporariesOfDeadProcessesOnThisHost) {
+  const std::string d = fresh_dir("stale");
+  const std::string out = d + "/r.h5";
+  pid_t dead = fork();
+  if (dead == 0) _exit(0);
+  waitpid(dead, nullptr, 0);
+  const std::string stale = out + ".tmp." + host() + "." + std::to_string(dead);
+  const std::string stale_x = d + "/r.xdmf.tmp." + host() + "." + std::to_string(dead);
+  const std::string live = out + ".tmp." + host() + "." + std::to_string(getppid());
+  const std::string other_host = out + ".tmp.otherhost." + std::to_string(dead);
+  for (const auto& p : {stale, stale_x, live, other_host}) touch(p);
+  {
+    OutputFile f(out);
+    write_mesh(f.h5(), unit_square());
+    Provenance p;
+    p.tool = "test_output_file";
+    f.commit(p);
+  }
+  EXPECT_FALSE(exists(stale));
+  EXPECT_FALSE(exists(stale_x));
+  EXPECT_TRUE(exists(live));
+  EXPECT_TRUE(exists(other_host));
+}
+
+// SIGINT / SIGTERM / SIGHUP while the temporary is open: the process dies by the signal, and no
+// temporary remains.
+TEST(OutputFile, RemovesItsTemporaryWhenEndedBySignal) {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+    const std::string d = fresh_dir("signal" + std::to_string(sig));
+    int ready[2];
+    ASSERT_EQ(pipe(ready), 0);
+    pid_t child = fork();
+    if (child == 0) {
+      OutputFile f(d + "/s.h5");
+      write_mesh(f.h5(), unit_square());
+      (void)!write(ready[1], "r", 1);
+      for (;;) pause();
+    }
+    char c;
+    ASSERT_EQ(read(ready[0], &c, 1), 1);
+    EXPECT_EQ(std::system(("ls '" + d + "' | grep -q tmp").c_str()), 0) << "the temporary exists while writing";
+    kill(child, sig);
+    int status = 0;
+    waitpid(child, &status, 0);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == sig) << "signal " << sig;
+    EXPECT_NE(std::system(("ls '" + d + "' | grep -q .").c_str()), 0) << "left behind after signal " << sig;
+    close(ready[0]);
+    close(ready[1]);
+  }
 }
