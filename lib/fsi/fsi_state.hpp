@@ -22,14 +22,19 @@ struct FsiState {
   Eigen::MatrixXd velocity, velocity_old;  // n_fluid x dim; empty: fluid at rest, no history
   Eigen::VectorXd pressure;                // n_fluid; empty: none
   int step = 0;
+  bool converged = true;  // /state converged: false in STATE_OUT.unconverged.h5 (a failed step's last iterate)
   double load = 0, time = 0, time_step = 0;
   std::map<std::string, double> scene;  // attributes of /scene (surf2solid's layout), carried along
   std::string scene_name;
 };
 
 // Reads a state file, or starts one from a solid mesh file (fluid_path then names the fluid mesh;
-// it must be given when the file has no /fluid). InputError naming the file and dataset.
-FsiState read_fsi_state(const std::string& path, const std::string& fluid_path);
+// it must be given when the file has no /fluid). A state file (one with /fluid or /state) is
+// validated like any input: /state with step >= 0 (an integer), time >= 0, time_step >= 0, finite
+// load; the point fields displacement, fluid_force and /fluid velocity with exactly dim components;
+// and it must be converged (/state converged = 1) unless accept_unconverged. InputError naming the
+// file and dataset.
+FsiState read_fsi_state(const std::string& path, const std::string& fluid_path, bool accept_unconverged = false);
 
 // Writes the mesh parts, the state fields and /state (the tool adds results and provenance);
 // displacement = false when another writer (the contact problem's output) wrote it.

@@ -119,6 +119,7 @@ bool StaggeredSolver::solve(const std::function<void(const CouplingIterate&)>& l
   // The step starts from the previous step's fluid (history kept for BDF2).
   const Eigen::MatrixXd v_step = state_.velocity, v_old_step = state_.velocity_old;
   const Eigen::VectorXd p_step = state_.pressure;
+  state_.converged = false;  // until finish_step: an output written now is marked unconverged
   Eigen::MatrixXd u_prev = state_.displacement, v_prev = state_.velocity, r_prev;
   double omega = 1;
   for (int l = 1; l <= prm_.max_iterations; ++l) {
@@ -192,6 +193,7 @@ bool StaggeredSolver::solve(const std::function<void(const CouplingIterate&)>& l
 }
 
 void StaggeredSolver::finish_step() {
+  state_.converged = true;
   state_.step += 1;
   state_.load = prm_.load;
   if (prm_.time_step > 0) {
