@@ -17,6 +17,9 @@ struct Material {
   double mu() const { return young / (2 * (1 + poisson)); }
 };
 
+// The largest ratio of Young's moduli in one system that the solvers resolve (MaterialMap::validate).
+constexpr double kMaxStiffnessContrast = 1e12;
+
 // One material per volume cell (global cell id): a default, overridden region by region in order.
 class MaterialMap {
  public:
@@ -26,7 +29,7 @@ class MaterialMap {
   void set_poisson(const Mesh& mesh, const std::string& region, double nu, const std::string& source);
   const Material& operator[](Index cell) const { return cells_[std::size_t(cell)]; }
   Index size() const { return Index(cells_.size()); }
-  // Throws UsageError unless E > 0 and -1 < nu < 0.5 everywhere.
+  // Throws UsageError unless E > 0 and -1 < nu < 0.5 everywhere and max E / min E <= kMaxStiffnessContrast.
   void validate() const;
 
  private:

@@ -11,6 +11,10 @@
 namespace fracfsi::solid {
 
 // InputError naming `source` for unknown boundaries; errors of the projection name the pair.
+// UsageError naming --contact when a pair repeats another (also as b:a) or two pairs share
+// boundary facets: each contact surface once.
+void check_contact_pairs(const Mesh& mesh, const std::vector<ContactPair>& pairs);
+
 std::vector<MortarOperator> assemble_contact_operators(const Mesh& mesh, const std::vector<ContactPair>& pairs,
                                                        const std::string& source, double search_distance = -1);
 
