@@ -1,7 +1,6 @@
 #include "la/direct_solvers.hpp"
 
 #include <Eigen/CholmodSupport>
-#include <Eigen/UmfPackSupport>
 #include <string>
 #include <type_traits>
 
@@ -13,10 +12,9 @@ namespace fracfsi {
 namespace {
 
 using la_detail::Stopwatch;
-using UmfpackMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, SuiteSparse_long>;
-using UmfpackLU = Eigen::UmfPackLU<UmfpackMatrix>;
 
-// Common part: keeps A for the residual, runs checks after each solve.
+// Supernodal Cholesky (CHOLMOD); keeps A for the residual, runs checks after each solve. LU is
+// la/umfpack_solver.cpp.
 template <class Backend>
 class DirectSolver : public LinearSolver {
  public:
@@ -62,46 +60,24 @@ class DirectSolver : public LinearSolver {
   static void configure(Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>& s) {
     s.cholmod().print = 0;  // "not positive definite" is reported through SolverError instead
   }
-  static void configure(UmfpackLU&) {}
   void compute(Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>& s, const SparseMatrix& A) { s.compute(A); }
-  // UMFPACK's long-index variant (umfpack_dl): the int one cannot address the LU factors of 3D
-  // systems beyond about 1e5 unknowns and fails there with "out of memory".
-  void compute(UmfpackLU& s, const SparseMatrix& A) {
-    A_long_ = A;
-    s.compute(A_long_);
-  }
   static std::string failure(const Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>&) {
     return "matrix singular or not positive definite";
-  }
-  // UMFPACK's status (umfpack.h): the singular-matrix warning, or an error such as out of memory
-  static std::string failure(const UmfpackLU& s) {
-    if (s.info() == Eigen::InvalidInput) return "symbolic analysis failed: invalid matrix";
-    switch (s.umfpackFactorizeReturncode()) {
-      case UMFPACK_WARNING_singular_matrix: return "matrix singular: an exactly zero pivot";
-      case UMFPACK_ERROR_out_of_memory: return "out of memory in the numeric factorisation";
-      default: return "UMFPACK status " + std::to_string(s.umfpackFactorizeReturncode());
-    }
   }
 
   SolverOptions opt_;
   SparseMatrix A_;
-  UmfpackMatrix A_long_;  // UMFPACK's copy of A with long indices (empty for CHOLMOD)
   Backend backend_;
   SolveInfo info_;
   bool ok_ = false;
 };
 
 using Cholmod = DirectSolver<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>>;
-using Umfpack = DirectSolver<UmfpackLU>;
 
 }  // namespace
 
 std::unique_ptr<LinearSolver> make_cholmod_solver(const SolverOptions& opt) {
   return std::make_unique<Cholmod>(opt, "cholmod");
-}
-
-std::unique_ptr<LinearSolver> make_umfpack_solver(const SolverOptions& opt) {
-  return std::make_unique<Umfpack>(opt, "umfpack");
 }
 
 bool try_cholmod_factorize(LinearSolver& s, const SparseMatrix& A) {

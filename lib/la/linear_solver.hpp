@@ -2,7 +2,7 @@
 // added as one more make_solver kind.
 //
 // Kinds: "cholmod"   sparse supernodal Cholesky (SPD),            Eigen::CholmodSupernodalLLT
-//        "umfpack"   sparse LU (any non-singular),                  Eigen::UmfPackLU
+//        "umfpack"   sparse LU (any non-singular),                  UMFPACK (la/umfpack_solver.cpp)
 //        "cg"        conjugate gradients + incomplete Cholesky (SPD)
 //        "cg-jacobi" conjugate gradients + diagonal preconditioner (SPD)
 //        "bicgstab"  BiCGSTAB + ILUT (unsymmetric)
@@ -13,6 +13,7 @@
 // error or iterative true residual above the SolverOptions limits) throws fracfsi::SolverError.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,6 +28,9 @@ struct SolveInfo {
   double seconds = 0;          // wall time of the last solve
   double setup_seconds = 0;    // wall time of the last factorize (analysis + factorization)
   std::string method;          // e.g. "cholmod", "auto(umfpack)", "cg+ichol"
+  std::int64_t factor_nonzeros = 0;        // umfpack: nonzeros of L + U
+  std::int64_t memory_estimate_bytes = 0;  // umfpack: the factors' predicted memory (symbolic analysis)
+  int symbolic_analyses = 0;               // umfpack: symbolic analyses so far (1 while the pattern is kept)
 };
 
 struct SolverOptions {
@@ -39,6 +43,7 @@ struct SolverOptions {
   // iterative: true |b - A x| / |b| above factor * tolerance -> SolverError (GMRES measures the
   // preconditioned residual and stops "successfully" on singular systems); 0 disables the check
   double residual_check_factor = 100;
+  std::string ordering = "auto";  // umfpack: auto (AMD, METIS where AMD fills badly), amd, metis
   int block_size = 1;  // dofs per node, interleaved (petsc: MatSetBlockSize, rows split by whole nodes)
   // petsc: the rank owning each node (block of block_size rows), e.g. a METIS partition; empty =
   // contiguous ranges of whole nodes
