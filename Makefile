@@ -5,7 +5,7 @@ CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 export OMPI_ALLOW_RUN_AS_ROOT=1
 export OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 
-.PHONY: all deps bench-deps build test demo bench fuzz tradeoff clean
+.PHONY: all deps bench-deps build test demo bench fuzz tradeoff layers clean
 .DELETE_ON_ERROR:
 
 all: build
@@ -36,6 +36,10 @@ fuzz: bench-deps
 
 tradeoff: build
 	@/usr/bin/python3 bench/tradeoff/run.py $(BUILD)
+
+# The include graph of docs/architecture.md (scripts/check_includes.py; Graphviz's dot).
+layers: deps
+	/usr/bin/python3 scripts/check_includes.py --dot docs/layers.dot --render docs/layers.png
 
 clean:
 	rm -rf $(BUILD) $(BUILD)-fuzz

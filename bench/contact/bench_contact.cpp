@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "../../tests/contact/contact_test_util.hpp"
+#include "../../tests/solid/contact_test_util.hpp"
 #include "base/resources.hpp"
 #include "solid/contact_problem.hpp"
 #include "solid/mortar_pairs.hpp"

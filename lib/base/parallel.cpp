@@ -55,6 +55,10 @@ void petsc_initialize() {
   char** pargv = argv.data();
   if (PetscInitialize(&argc, &pargv, nullptr, nullptr) != 0) throw SolverError("PetscInitialize failed");
   initialized = true;
+#elif defined(FRACFSI_PETSC_IN_BUILD)
+  // The serial variant in a build with PETSc (CMakeLists.txt): this tool never solves in parallel.
+  throw SolverError("this tool is linked without PETSc and MPI; the solvers (solve-fluid, solve-contact, "
+                    "fsi-step, assemble-transfer, refine-by-indicator) have them");
 #else
   throw SolverError("this fracfsi was built without PETSc (cmake -DFRACFSI_WITH_PETSC=ON)");
 #endif

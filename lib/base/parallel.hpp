@@ -1,6 +1,8 @@
 // The process's MPI/PETSc state (docs/scale.md). Built without PETSc: one rank, no PETSc options.
 // PETSc (and with it MPI) is initialised once per process: eagerly when the tool was started by
 // mpirun or given PETSc options, otherwise on the first "petsc" solver; finalised at exit.
+// Compiled twice (CMakeLists.txt): the tools that never run in parallel link the serial variant
+// (no PETSc, no MPI: FRACFSI_HAVE_PETSC undefined), the solvers the mpi variant.
 #pragma once
 
 #include <cstddef>

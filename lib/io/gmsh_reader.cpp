@@ -1,7 +1,5 @@
 #include "io/gmsh_reader.hpp"
 
-#include <gmsh.h>
-
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cctype>
@@ -16,14 +14,16 @@
 #include <iterator>
 #include <limits>
 #include <map>
-#include <mutex>
 #include <sstream>
 #include <type_traits>
 #include <unordered_map>
 
 #include "base/error.hpp"
+#include "io/gmsh_raw.hpp"
 
 namespace fracfsi {
+
+using namespace gmsh_raw;
 
 namespace {
 
@@ -31,13 +31,6 @@ namespace {
 // gmsh element types (numbering of the MSH format; names, dimensions, orders and node counts as
 // reported by gmsh 4.8's getElementProperties). Types with a variable node count are listed with
 // nodes = 0 so that the error can name them.
-struct GmshType {
-  int id;
-  const char* name;
-  int dim;
-  int order;
-  int nodes;
-};
 
 constexpr GmshType kGmshTypes[] = {
     {1, "Line 2", 1, 1, 2},
@@ -181,7 +174,9 @@ constexpr GmshType kGmshTypes[] = {
 
 constexpr int kMaxGmshType = 140;
 
-const GmshType* gmsh_type(long long id) {
+}  // namespace
+
+const GmshType* gmsh_raw::gmsh_type(long long id) {
   struct Table {
     const GmshType* by_id[kMaxGmshType + 1] = {};
     Table() {
@@ -192,6 +187,8 @@ const GmshType* gmsh_type(long long id) {
   if (id < 1 || id > kMaxGmshType) return nullptr;
   return table.by_id[id];
 }
+
+namespace {
 
 std::string describe_type(const GmshType& t) {
   return "gmsh element type " + std::to_string(t.id) + " (" + t.name + ", order " + std::to_string(t.order) + ")";
@@ -210,38 +207,7 @@ bool fracfsi_type(int gmsh_id, CellType& out) {
 }
 
 // ------------------------------------------------------------------------------------------------
-// What both front ends (the hand-written parser and the gmsh API) produce, before mapping.
-constexpr std::size_t kNoPos = std::numeric_limits<std::size_t>::max();
 
-struct RawMesh {
-  std::vector<std::uint64_t> node_tags;
-  std::vector<double> xyz;            // 3 per node
-  std::vector<std::size_t> node_pos;  // where the node was defined (error messages)
-  struct Elem {
-    std::uint64_t tag;
-    int type;           // gmsh type id (known, fixed node count)
-    int group;          // index into groups
-    std::size_t pos;    // where the element was defined
-    std::size_t first;  // offset into conn
-  };
-  std::vector<Elem> elems;
-  std::vector<std::uint64_t> conn;           // node tags of all elements, concatenated
-  std::vector<std::vector<int>> groups{{}};  // sorted physical tags; groups[0] = none
-  std::map<std::vector<int>, int> group_ids{{{}, 0}};
-  std::map<std::pair<int, int>, std::string> names;  // (dim, physical tag) -> name
-  bool merge_duplicates = false;                     // MSH 2 writes an element once per physical group it is in
-
-  int intern(std::vector<int> tags) {
-    std::sort(tags.begin(), tags.end());
-    tags.erase(std::unique(tags.begin(), tags.end()), tags.end());
-    auto [it, inserted] = group_ids.emplace(tags, int(groups.size()));
-    if (inserted) groups.push_back(std::move(tags));
-    return it->second;
-  }
-};
-
-// "line 12: " / "byte 345: " / "" for an element or node position.
-using Locator = std::function<std::string(std::size_t)>;
 
 template <class W>
 std::string text_of(const W& what) {
@@ -938,7 +904,9 @@ void orient_facets_outward(Mesh& m) {
   }
 }
 
-Mesh assemble(RawMesh& raw, const std::string& name, const Locator& where) {
+}  // namespace
+
+Mesh gmsh_raw::assemble(RawMesh& raw, const std::string& name, const Locator& where) {
   if (raw.elems.empty()) fail(name, "", "the mesh has no elements (expected 2D or 3D cells)");
   int dim = 0;
   for (const auto& e : raw.elems) dim = std::max(dim, gmsh_type(e.type)->dim);
@@ -1126,8 +1094,6 @@ Mesh assemble(RawMesh& raw, const std::string& name, const Locator& where) {
   return mesh;
 }
 
-}  // namespace
-
 // ------------------------------------------------------------------------------------------------
 
 Mesh read_gmsh_bytes(std::string_view data, const std::string& name) {
@@ -1143,8 +1109,7 @@ Mesh read_gmsh(std::istream& in, const std::string& name) {
   return read_gmsh_bytes(data, name);
 }
 
-namespace {
-std::string read_file(const std::string& path) {
+std::string gmsh_raw::read_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, expected a gmsh .msh file");
   std::ifstream in(path, std::ios::binary);
@@ -1153,89 +1118,7 @@ std::string read_file(const std::string& path) {
   if (in.bad()) throw InputError(path + ": read error (" + std::strerror(errno) + ")");
   return data;
 }
-}  // namespace
 
 Mesh read_gmsh(const std::string& path) { return read_gmsh_bytes(read_file(path), path); }
-
-Mesh read_gmsh_with_api(const std::string& path) {
-  read_file(path);  // gmsh::open reports a missing file only in its log
-  static std::mutex mutex;
-  std::lock_guard<std::mutex> lock(mutex);
-  struct Session {
-    Session() {
-      gmsh::initialize(0, nullptr, false);
-      gmsh::option::setNumber("General.Terminal", 0);
-      gmsh::logger::start();
-    }
-    ~Session() {
-      try {
-        gmsh::logger::stop();
-        gmsh::finalize();
-      } catch (...) {
-      }
-    }
-  };
-  RawMesh raw;
-  raw.merge_duplicates = true;  // gmsh keeps the per-group copies of MSH 2 files
-  try {
-    Session session;
-    gmsh::open(path);
-    std::string err;
-    gmsh::logger::getLastError(err);
-    if (!err.empty()) throw InputError(path + ": gmsh: " + err);
-
-    std::vector<std::size_t> tags;
-    std::vector<double> coord, param;
-    gmsh::model::mesh::getNodes(tags, coord, param, -1, -1, false, false);
-    if (coord.size() != 3 * tags.size()) throw InputError(path + ": gmsh: inconsistent node data");
-    for (std::size_t i = 0; i < tags.size(); ++i) {
-      for (int k = 0; k < 3; ++k)
-        if (!std::isfinite(coord[3 * i + std::size_t(k)]))
-          throw InputError(path + ": node " + std::to_string(tags[i]) + ": coordinate " + std::to_string(k + 1) +
-                           " is not finite (NaN or Inf)");
-      raw.node_tags.push_back(tags[i]);
-      raw.node_pos.push_back(kNoPos);
-    }
-    raw.xyz = std::move(coord);
-
-    gmsh::vectorpair groups;
-    gmsh::model::getPhysicalGroups(groups);
-    for (const auto& [d, t] : groups) {
-      std::string n;
-      gmsh::model::getPhysicalName(d, t, n);
-      if (!n.empty()) raw.names[{d, t}] = n;
-    }
-
-    gmsh::vectorpair entities;
-    gmsh::model::getEntities(entities);
-    for (const auto& [d, t] : entities) {
-      std::vector<int> phys;
-      gmsh::model::getPhysicalGroupsForEntity(d, t, phys);
-      const int group = raw.intern(std::move(phys));
-      std::vector<int> types;
-      std::vector<std::vector<std::size_t>> etags, ntags;
-      gmsh::model::mesh::getElements(types, etags, ntags, d, t);
-      for (std::size_t b = 0; b < types.size(); ++b) {
-        const GmshType* type = gmsh_type(types[b]);
-        if (!type || type->nodes == 0)
-          throw InputError(path + ": unsupported gmsh element type " + std::to_string(types[b]));
-        if (ntags[b].size() != etags[b].size() * std::size_t(type->nodes))
-          throw InputError(path + ": gmsh: inconsistent element data");
-        for (std::size_t e = 0; e < etags[b].size(); ++e) {
-          raw.elems.push_back({etags[b][e], type->id, group, kNoPos, raw.conn.size()});
-          raw.conn.insert(raw.conn.end(), ntags[b].begin() + std::ptrdiff_t(e * std::size_t(type->nodes)),
-                          ntags[b].begin() + std::ptrdiff_t((e + 1) * std::size_t(type->nodes)));
-        }
-      }
-    }
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::string& s) {
-    throw InputError(path + ": gmsh: " + s);
-  } catch (const std::exception& e) {
-    throw InputError(path + ": gmsh: " + e.what());
-  }
-  return assemble(raw, path, [](std::size_t) { return std::string(); });
-}
 
 }  // namespace fracfsi

@@ -1,4 +1,4 @@
-"""Shared helpers of the tests/cli scripts (not a test itself: CTest only runs test_*.py).
+"""The tests/cli helpers on top of tests/fracfsi_test.py (not a test itself: CTest only runs test_*.py).
 
 Environment (set by CTest, see CMakeLists.txt):
   FRACFSI_BIN     the tools directory (build/bin)
@@ -15,9 +15,10 @@ import tempfile
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SOURCE = os.environ.get("FRACFSI_SOURCE", os.path.dirname(os.path.dirname(HERE)))
-BIN = os.environ.get("FRACFSI_BIN", "")
-TMP_ROOT = os.environ.get("FRACFSI_TMP", os.path.join(tempfile.gettempdir(), "fracfsi-testtmp"))
+sys.path.insert(0, os.path.dirname(HERE))
+from fracfsi_test import SRC as SOURCE, TMP_ROOT  # noqa: E402,F401  (the one harness, tests/fracfsi_test.py)
+
+BIN = os.environ.get("FRACFSI_BIN", "")  # no default: require_bin() names the missing variable
 
 TIMEOUT_S = 120
 

@@ -17,12 +17,13 @@ Env: FRACFSI_BIN, FRACFSI_SOURCE, FRACFSI_TMP."""
 import os
 import subprocess
 import sys
+import unittest
 
 import h5py
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from fsi_test_util import SRC, check, finish, run, scratch  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from fracfsi_test import SRC, check, finish, run, scratch  # noqa: E402
 
 tmp = scratch("fsi_extremes")
 MU, DP = 1e-3, 1.0
@@ -135,5 +136,10 @@ def main():
     finish()
 
 
+class CoupledExtremes(unittest.TestCase):
+    def test_coupled_extremes(self):
+        main()
+
+
 if __name__ == "__main__":
-    main()
+    unittest.main()

@@ -13,12 +13,13 @@ free-slip walls and a pressure drop (Stokes).
 Env: FRACFSI_BIN, FRACFSI_TMP."""
 import os
 import sys
+import unittest
 
 import h5py
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from fsi_test_util import check, finish, run, scratch  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from fracfsi_test import check, finish, run, scratch  # noqa: E402
 
 tmp = scratch("fsi_step")
 L, H, DP = 0.01, 0.005, 1.0
@@ -97,5 +98,10 @@ def main():
     finish()
 
 
+class FsiStep(unittest.TestCase):
+    def test_fsi_step(self):
+        main()
+
+
 if __name__ == "__main__":
-    main()
+    unittest.main()

@@ -7,7 +7,7 @@ saving, printed.
 
 Scenes (2D, CI-sized): the plate-in-channel of test_fsi_step.py (a 4 x 0.5 mm plate clamped at its
 left end in a 10 x 5 mm channel, free-slip walls, pressure drop DP left to right) and the contact
-patch of tests/contact (two blocks 0.5 mm apart, data/meshes/contact/patch2d.geo, meshed by the gmsh CLI).
+patch of tests/solid (two blocks 0.5 mm apart, data/meshes/contact/patch2d.geo, meshed by the gmsh CLI).
 
 * solid: clamped (left=0,0), E = 1e10, DP = 1e-4 Pa -> rigid (no solid solve, one pass); forced
   --model-solid elastic gives the same flow rate within 1e-8 relative. A soft plate (E = 1e6, DP = 1)
@@ -24,13 +24,14 @@ import os
 import subprocess
 import sys
 import time
+import unittest
 
 import h5py
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from fsi_test_util import SRC, check, decisions, finish, scratch  # noqa: E402,F401
-import fsi_test_util  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from fracfsi_test import SRC, check, decisions, finish, scratch  # noqa: E402,F401
+import fracfsi_test  # noqa: E402
 
 tmp = scratch("model_decisions")
 L, H, MU, RHO = 0.01, 0.005, 1e-3, 1000.0
@@ -40,7 +41,7 @@ savings = []
 
 def run(tool, *args, expect=0):
     """BIN/tool with exactly these arguments (the calls here say --quiet themselves)."""
-    return fsi_test_util.run(tool, *args, expect=expect, quiet=False)
+    return fracfsi_test.run(tool, *args, expect=expect, quiet=False)
 
 
 def attr(path, name):
@@ -244,5 +245,10 @@ def main():
     finish()
 
 
+class ModelDecisions(unittest.TestCase):
+    def test_model_decisions(self):
+        main()
+
+
 if __name__ == "__main__":
-    main()
+    unittest.main()

@@ -7,15 +7,16 @@ the command line win; [load.displace] times --load).
 Env: FRACFSI_BIN, FRACFSI_SOURCE, FRACFSI_TMP."""
 import os
 import sys
+import unittest
 
 import h5py
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import fsi_test_util  # noqa: E402
-from fsi_test_util import check, decisions, finish, scratch, sh  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import fracfsi_test  # noqa: E402
+from fracfsi_test import check, decisions, finish, scratch, sh  # noqa: E402
 
-BIN = os.path.abspath(fsi_test_util.BIN)
-SRC = os.path.abspath(fsi_test_util.SRC)
+BIN = os.path.abspath(fracfsi_test.BIN)
+SRC = os.path.abspath(fracfsi_test.SRC)
 tmp = scratch("scene_file")
 PY = "/usr/bin/python3"
 S2M = os.path.join(SRC, "scripts", "scene_to_make.py")
@@ -155,5 +156,10 @@ def main():
     finish()
 
 
+class SceneFile(unittest.TestCase):
+    def test_scene_file(self):
+        main()
+
+
 if __name__ == "__main__":
-    main()
+    unittest.main()

@@ -8,11 +8,11 @@ in FRACFSI_EXPECT_* (see tests/io/test_gmsh_reader.cpp).
 """
 import os
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import meshio
+import unittest
 
 BIN = Path(os.environ.get("FRACFSI_BIN", "build/bin"))
 GTEST = BIN.parent / "tests" / "io_test_gmsh_reader"
@@ -126,5 +126,10 @@ def main():
     return 1 if failures else 0
 
 
+class MeshioConvert(unittest.TestCase):
+    def test_meshio_convert(self):
+        self.assertEqual(main(), 0, "see the FAIL lines above")
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    unittest.main()

@@ -6,9 +6,10 @@ are there; prints the velocity L2 difference.
 """
 import os
 import sys
+import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from pipeline_util import check_outputs, report, run_pipeline  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from fracfsi_test import check_outputs, report, run_pipeline  # noqa: E402
 
 
 def main():
@@ -41,5 +42,10 @@ def python_lines_of_the_layout_doc(out):
     print("docs/hdf5-layout.md: its Python lines load fd.h5, transfer.h5 and fd.xdmf")
 
 
+class Benchmark2d(unittest.TestCase):
+    def test_benchmark2d(self):
+        main()
+
+
 if __name__ == "__main__":
-    main()
+    unittest.main()

@@ -9,9 +9,10 @@ along the paper's sampling line (x = 5 mm, y = W/2, across the main channel) are
 """
 import os
 import sys
+import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from pipeline_util import check_outputs, report, run_pipeline  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from fracfsi_test import check_outputs, report, run_pipeline  # noqa: E402
 
 
 def main():
@@ -35,5 +36,10 @@ def main():
     print("test_benchmark3d: ok")
 
 
+class Benchmark3d(unittest.TestCase):
+    def test_benchmark3d(self):
+        main()
+
+
 if __name__ == "__main__":
-    main()
+    unittest.main()

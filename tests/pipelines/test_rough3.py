@@ -13,18 +13,15 @@ import os
 import subprocess
 import sys
 import time
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from fracfsi_test import check, finish  # noqa: E402
 
 BIN = os.environ.get("FRACFSI_BIN", "build/bin")
 SRC = os.environ.get("FRACFSI_SOURCE", ".")
 OUT = os.path.join(os.environ.get("FRACFSI_TMP", "/tmp"), "pipelines_rough3")
 H_FRACTURE = 5e-4  # the CI size's mesh size at the fractures (pipelines/rough3.mk)
-failures = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
 
 
 def main():
@@ -34,7 +31,7 @@ def main():
     r = subprocess.run(cmd, cwd=SRC, capture_output=True, text=True)
     print(r.stdout[-3000:])
     if r.returncode != 0:
-        sys.exit("pipeline failed (%d):\n%s" % (r.returncode, r.stderr[-4000:]))
+        raise AssertionError("pipeline failed (%d):\n%s" % (r.returncode, r.stderr[-4000:]))
     print("pipeline: %.1f s wall" % (time.time() - t0))
     s = json.load(open(os.path.join(OUT, "summary.json")))
     steps = s["steps"]
@@ -63,9 +60,13 @@ def main():
         times = [rd.read_data(k)[0] for k in range(rd.num_steps)]
         ok = rd.num_steps == len(steps) and field in rd.read_data(rd.num_steps - 1)[1]
         check(ok and times == sorted(times), "%s: one time series over %d loads with %s" % (series, rd.num_steps, field))
-    if failures:
-        sys.exit("%d failure(s): %s" % (len(failures), "; ".join(failures)))
+    finish()
+
+
+class Rough3(unittest.TestCase):
+    def test_rough3(self):
+        main()
 
 
 if __name__ == "__main__":
-    main()
+    unittest.main()

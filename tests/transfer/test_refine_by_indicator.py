@@ -15,24 +15,21 @@ import os
 import subprocess
 import sys
 import time
+import unittest
 
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from fracfsi_test import check, finish  # noqa: E402
+
 BIN = os.environ.get("FRACFSI_BIN", "build/bin")
 TMP = os.path.join(os.environ.get("FRACFSI_TMP", "/tmp"), "geometry_refine")
 os.makedirs(TMP, exist_ok=True)
-failures = []
 
 L, H, A, XI = 0.01, 0.005, 3e-4, 2e-3          # box, aperture, x of the junction (m)
 ANG_UP, ANG_LO = 30.0, 40.0                      # degrees between the main channel and the branches
 NX, NY, LEVELS, THRESHOLD = 40, 20, 4, 0.99
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures.append(what)
 
 
 def run(*args, expect=0):
@@ -40,7 +37,7 @@ def run(*args, expect=0):
     t0 = time.time()
     r = subprocess.run(cmd, capture_output=True, text=True)
     if expect is not None and r.returncode != expect:
-        sys.exit("unexpected exit %d (wanted %d): %s\n%s%s" % (r.returncode, expect, " ".join(cmd), r.stdout, r.stderr))
+        raise AssertionError("unexpected exit %d (wanted %d): %s\n%s%s" % (r.returncode, expect, " ".join(cmd), r.stdout, r.stderr))
     return r, time.time() - t0
 
 
@@ -326,10 +323,13 @@ def main():
         r, _ = run("refine-by-indicator", *args, expect=None)
         check(r.returncode == 2 and "error" in r.stderr, "exit 2 on %s: %s" % (what, r.stderr.strip()))
 
-    if failures:
-        print("%d failure(s)" % len(failures))
-        sys.exit(1)
+    finish()
+
+
+class RefineByIndicator(unittest.TestCase):
+    def test_refine_by_indicator(self):
+        main()
 
 
 if __name__ == "__main__":
-    main()
+    unittest.main()

@@ -1,4 +1,4 @@
-// Helpers shared by tests/transfer/test_geom_*.cpp: mesh transforms and brute-force overlap sums.
+// Helpers shared by tests/geom/test_geom_*.cpp: mesh transforms and brute-force overlap sums.
 #pragma once
 
 #include <cmath>

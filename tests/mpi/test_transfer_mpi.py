@@ -14,12 +14,13 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-import mpi_test_util  # noqa: E402
-from mpi_test_util import PETSC, patch_mesh, scratch  # noqa: E402
+import fracfsi_test  # noqa: E402
+from fracfsi_test import PETSC, patch_mesh  # noqa: E402
+from fracfsi_test import tmp_path as scratch  # noqa: E402
 
 TMP = scratch("transfer_mpi")
 os.makedirs(TMP, exist_ok=True)
-run = functools.partial(mpi_test_util.run, timeout=600)
+run = functools.partial(fracfsi_test.mpi_run, timeout=600)
 RTOL = 1e-13
 
 

@@ -17,15 +17,17 @@ the serial result.
 Skipped when built without PETSc. Env: FRACFSI_BIN, FRACFSI_TMP, FRACFSI_PETSC, FRACFSI_MPIEXEC."""
 import os
 import sys
+import unittest
 
 import h5py
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path[:0] = [HERE, os.path.dirname(HERE)]
-from fsi_test_util import check, decisions, finish, run, scratch, sh  # noqa: E402
-from mpi_test_util import MPI_ENV, command, rel  # noqa: E402
-from mpi_test_util import datasets as fields  # noqa: E402
+from fracfsi_test import check, decisions, finish, run, scratch, sh  # noqa: E402
+from fracfsi_test import MPI_ENV, rel  # noqa: E402
+from fracfsi_test import mpi_command as command  # noqa: E402
+from fracfsi_test import datasets as fields  # noqa: E402
 
 tmp = scratch("fsi_mpi")
 os.environ.update(MPI_ENV)
@@ -118,5 +120,10 @@ def main():
     finish()
 
 
+class FsiMpi(unittest.TestCase):
+    def test_fsi_mpi(self):
+        main()
+
+
 if __name__ == "__main__":
-    main()
+    unittest.main()

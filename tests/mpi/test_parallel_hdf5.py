@@ -14,14 +14,15 @@ import meshio
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-import mpi_test_util  # noqa: E402
-from mpi_test_util import PETSC, patch_mesh, scratch  # noqa: E402
+import fracfsi_test  # noqa: E402
+from fracfsi_test import PETSC, patch_mesh  # noqa: E402
+from fracfsi_test import tmp_path as scratch  # noqa: E402
 
 TMP = scratch("io_parallel_hdf5")
 
 DUCT = ["--density", "1", "--viscosity", "1", "--no-slip", "bottom,top,front,back", "--pressure", "left=1",
         "--pressure", "right=0", "--stokes"]
-E, DELTA = 1e10, 1e-4  # the patch of tests/la/test_petsc_tools.py
+E, DELTA = 1e10, 1e-4  # the patch of tests/mpi/test_petsc_tools.py
 CONTACT = ["--young", repr(E), "--poisson", "0", "--displace", "bottom=free,0,free", "--displace", "left=0,free,free",
            "--displace", "front=free,free,0", "--displace", "top=free,%r,free" % -DELTA,
            "--contact", "lower_top:upper_bottom"]
@@ -37,7 +38,7 @@ SOLVER_DEPENDENT = ("results/linear_iterations", "results/residual_history/")
 
 def run(cwd, name, *args, ranks=1, expect=0):
     """A tool run in cwd; the exit code must be `expect`, under mpirun too."""
-    return mpi_test_util.run(name, *args, ranks=ranks, expect=expect, cwd=cwd, exact=True)
+    return fracfsi_test.mpi_run(name, *args, ranks=ranks, expect=expect, cwd=cwd, exact=True)
 
 
 def objects(path):

@@ -8,7 +8,8 @@ import sys
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from mpi_test_util import PETSC, datasets, patch_mesh, rel, run, scratch  # noqa: E402
+from fracfsi_test import PETSC, datasets, patch_mesh, rel  # noqa: E402
+from fracfsi_test import mpi_run as run, tmp_path as scratch  # noqa: E402
 
 TMP = scratch("la_petsc")
 os.makedirs(TMP, exist_ok=True)
