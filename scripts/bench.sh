@@ -5,7 +5,8 @@
 #   * with an executable-or-not bench/<name>/run.sh: it is run as  bash run.sh BUILD RESULTS  and does
 #     everything itself (sizes, peers, CSV, table); convention: write RESULTS/<name>.csv and print a
 #     table. bench/transfer/run.sh (fracfsi vs the deal.II peer) and bench/fluid/run.sh (fracfsi vs
-#     FEniCSx, 3D sizes) are of this form.
+#     FEniCSx, 3D sizes) are of this form, and bench/startup/run.sh (the small tools' start-up against
+#     h5dump --version, issue 15's target of 30 ms and 20 MiB; BENCH_ONLY=startup for it alone).
 #   * without run.sh: every bench/<name>/bench_*.cpp is built by CMake as BUILD/bench/bench_* (see
 #     CMakeLists.txt) and run here without arguments; stdout goes to RESULTS/bench_*.txt (or .csv if
 #     its first line looks like a CSV header) and is echoed.

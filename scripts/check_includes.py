@@ -5,7 +5,8 @@ CMakeLists.txt builds and links the libraries from. It fails (exit 1, naming FIL
   * an upward edge: to a folder on a later line of the table (tools/ are above every folder);
   * an edge the table does not declare (the target is not reached through the `uses` lists);
   * a lib/ header outside the options layer (app, formerly cli) that includes app/ or cli/.
-Edges on an `allow` line of the table are reported as known and do not fail.
+Edges on an `allow` line of the table are reported as known and do not fail; an allowed edge that no
+longer occurs fails (delete it from the allow line).
 
   scripts/check_includes.py [--root DIR] [--dot FILE.dot] [--render FILE.png|FILE.svg]
 
@@ -87,7 +88,7 @@ def includes(root, folders):
 def check(root, table):
     """(errors, known, edges): edges maps (from layer, to layer) to its FILE:LINE list."""
     folders = {d for d in os.listdir(os.path.join(root, "lib")) if os.path.isdir(os.path.join(root, "lib", d))}
-    errors, known, edges = list(table.errors), [], {}
+    errors, known, edges, used = list(table.errors), [], {}, set()
     options = {"app", "cli"}
     for src_folder, rel, n, dst_folder in includes(root, folders):
         src, dst = table.layer(src_folder), table.layer(dst_folder)
@@ -103,7 +104,8 @@ def check(root, table):
         if src not in table.rank:
             errors.append(f"{where}: lib/{src_folder} is not in lib/layers.txt")
             continue
-        allowed = (src, dst_folder) in table.allowed or (src, dst) in table.allowed
+        allow = next((a for a in ((src, dst_folder), (src, dst)) if a in table.allowed), None)
+        allowed = allow is not None
         problems = []
         if table.rank[dst] > table.rank[src]:
             problems.append(f"upward (lib/layers.txt puts {dst} above {src})")
@@ -113,6 +115,10 @@ def check(root, table):
             problems.append("a lib header includes the options layer")
         for p in problems:
             (known if allowed else errors).append(f"{where}: {p}")
+        if allowed and problems:
+            used.add(allow)
+    for a, b in sorted(table.allowed - used):  # a line kept after its edge is gone would hide a new one
+        errors.append(f"lib/layers.txt: allow {a}: {b}: no such #include any more; delete it from the allow line")
     return errors, known, edges
 
 

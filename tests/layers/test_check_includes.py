@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """scripts/check_includes.py (docs/architecture.md): the tree passes; an upward #include, an edge that
 lib/layers.txt does not declare and a lib header including the options layer each fail with exit 1,
-naming FILE:LINE and the edge; --dot draws the folder graph."""
+naming FILE:LINE and the edge; an `allow` line lets a known edge pass only while it exists; --dot
+draws the folder graph."""
 import os
 import shutil
 import subprocess
@@ -26,7 +27,10 @@ class CheckIncludes(unittest.TestCase):
         for d in ("base", "mesh", "fe", "app"):
             os.makedirs(os.path.join(self.root, "lib", d))
         os.makedirs(os.path.join(self.root, "tools"))
-        shutil.copy(os.path.join(SRC, "lib", "layers.txt"), os.path.join(self.root, "lib", "layers.txt"))
+        with open(os.path.join(SRC, "lib", "layers.txt")) as f:
+            table = [line for line in f if not line.startswith("allow ")]  # the tree's known edges
+        self.write("lib/layers.txt", "".join(table))
+        self.write("lib/base/error.hpp", "#pragma once\n")
         self.write("lib/mesh/mesh.hpp", '#pragma once\n#include "base/error.hpp"\n')
         self.write("lib/app/options.hpp", '#pragma once\n#include "mesh/mesh.hpp"\n')
         self.write("tools/box-mesh.cpp", '#include "app/options.hpp"\n#include "mesh/mesh.hpp"\n')
@@ -68,6 +72,18 @@ class CheckIncludes(unittest.TestCase):
                 self.assertEqual(r.returncode, 1, r.stdout)
                 self.assertIn(f"lib/mesh/mesh.hpp:2: mesh -> {folder}: a lib header includes the options layer",
                               r.stdout)
+
+    def test_allow_line(self):
+        self.write("lib/base/error.hpp", '#pragma once\n#include "mesh/mesh.hpp"\n')
+        with open(os.path.join(self.root, "lib", "layers.txt"), "a") as f:
+            f.write("allow base: mesh\n")
+        r = check(self.root)
+        self.assertEqual(r.returncode, 0, r.stdout)
+        self.assertIn("known (allowed in lib/layers.txt): lib/base/error.hpp:2: base -> mesh: upward", r.stdout)
+        self.write("lib/base/error.hpp", "#pragma once\n")  # the edge is gone: the allow line must go too
+        r = check(self.root)
+        self.assertEqual(r.returncode, 1, r.stdout)
+        self.assertIn("allow base: mesh: no such #include any more", r.stdout)
 
     def test_dot(self):
         out = os.path.join(self.root, "layers.dot")
