@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 """Start-up of fracfsi's small tools against `h5dump --version` (bench/startup/run.sh).
 
-For each command: the median over --runs runs of the wall time (time.perf_counter around fork/exec/
-wait) and of the peak resident set (ru_maxrss of the child, from os.wait4), and the number of shared
-libraries the dynamic loader maps (`ldd`). Prints a table with the ratios against h5dump and writes a
+For each command: the median over --runs runs of the wall time (time.perf_counter around spawn and
+wait), of the CPU time and of the peak resident set (ru_utime + ru_stime and ru_maxrss of the child,
+from os.wait4), and the number of shared libraries the dynamic loader maps (`ldd`). On a loaded
+machine the wall time grows for h5dump too: the ratio and the CPU time say more then. Prints a table with the ratios against h5dump and writes a
 CSV; exits 1 when a fracfsi tool is over the target of issue 15 (30 ms, 20 MiB)."""
 import argparse
 import csv
@@ -19,7 +20,7 @@ TARGET_S, TARGET_MIB = 0.030, 20.0
 
 
 def once(argv):
-    """(wall seconds, peak RSS MiB) of one run; stdout/stderr discarded, exit code must be 0."""
+    """(wall seconds, peak RSS MiB, CPU seconds) of one run; stdout/stderr discarded, exit code 0."""
     t0 = time.perf_counter()
     pid = os.posix_spawn(argv[0], argv, os.environ,
                          file_actions=[(os.POSIX_SPAWN_OPEN, 1, os.devnull, os.O_WRONLY, 0),
@@ -28,7 +29,7 @@ def once(argv):
     dt = time.perf_counter() - t0
     if os.waitstatus_to_exitcode(status) != 0:
         sys.exit(f"{' '.join(argv)}: exit {os.waitstatus_to_exitcode(status)}")
-    return dt, usage.ru_maxrss / 1024.0
+    return dt, usage.ru_maxrss / 1024.0, usage.ru_utime + usage.ru_stime
 
 
 def shared_libs(exe):
@@ -40,7 +41,8 @@ def measure(name, argv, runs):
     once(argv)  # warm the page cache
     samples = [once(argv) for _ in range(runs)]
     return dict(command=name, wall_ms=1e3 * statistics.median(s[0] for s in samples),
-                rss_mib=statistics.median(s[1] for s in samples), shared_libs=shared_libs(argv[0]))
+                rss_mib=statistics.median(s[1] for s in samples), cpu_ms=1e3 * statistics.median(s[2] for s in samples),
+                shared_libs=shared_libs(argv[0]))
 
 
 def main():
@@ -61,7 +63,7 @@ def main():
     ref = rows[0] if h5dump else None
     print(f"start-up, median of {a.runs} runs (target for the fracfsi tools: <= {1e3 * TARGET_S:.0f} ms, "
           f"<= {TARGET_MIB:.0f} MiB)")
-    print(f"{'command':28} {'wall ms':>8} {'x h5dump':>9} {'RSS MiB':>8} {'x h5dump':>9} {'libs':>5}")
+    print(f"{'command':28} {'wall ms':>8} {'x h5dump':>9} {'CPU ms':>7} {'RSS MiB':>8} {'x h5dump':>9} {'libs':>5}")
     over = []
     for r in rows:
         rt = r["wall_ms"] / ref["wall_ms"] if ref else float("nan")
@@ -71,7 +73,7 @@ def main():
         if r is not ref and (r["wall_ms"] > 1e3 * TARGET_S or r["rss_mib"] > TARGET_MIB):
             flag = "  OVER TARGET"
             over.append(r["command"])
-        print(f"{r['command']:28} {r['wall_ms']:8.1f} {rt:9.2f} {r['rss_mib']:8.1f} {rm:9.2f} "
+        print(f"{r['command']:28} {r['wall_ms']:8.1f} {rt:9.2f} {r['cpu_ms']:7.1f} {r['rss_mib']:8.1f} {rm:9.2f} "
               f"{r['shared_libs']:5d}{flag}")
     if a.csv:
         os.makedirs(os.path.dirname(os.path.abspath(a.csv)), exist_ok=True)
