@@ -1,9 +1,9 @@
 // Iterative solver for the stabilised equal-order Navier-Stokes Jacobian: restarted GMRES (Saad &
-// Schultz 1986) with right preconditioning by a node-block ILU(0) (Saad, Iterative Methods for
-// Sparse Linear Systems, 2nd ed. 2003, Sec. 10.3 and 10.7 on block ILU): the (d+1) x (d+1) blocks
-// of velocity and pressure at a node are factorised together, which is what makes ILU work on
-// the coupled system (PSPG gives the pressure block its diagonal; a scalar ILU(0) would pivot
-// on the small pressure entries alone). Kind "gmres-bilu0" in make_fluid_linear_solver.
+// Schultz 1986; Eigen's, la/iterative_solvers.hpp) with right preconditioning by a node-block
+// ILU(0) (la/block_ilu0.hpp): the (d+1) x (d+1) blocks of velocity and pressure at a node are
+// factorised together, which is what makes ILU work on the coupled system (PSPG gives the
+// pressure block its diagonal; a scalar ILU(0) would pivot on the small pressure entries alone).
+// Kind "gmres-bilu0" in make_fluid_linear_solver.
 #pragma once
 
 #include <memory>

@@ -1,6 +1,7 @@
 #include "la/linear_solver.hpp"
 
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 #include "base/error.hpp"
@@ -53,12 +54,29 @@ class AutoSolver : public LinearSolver {
   std::string method_ = "auto";
 };
 
-}  // namespace
+std::map<std::string, SolverFactory>& registered_kinds() {
+  static std::map<std::string, SolverFactory> kinds;
+  return kinds;
+}
 
-std::vector<std::string> solver_kinds() {
+std::vector<std::string> builtin_kinds() {
   std::vector<std::string> k = {"auto", "cholmod", "umfpack", "cg", "cg-jacobi", "bicgstab", "gmres"};
   if (have_petsc_solver()) k.push_back("petsc");
   return k;
+}
+
+}  // namespace
+
+std::vector<std::string> solver_kinds() {
+  std::vector<std::string> k = builtin_kinds();
+  for (const auto& r : registered_kinds()) k.push_back(r.first);
+  return k;
+}
+
+void register_solver_kind(const std::string& kind, SolverFactory make) {
+  for (const auto& k : builtin_kinds())
+    if (k == kind) throw std::invalid_argument("register_solver_kind: '" + kind + "' is a built-in kind");
+  registered_kinds()[kind] = std::move(make);
 }
 
 std::unique_ptr<LinearSolver> make_solver(const std::string& kind, const SolverOptions& opt) {
@@ -70,6 +88,7 @@ std::unique_ptr<LinearSolver> make_solver(const std::string& kind, const SolverO
   if (kind == "bicgstab") return make_bicgstab_solver(opt);
   if (kind == "gmres") return make_gmres_solver(opt);
   if (kind == "petsc" && have_petsc_solver()) return make_petsc_solver(opt);
+  if (auto r = registered_kinds().find(kind); r != registered_kinds().end()) return r->second(opt);
   std::string known;
   for (const auto& k : solver_kinds()) known += (known.empty() ? "" : ", ") + k;
   throw std::invalid_argument("make_solver: unknown solver kind '" + kind + "' (known: " + known + ")");

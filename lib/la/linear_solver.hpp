@@ -13,6 +13,7 @@
 // error or iterative true residual above the SolverOptions limits) throws fracfsi::SolverError.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -63,6 +64,12 @@ class LinearSolver {
 // Throws std::invalid_argument for an unknown kind.
 std::unique_ptr<LinearSolver> make_solver(const std::string& kind, const SolverOptions& opt = {});
 std::vector<std::string> solver_kinds();
+
+// One more kind for make_solver and solver_kinds(), e.g. a benchmark's backend that records the
+// systems a solver class hands it (bench/la/bench_gmres.cpp). Replaces a registered kind of the
+// same name; the built-in kinds cannot be replaced.
+using SolverFactory = std::function<std::unique_ptr<LinearSolver>(const SolverOptions&)>;
+void register_solver_kind(const std::string& kind, SolverFactory make);
 
 // One-shot convenience: factorize + solve.
 Vector solve_linear(const SparseMatrix& A, const Vector& b, const std::string& kind = "auto",
