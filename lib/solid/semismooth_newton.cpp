@@ -100,31 +100,59 @@ std::vector<char> active_set_from_displacement(const ContactSystem& cs, int dim,
   return active;
 }
 
-ContactSolution solve_contact(const SparseMatrix& K, const Vector& f, const DirichletBC& bc, const ContactSystem& cs,
-                              int dim, const NewtonOptions& opt, std::vector<char> active, const ActiveSetCheck& check,
-                              const StepLog& log) {
-  const Index n = K.rows(), nc = Index(cs.nodes.size());
-  if (K.cols() != n || f.size() != n) throw std::invalid_argument("solve_contact: size mismatch");
-  if (n % dim != 0) throw std::invalid_argument("solve_contact: K is not num_points * dim square");
-  std::vector<char> dirichlet(std::size_t(n), 0);
-  Vector prescribed = Vector::Zero(n);
-  for (const auto& [dof, v] : bc.values()) dirichlet[dof] = 1, prescribed[dof] = v;
-  std::vector<Index> elim(static_cast<std::size_t>(nc));
-  Eigen::VectorXd c(nc);  // complementarity constants c_k = K_ee (N/m); they only scale the hysteresis
-  for (Index k = 0; k < nc; ++k) {
-    const ContactNode& cn = cs.nodes[k];
-    elim[k] = cn.node * dim + cn.component;
-    c[k] = K.coeff(elim[k], elim[k]);
-  }
-  if (active.empty()) {
-    active.assign(std::size_t(nc), 0);
-    for (Index k = 0; k < nc; ++k) active[k] = cs.nodes[k].gap <= 0;
-  }
-  if (Index(active.size()) != nc) throw std::invalid_argument("solve_contact: initial active set size");
+
+namespace {
+
+// Setup: the data fixed over all steps (eliminated dof and complementarity constant of each
+// contact node, the bodies, the free-dof numbering, the pattern of Q^T K Q, the contact neighbours).
+struct ContactSetup {
+  const SparseMatrix& K;
+  const Vector& f;
+  const ContactSystem& cs;
+  const int dim;
+  Index n = 0, nc = 0;
+  std::vector<char> dirichlet;
+  Vector prescribed;
+  std::vector<Index> elim;
+  Eigen::VectorXd c;  // complementarity constants c_k = K_ee (N/m); they only scale the hysteresis
   int ncomp = 0;
-  std::vector<int> comp = node_components(K, dim, ncomp);
-  {
-    // the shift needs K t = 0 for translations t (true of assembled elasticity, not of any SPD K)
+  std::vector<int> comp;
+  std::vector<Index> col;  // fixed unknowns: every dof without a Dirichlet condition, the same in every step
+  Index nf = 0;
+  SparseMatrix pattern;
+  std::vector<std::vector<Index>> neighbours;
+
+  ContactSetup(const SparseMatrix& K_, const Vector& f_, const DirichletBC& bc, const ContactSystem& cs_, int dim_,
+               std::vector<char>& active)
+      : K(K_), f(f_), cs(cs_), dim(dim_), n(K_.rows()), nc(Index(cs_.nodes.size())) {
+    if (K.cols() != n || f.size() != n) throw std::invalid_argument("solve_contact: size mismatch");
+    if (n % dim != 0) throw std::invalid_argument("solve_contact: K is not num_points * dim square");
+    dirichlet.assign(std::size_t(n), 0);
+    prescribed = Vector::Zero(n);
+    for (const auto& [dof, v] : bc.values()) dirichlet[dof] = 1, prescribed[dof] = v;
+    elim.resize(static_cast<std::size_t>(nc));
+    c.resize(nc);
+    for (Index k = 0; k < nc; ++k) {
+      const ContactNode& cn = cs.nodes[k];
+      elim[k] = cn.node * dim + cn.component;
+      c[k] = K.coeff(elim[k], elim[k]);
+    }
+    if (active.empty()) {
+      active.assign(std::size_t(nc), 0);
+      for (Index k = 0; k < nc; ++k) active[k] = cs.nodes[k].gap <= 0;
+    }
+    if (Index(active.size()) != nc) throw std::invalid_argument("solve_contact: initial active set size");
+    comp = node_components(K, dim, ncomp);
+    check_translations();
+    col.assign(std::size_t(n), -1);
+    for (Index i = 0; i < n; ++i)
+      if (!dirichlet[i]) col[i] = nf++;
+    build_pattern();
+    find_neighbours();
+  }
+
+  // The shift needs K t = 0 for translations t (true of assembled elasticity, not of any SPD K).
+  void check_translations() {
     double kmax = 0;
     for (int j = 0; j < K.outerSize(); ++j)
       for (SparseMatrix::InnerIterator it(K, j); it; ++it) kmax = std::max(kmax, std::abs(it.value()));
@@ -135,13 +163,9 @@ ContactSolution solve_contact(const SparseMatrix& K, const Vector& f, const Diri
     }
   }
 
-  // Fixed unknowns: every dof without a Dirichlet condition (col), the same in every step.
-  std::vector<Index> col(std::size_t(n), -1);
-  Index nf = 0;
-  for (Index i = 0; i < n; ++i)
-    if (!dirichlet[i]) col[i] = nf++;
   // The constraint row of node k solved for u_e: u_e = h_e + sum coef * u_j (j free or prescribed).
-  auto for_each_coupling = [&](Index k, auto&& fn) {
+  template <class Fn>
+  void for_each_coupling(Index k, Fn&& fn) const {
     const ContactNode& cn = cs.nodes[k];
     const double ne = cn.normal[cn.component];
     for (int cc = 0; cc < dim; ++cc)
@@ -149,10 +173,10 @@ ContactSolution solve_contact(const SparseMatrix& K, const Vector& f, const Diri
     for (std::size_t j = 0; j < cn.mortar_nodes.size(); ++j)
       for (int cc = 0; cc < dim; ++cc)
         if (cn.normal[cc] != 0) fn(cn.mortar_nodes[j] * dim + cc, cn.T[j] * cn.normal[cc] / ne);
-  };
-  // 0. The pattern of Q^T K Q over all active sets: P^T |K| P with P = the union of all Q.
-  SparseMatrix pattern;
-  {
+  }
+
+  // The pattern of Q^T K Q over all active sets: P^T |K| P with P = the union of all Q.
+  void build_pattern() {
     std::vector<Triplet> trip;
     trip.reserve(std::size_t(nf) + std::size_t(nc) * 16);
     for (Index i = 0; i < n; ++i)
@@ -170,9 +194,9 @@ ContactSolution solve_contact(const SparseMatrix& K, const Vector& f, const Diri
     std::fill(pattern.valuePtr(), pattern.valuePtr() + pattern.nonZeros(), 0.0);
   }
 
-  // neighbours among the contact nodes (through the pattern of K)
-  std::vector<std::vector<Index>> neighbours(static_cast<std::size_t>(nc));
-  {
+  // Neighbours among the contact nodes (through the pattern of K).
+  void find_neighbours() {
+    neighbours.resize(static_cast<std::size_t>(nc));
     std::vector<Index> contact_of(std::size_t(n / dim), -1);
     for (Index k = 0; k < nc; ++k) contact_of[cs.nodes[k].node] = k;
     for (Index k = 0; k < nc; ++k) {
@@ -183,257 +207,354 @@ ContactSolution solve_contact(const SparseMatrix& K, const Vector& f, const Diri
       }
     }
   }
-  const bool use_cholmod = opt.linear_solver == "cholmod";
+};
+
+// Stage 1 of a step: u = Q z + h, identity on the free dofs that no active constraint solves for,
+// Dirichlet values, and for active k (eq_contact_constr_discrete)
+// u_e = (g_k + sum_i T_ki n_k . u(i) - sum_{c != e} n_c u_c(k)) / n_e.
+struct Substitution {
+  std::vector<char> eliminated;
+  Vector h;
+  SparseMatrix Q, Qt;
+
+  Substitution(const ContactSetup& s, const std::vector<char>& active) : eliminated(std::size_t(s.n), 0), h(s.prescribed) {
+    for (Index k = 0; k < s.nc; ++k)
+      if (active[k]) eliminated[s.elim[k]] = 1;
+    std::vector<Triplet> trip;
+    trip.reserve(std::size_t(s.nf) + std::size_t(s.nc) * 16);
+    for (Index i = 0; i < s.n; ++i)
+      if (s.col[i] >= 0 && !eliminated[i]) trip.emplace_back(int(i), int(s.col[i]), 1.0);
+    for (Index k = 0; k < s.nc; ++k) {
+      if (!active[k]) continue;
+      const ContactNode& cn = s.cs.nodes[k];
+      const Index e = s.elim[k];
+      h[e] += cn.gap / cn.normal[cn.component];
+      s.for_each_coupling(k, [&](Index j, double coef) {
+        if (s.dirichlet[j]) h[e] += coef * s.prescribed[j];
+        else if (eliminated[j]) throw std::logic_error("solve_contact: constraint refers to an eliminated dof");
+        else trip.emplace_back(int(e), int(s.col[j]), coef);
+      });
+    }
+    Q = SparseMatrix(static_cast<int>(s.n), static_cast<int>(s.nf));
+    Q.setFromTriplets(trip.begin(), trip.end());
+    Qt = Q.transpose();
+  }
+};
+
+// What the Newton steps pass on: the Cholesky factor (reused by later steps), the previous z,
+// and the timings that decide between reuse and refactorisation.
+struct FactorCache {
   Cholesky chol;
   bool analysed = false, have_factor = false;
   Vector z_prev;
   double last_factor_seconds = 0, cg_seconds = 0;
   Index changed = 0;  // nodes whose state changed in the last update
-  std::set<std::vector<char>> seen{active};
-  bool extrapolate = opt.extrapolate, extrapolated_last = false, extrapolated_any = false;
+};
+
+// Stage 2, the Newton step: the SPD system Q^T K Q z = Q^T (f - K h) in the fixed pattern
+// (decoupled rows for the eliminated dofs), by conjugate gradients preconditioned with the last
+// factor or by a new factorisation, with iterative refinement.
+class ReducedStep {
+ public:
+  ReducedStep(const ContactSetup& s, const Substitution& sub, const std::vector<char>& active, const NewtonOptions& opt,
+              FactorCache& fc, NewtonStep& step, int it)
+      : s_(s), sub_(sub), active_(active), opt_(opt), fc_(fc), step_(step),
+        singular_(std::string("semismooth Newton step ") + std::to_string(it) +
+                  ": the stiffness matrix on the free dofs is singular (zero pivot in the "
+                  "factorisation; a body not held against rigid motion?)"),
+        ht_(sub.h), tfull_(Vector::Zero(s.n)), zt_(Vector::Zero(s.nf)) {}
+
+  // u of the step and the residual f - K (u - t); t0 = start of the step.
+  void solve(double t0, Vector& u, Vector& residual) {
+    assemble();
+    const double t1 = now();
+    step_.assembly_seconds = t1 - t0;
+    Vector z = solve_reduced();
+    // z holds w now
+    const Vector v = sub_.Q * z + ht_;  // u - t
+    u = v + tfull_;
+    fc_.z_prev = z + zt_;
+    if (step_.linear_iterations > 0)
+      fc_.cg_seconds = mpi_max(now() - t1 - step_.factor_seconds) / double(step_.linear_iterations);
+    check_backward_error(z);
+    step_.solve_seconds = now() - t1 - step_.factor_seconds;
+    residual = s_.f - s_.K * v;
+  }
+
+ private:
+  void assemble() {
+    A_ = sub_.Qt * (s_.K * sub_.Q);
+    {
+      std::vector<Triplet> d;
+      for (Index k = 0; k < s_.nc; ++k)
+        if (active_[k]) d.emplace_back(int(s_.col[s_.elim[k]]), int(s_.col[s_.elim[k]]), s_.c[k]);
+      SparseMatrix Dg(static_cast<int>(s_.nf), static_cast<int>(s_.nf));
+      Dg.setFromTriplets(d.begin(), d.end());
+      A_ = A_ + Dg + s_.pattern;
+    }
+    A_.makeCompressed();
+    if (A_.nonZeros() != s_.pattern.nonZeros()) throw std::logic_error("solve_contact: reduced matrix outside its pattern");
+  }
+
+  void factorize() {
+    const double tf = now();
+    if (opt_.linear_solver == "cholmod") {
+      if (!fc_.analysed) fc_.chol.analyzePattern(A_), fc_.analysed = true;
+      fc_.chol.factorize(A_);
+      if (fc_.chol.info() != Eigen::Success) throw SolverError(singular_);
+      step_.factor_nonzeros = fc_.chol.factor_nonzeros();
+    } else {
+      other_ = make_solver(opt_.linear_solver);
+      try {
+        other_->factorize(A_);
+      } catch (const SolverError& e) {
+        throw SolverError(singular_ + ": " + e.what());
+      }
+    }
+    fc_.have_factor = true;
+    ++step_.factorizations;
+    fc_.last_factor_seconds = mpi_max(now() - tf);  // timing decisions agree over the ranks
+    step_.factor_seconds += fc_.last_factor_seconds;
+  }
+
+  Vector precondition(const Vector& r) {
+    if (opt_.linear_solver != "cholmod") return other_->solve(r);
+    Vector x = fc_.chol.solve(r);
+    if (fc_.chol.info() != Eigen::Success || !x.allFinite()) throw SolverError(singular_);
+    return x;
+  }
+
+  // The unknowns are solved for as w = z - z_t, u = Q w + h_t + t: t is the mean translation of each
+  // body (K t = 0), z_t its free part and h_t = Q z_t + h - t, so that a stiff body moving almost
+  // rigidly is represented by a small w without the rounding of |u| (stiffness ratios 1e6).
+  Vector residual_w(const Vector& ww) const { return sub_.Qt * (s_.f - s_.K * (sub_.Q * ww + ht_)); }
+
+  // Solves A w = Q^T (f - K (Q w + h_t)) by iterative refinement, each correction by conjugate gradients
+  // preconditioned with the current factorisation (one iteration when it is A's own). false if a
+  // correction needs more than `max_cg` iterations or `budget` seconds.
+  bool refine(Vector& ww, int max_cg, double budget, int max_outer) {
+    const double start = now();
+    double last = -1;
+    for (int outer = 0; outer < max_outer; ++outer) {
+      const Vector r0 = residual_w(ww);
+      const double rn = r0.norm();
+      if (rn == 0 || (outer >= 1 + opt_.refinement_steps && last >= 0 && rn > 0.25 * last)) break;
+      last = rn;
+      Vector dw;
+      if (!pcg(r0, rn, max_cg, budget, start, dw)) return false;
+      ww += dw;
+    }
+    return true;
+  }
+
+  // PCG on A dw = r0 to |r| <= 1e-10 |r0|; false when out of iterations or time.
+  bool pcg(const Vector& r0, double rn, int max_cg, double budget, double start, Vector& dw) {
+    dw = Vector::Zero(s_.nf);
+    Vector r = r0, y = precondition(r), p = y;
+    double ry = r.dot(y);
+    for (int k = 0; k < max_cg && mpi_max(now() - start) <= budget; ++k) {
+      const Vector Ap = A_ * p;
+      const double pAp = p.dot(Ap);
+      if (!(pAp > 0)) throw SolverError(singular_);
+      const double alpha = ry / pAp;
+      dw += alpha * p;
+      r -= alpha * Ap;
+      ++step_.linear_iterations;
+      if (r.norm() <= 1e-10 * rn) return true;
+      y = precondition(r);
+      const double ry1 = r.dot(y);
+      p = y + (ry1 / ry) * p;
+      ry = ry1;
+    }
+    return false;
+  }
+
+  void shift(Vector& zz) {  // z -> w about the translations of u = Q z + h
+    if (s_.ncomp == 0) return;
+    tfull_ = remove_translations(Vector(sub_.Q * zz + sub_.h), s_.comp, s_.ncomp, s_.dim);
+    tfull_ = Vector(sub_.Q * zz + sub_.h) - tfull_;
+    zt_.setZero();
+    for (Index i = 0; i < s_.n; ++i)
+      if (s_.col[i] >= 0 && !sub_.eliminated[i]) zt_[s_.col[i]] = tfull_[i];
+    ht_ = sub_.Q * zt_ + sub_.h - tfull_;
+    zz -= zt_;
+  }
+
+  // CG with the previous factor while cheaper than refactorising, else a new factorisation.
+  Vector solve_reduced() {
+    const int full = 2 + opt_.refinement_steps + 4;
+    // warm start: the previous step's z (the dofs the new active set solves for are decoupled: 0)
+    const bool warm = fc_.z_prev.size() == s_.nf;
+    Vector z = warm ? fc_.z_prev : Vector::Zero(s_.nf);
+    for (Index k = 0; k < s_.nc; ++k)
+      if (active_[k]) z[s_.col[s_.elim[k]]] = 0;
+    bool ok = false;
+    // the correction has about 8 times the number of changed nodes CG iterations (rank of the change)
+    if (fc_.have_factor && opt_.reuse_factorization &&
+        8.0 * double(fc_.changed) * fc_.cg_seconds < 0.5 * fc_.last_factor_seconds) {
+      Vector trial = z;
+      shift(trial);
+      // worth it while cheaper than refactorising: at most half the last factorisation's time
+      ok = refine(trial, opt_.max_cg_iterations, 0.5 * fc_.last_factor_seconds, full);
+      if (ok) z = trial;
+    }
+    if (!ok) {
+      factorize();
+      ht_ = sub_.h, tfull_.setZero(), zt_.setZero();
+      if (!warm && !refine(z, 50, 1e300, 1)) throw SolverError(singular_ + ": the solve does not converge");
+      shift(z);
+      if (!refine(z, 50, 1e300, full)) throw SolverError(singular_ + ": iterative refinement does not converge");
+    }
+    return z;
+  }
+
+  // A solve that did not reduce the residual to rounding level: singular or nearly so.
+  void check_backward_error(const Vector& z) const {
+    const Vector res = residual_w(z);
+    const double bnorm = (sub_.Qt * (s_.f - s_.K * ht_)).cwiseAbs().maxCoeff() + (A_.cwiseAbs() * z.cwiseAbs()).maxCoeff();
+    if (!(res.cwiseAbs().maxCoeff() <= 1e-8 * std::max(bnorm, 1e-300)))
+      throw SolverError(singular_ + ": backward error " + std::to_string(res.cwiseAbs().maxCoeff() / bnorm));
+  }
+
+  const ContactSetup& s_;
+  const Substitution& sub_;
+  const std::vector<char>& active_;
+  const NewtonOptions& opt_;
+  FactorCache& fc_;
+  NewtonStep& step_;
+  const std::string singular_;
+  SparseMatrix A_;
+  std::unique_ptr<LinearSolver> other_;
+  Vector ht_, tfull_, zt_;
+};
+
+// Stage 3, the active-set update: multipliers and jumps; the new active set from the
+// complementarity function (with the hysteresis of opt.tolerance).
+std::vector<char> update_active_set(const ContactSetup& s, const NewtonOptions& opt, const std::vector<char>& active,
+                                    NewtonStep& step, ContactSolution& sol) {
+  sol.mu = Eigen::VectorXd::Zero(s.nc);
+  sol.jump = Eigen::VectorXd::Zero(s.nc);
+  const double umax = sol.u.size() ? sol.u.cwiseAbs().maxCoeff() : 0.0;
+  std::vector<char> next = active;
+  for (Index k = 0; k < s.nc; ++k) {
+    const ContactNode& cn = s.cs.nodes[k];
+    const double jump = jump_of(cn, sol.u, s.dim);
+    sol.jump[k] = jump;
+    if (active[k]) sol.mu[k] = sol.residual[s.elim[k]] / cn.normal[cn.component];
+    const double chi = sol.mu[k] + s.c[k] * (jump - cn.gap);
+    const double tol = opt.tolerance * s.c[k] * umax;
+    if (chi > tol) next[k] = 1;
+    else if (chi < -tol) next[k] = 0;
+    step.active += active[k];
+    step.entered += next[k] && !active[k];
+    step.left += !next[k] && active[k];
+  }
+  step.unknowns = s.nf - Index(std::count(active.begin(), active.end(), 1));
+  return next;
+}
+
+// Stage 4, the convergence record: the sets seen (a repeat is a cycle) and the release
+// extrapolation (a step that only releases nodes also releases as many further ones, those with
+// the smallest pressure mu_k / D_kk among the nodes that stay active).
+class ActiveSetPath {
+ public:
+  ActiveSetPath(const std::vector<char>& initial, bool extrapolate) : seen_{initial}, extrapolate_(extrapolate) {}
+
+  // Throws SolverError if `next` returns to an earlier set of the plain method.
+  void check_cycle(int it, const std::vector<char>& next, const NewtonStep& step) {
+    if (seen_.count(next) && extrapolated_any_) {
+      // the path went through extrapolated sets: not a cycle of the plain method; restart its record
+      seen_.clear();
+      extrapolate_ = extrapolated_any_ = false;
+    }
+    if (seen_.count(next))
+      throw SolverError("semismooth Newton: the active set cycles (step " + std::to_string(it) +
+                        " returns to an earlier set of " + std::to_string(std::count(next.begin(), next.end(), 1)) +
+                        " active nodes; " + std::to_string(step.entered) + " entered, " + std::to_string(step.left) +
+                        " left)");
+  }
+
+  void extrapolate(const ContactSetup& s, const std::vector<char>& active, std::vector<char>& next, NewtonStep& step,
+                   const ContactSolution& sol) {
+    if (extrapolated_last_ && step.entered > 0) extrapolate_ = false;  // it overshot: plain steps from here
+    extrapolated_last_ = false;
+    const bool releasing = extrapolate_ && step.entered == 0 && step.left > 0;
+    // only while the released band is at least two nodes wide: a narrower band is within the mesh
+    // resolution of the contact rim and its extrapolation would overshoot
+    std::size_t want = 0;
+    if (releasing && step.left >= 2 * rim(s, active, next)) want = std::size_t(step.left);
+    if (want == 0) return;
+    std::vector<std::pair<double, Index>> keep;
+    for (Index k = 0; k < s.nc; ++k)
+      if (next[k]) keep.emplace_back(sol.mu[k] / std::max(s.cs.nodes[k].weight, 1e-300), k);
+    const std::size_t extra = std::min<std::size_t>(want, keep.size() > 0 ? keep.size() - 1 : 0);
+    std::partial_sort(keep.begin(), keep.begin() + std::ptrdiff_t(extra), keep.end());
+    std::vector<char> trial = next;
+    for (std::size_t a = 0; a < extra; ++a) trial[keep[a].second] = 0;
+    if (extra > 0 && !seen_.count(trial)) {
+      next = std::move(trial);
+      step.extrapolated = Index(extra);
+      extrapolated_last_ = extrapolated_any_ = true;
+    }
+  }
+
+  void insert(const std::vector<char>& next) { seen_.insert(next); }
+
+ private:
+  // Nodes that stay active next to a released one (the rim of the released band).
+  static Index rim(const ContactSetup& s, const std::vector<char>& active, const std::vector<char>& next) {
+    Index r = 0;
+    for (Index k = 0; k < s.nc; ++k) {
+      if (!next[k]) continue;
+      bool near = false;
+      for (Index m : s.neighbours[k]) near = near || (active[m] && !next[m]);
+      r += near;
+    }
+    return r;
+  }
+
+  std::set<std::vector<char>> seen_;
+  bool extrapolate_, extrapolated_last_ = false, extrapolated_any_ = false;
+};
+
+// Output of a step: its time and the history.
+void record_step(int it, double t0, NewtonStep& step, ContactSolution& sol, const StepLog& log) {
+  step.seconds = now() - t0;
+  sol.history.push_back(step);
+  sol.iterations = it;
+  if (log) log(it, step);
+}
+
+}  // namespace
+
+ContactSolution solve_contact(const SparseMatrix& K, const Vector& f, const DirichletBC& bc, const ContactSystem& cs,
+                              int dim, const NewtonOptions& opt, std::vector<char> active, const ActiveSetCheck& check,
+                              const StepLog& log) {
+  const ContactSetup setup(K, f, bc, cs, dim, active);
+  FactorCache fc;
+  ActiveSetPath path(active, opt.extrapolate);
   ContactSolution sol;
   for (int it = 1; it <= opt.max_iterations; ++it) {
     const double t0 = now();
     if (check) check(active);
     NewtonStep step;
-    // 1. u = Q z + h: identity on the free dofs that no active constraint solves for, Dirichlet values,
-    //    and for active k (eq_contact_constr_discrete) u_e = (g_k + sum_i T_ki n_k . u(i) - sum_{c != e} n_c u_c(k)) / n_e.
-    std::vector<char> eliminated(std::size_t(n), 0);
-    for (Index k = 0; k < nc; ++k)
-      if (active[k]) eliminated[elim[k]] = 1;
-    Vector h = prescribed;
-    std::vector<Triplet> trip;
-    trip.reserve(std::size_t(nf) + std::size_t(nc) * 16);
-    for (Index i = 0; i < n; ++i)
-      if (col[i] >= 0 && !eliminated[i]) trip.emplace_back(int(i), int(col[i]), 1.0);
-    for (Index k = 0; k < nc; ++k) {
-      if (!active[k]) continue;
-      const ContactNode& cn = cs.nodes[k];
-      const Index e = elim[k];
-      h[e] += cn.gap / cn.normal[cn.component];
-      for_each_coupling(k, [&](Index j, double coef) {
-        if (dirichlet[j]) h[e] += coef * prescribed[j];
-        else if (eliminated[j]) throw std::logic_error("solve_contact: constraint refers to an eliminated dof");
-        else trip.emplace_back(int(e), int(col[j]), coef);
-      });
-    }
-    SparseMatrix Q(static_cast<int>(n), static_cast<int>(nf));
-    Q.setFromTriplets(trip.begin(), trip.end());
-    const SparseMatrix Qt = Q.transpose();
-    // 2. The SPD step Q^T K Q z = Q^T (f - K h) in the fixed pattern; decoupled rows for eliminated dofs.
-    Vector z;
-    Vector u = h;
-    if (nf > 0) {
-      SparseMatrix A = Qt * (K * Q);
-      {
-        std::vector<Triplet> d;
-        for (Index k = 0; k < nc; ++k)
-          if (active[k]) d.emplace_back(int(col[elim[k]]), int(col[elim[k]]), c[k]);
-        SparseMatrix Dg(static_cast<int>(nf), static_cast<int>(nf));
-        Dg.setFromTriplets(d.begin(), d.end());
-        A = A + Dg + pattern;
-      }
-      A.makeCompressed();
-      if (A.nonZeros() != pattern.nonZeros()) throw std::logic_error("solve_contact: reduced matrix outside its pattern");
-      const double t1 = now();
-      step.assembly_seconds = t1 - t0;
-      const std::string singular = std::string("semismooth Newton step ") + std::to_string(it) +
-                                   ": the stiffness matrix on the free dofs is singular (zero pivot in the "
-                                   "factorisation; a body not held against rigid motion?)";
-      std::unique_ptr<LinearSolver> other;
-      auto factorize = [&]() {
-        const double tf = now();
-        if (use_cholmod) {
-          if (!analysed) chol.analyzePattern(A), analysed = true;
-          chol.factorize(A);
-          if (chol.info() != Eigen::Success) throw SolverError(singular);
-          step.factor_nonzeros = chol.factor_nonzeros();
-        } else {
-          other = make_solver(opt.linear_solver);
-          try {
-            other->factorize(A);
-          } catch (const SolverError& e) {
-            throw SolverError(singular + ": " + e.what());
-          }
-        }
-        have_factor = true;
-        ++step.factorizations;
-        last_factor_seconds = mpi_max(now() - tf);  // timing decisions agree over the ranks
-        step.factor_seconds += last_factor_seconds;
-      };
-      auto precondition = [&](const Vector& r) -> Vector {
-        if (!use_cholmod) return other->solve(r);
-        Vector x = chol.solve(r);
-        if (chol.info() != Eigen::Success || !x.allFinite()) throw SolverError(singular);
-        return x;
-      };
-      // The unknowns are solved for as w = z - z_t, u = Q w + h_t + t: t is the mean translation of each
-      // body (K t = 0), z_t its free part and h_t = Q z_t + h - t, so that a stiff body moving almost
-      // rigidly is represented by a small w without the rounding of |u| (stiffness ratios 1e6).
-      Vector ht = h, tfull = Vector::Zero(n), zt = Vector::Zero(nf);
-      auto residual_w = [&](const Vector& ww) -> Vector { return Qt * (f - K * (Q * ww + ht)); };
-      // Solves A w = Q^T (f - K (Q w + h_t)) by iterative refinement, each correction by conjugate gradients
-      // preconditioned with the current factorisation (one iteration when it is A's own). false if a
-      // correction needs more than `max_cg` iterations or `budget` seconds.
-      auto refine = [&](Vector& ww, int max_cg, double budget, int max_outer) -> bool {
-        const double start = now();
-        double last = -1;
-        for (int outer = 0; outer < max_outer; ++outer) {
-          const Vector r0 = residual_w(ww);
-          const double rn = r0.norm();
-          if (rn == 0 || (outer >= 1 + opt.refinement_steps && last >= 0 && rn > 0.25 * last)) break;
-          last = rn;
-          // PCG on A dw = r0
-          Vector dw = Vector::Zero(nf), r = r0, y = precondition(r), p = y;
-          double ry = r.dot(y);
-          bool done = false;
-          for (int k = 0; k < max_cg && mpi_max(now() - start) <= budget; ++k) {
-            const Vector Ap = A * p;
-            const double pAp = p.dot(Ap);
-            if (!(pAp > 0)) throw SolverError(singular);
-            const double alpha = ry / pAp;
-            dw += alpha * p;
-            r -= alpha * Ap;
-            ++step.linear_iterations;
-            if (r.norm() <= 1e-10 * rn) {
-              done = true;
-              break;
-            }
-            y = precondition(r);
-            const double ry1 = r.dot(y);
-            p = y + (ry1 / ry) * p;
-            ry = ry1;
-          }
-          if (!done) return false;
-          ww += dw;
-        }
-        return true;
-      };
-      const int full = 2 + opt.refinement_steps + 4;
-      auto shift = [&](Vector& zz) {  // z -> w about the translations of u = Q z + h
-        if (ncomp == 0) return;
-        tfull = remove_translations(Vector(Q * zz + h), comp, ncomp, dim);
-        tfull = Vector(Q * zz + h) - tfull;
-        zt.setZero();
-        for (Index i = 0; i < n; ++i)
-          if (col[i] >= 0 && !eliminated[i]) zt[col[i]] = tfull[i];
-        ht = Q * zt + h - tfull;
-        zz -= zt;
-      };
-      // warm start: the previous step's z (the dofs the new active set solves for are decoupled: 0)
-      const bool warm = z_prev.size() == nf;
-      z = warm ? z_prev : Vector::Zero(nf);
-      for (Index k = 0; k < nc; ++k)
-        if (active[k]) z[col[elim[k]]] = 0;
-      bool ok = false;
-      // the correction has about 8 times the number of changed nodes CG iterations (rank of the change)
-      if (have_factor && opt.reuse_factorization &&
-          8.0 * double(changed) * cg_seconds < 0.5 * last_factor_seconds) {
-        Vector trial = z;
-        shift(trial);
-        // worth it while cheaper than refactorising: at most half the last factorisation's time
-        ok = refine(trial, opt.max_cg_iterations, 0.5 * last_factor_seconds, full);
-        if (ok) z = trial;
-      }
-      if (!ok) {
-        factorize();
-        ht = h, tfull.setZero(), zt.setZero();
-        if (!warm && !refine(z, 50, 1e300, 1)) throw SolverError(singular + ": the solve does not converge");
-        shift(z);
-        if (!refine(z, 50, 1e300, full)) throw SolverError(singular + ": iterative refinement does not converge");
-      }
-      // z holds w now
-      const Vector v = Q * z + ht;  // u - t
-      u = v + tfull;
-      z_prev = z + zt;
-      if (step.linear_iterations > 0)
-        cg_seconds = mpi_max(now() - t1 - step.factor_seconds) / double(step.linear_iterations);
-      // a solve that did not reduce the residual to rounding level: singular or nearly so
-      const Vector res = residual_w(z);
-      const double bnorm = (Qt * (f - K * ht)).cwiseAbs().maxCoeff() + (A.cwiseAbs() * z.cwiseAbs()).maxCoeff();
-      if (!(res.cwiseAbs().maxCoeff() <= 1e-8 * std::max(bnorm, 1e-300)))
-        throw SolverError(singular + ": backward error " + std::to_string(res.cwiseAbs().maxCoeff() / bnorm));
-      step.solve_seconds = now() - t1 - step.factor_seconds;
-      sol.residual = f - K * v;
-    } else {
-      sol.residual = f - K * remove_translations(u, comp, ncomp, dim);
-    }
+    const Substitution sub(setup, active);
+    Vector u = sub.h;
+    if (setup.nf > 0) ReducedStep(setup, sub, active, opt, fc, step, it).solve(t0, u, sol.residual);
+    else sol.residual = f - K * remove_translations(u, setup.comp, setup.ncomp, dim);
     sol.u = u;
-    // 3. Multipliers and jumps; the new active set from the complementarity function.
-    sol.mu = Eigen::VectorXd::Zero(nc);
-    sol.jump = Eigen::VectorXd::Zero(nc);
-    const double umax = sol.u.size() ? sol.u.cwiseAbs().maxCoeff() : 0.0;
-    std::vector<char> next = active;
-    for (Index k = 0; k < nc; ++k) {
-      const ContactNode& cn = cs.nodes[k];
-      const double jump = jump_of(cn, sol.u, dim);
-      sol.jump[k] = jump;
-      if (active[k]) sol.mu[k] = sol.residual[elim[k]] / cn.normal[cn.component];
-      const double chi = sol.mu[k] + c[k] * (jump - cn.gap);
-      const double tol = opt.tolerance * c[k] * umax;
-      if (chi > tol) next[k] = 1;
-      else if (chi < -tol) next[k] = 0;
-      step.active += active[k];
-      step.entered += next[k] && !active[k];
-      step.left += !next[k] && active[k];
-    }
-    step.unknowns = nf - Index(std::count(active.begin(), active.end(), 1));
+    std::vector<char> next = update_active_set(setup, opt, active, step, sol);
     if (next == active) {
-      step.seconds = now() - t0;
-      sol.history.push_back(step);
-      sol.iterations = it;
-      if (log) log(it, step);
+      record_step(it, t0, step, sol, log);
       sol.active = active;
       return sol;
     }
-    if (seen.count(next) && extrapolated_any) {
-      // the path went through extrapolated sets: not a cycle of the plain method; restart its record
-      seen.clear();
-      extrapolate = extrapolated_any = false;
-    }
-    if (seen.count(next))
-      throw SolverError("semismooth Newton: the active set cycles (step " + std::to_string(it) +
-                        " returns to an earlier set of " + std::to_string(std::count(next.begin(), next.end(), 1)) +
-                        " active nodes; " + std::to_string(step.entered) + " entered, " + std::to_string(step.left) +
-                        " left)");
-    // 4. Release extrapolation: a step that only releases nodes also releases as many further ones, those
-    //    with the smallest pressure mu_k / D_kk among the nodes that stay active.
-    if (extrapolated_last && step.entered > 0) extrapolate = false;  // it overshot: plain steps from here
-    extrapolated_last = false;
-    Index rim = 0;  // nodes that stay active next to a released one (the rim of the released band)
-    if (extrapolate && step.entered == 0 && step.left > 0) {
-      for (Index k = 0; k < nc; ++k) {
-        if (!next[k]) continue;
-        bool near = false;
-        for (Index m : neighbours[k]) near = near || (active[m] && !next[m]);
-        rim += near;
-      }
-    }
-    // only while the released band is at least two nodes wide: a narrower band is within the mesh
-    // resolution of the contact rim and its extrapolation would overshoot
-    std::size_t want = 0;
-    if (extrapolate && step.entered == 0 && step.left > 0 && step.left >= 2 * rim) want = std::size_t(step.left);
-    if (want > 0) {
-      std::vector<std::pair<double, Index>> keep;
-      for (Index k = 0; k < nc; ++k)
-        if (next[k]) keep.emplace_back(sol.mu[k] / std::max(cs.nodes[k].weight, 1e-300), k);
-      const std::size_t extra = std::min<std::size_t>(want, keep.size() > 0 ? keep.size() - 1 : 0);
-      std::partial_sort(keep.begin(), keep.begin() + std::ptrdiff_t(extra), keep.end());
-      std::vector<char> trial = next;
-      for (std::size_t a = 0; a < extra; ++a) trial[keep[a].second] = 0;
-      if (extra > 0 && !seen.count(trial)) {
-        next = std::move(trial);
-        step.extrapolated = Index(extra);
-        extrapolated_last = extrapolated_any = true;
-      }
-    }
-    step.seconds = now() - t0;
-    sol.history.push_back(step);
-    sol.iterations = it;
-    if (log) log(it, step);
-    seen.insert(next);
-    changed = 0;
-    for (Index k = 0; k < nc; ++k) changed += next[k] != active[k];
+    path.check_cycle(it, next, step);
+    path.extrapolate(setup, active, next, step, sol);
+    record_step(it, t0, step, sol, log);
+    path.insert(next);
+    fc.changed = 0;
+    for (Index k = 0; k < setup.nc; ++k) fc.changed += next[k] != active[k];
     active = std::move(next);
   }
   throw SolverError("semismooth Newton: no convergence in " + std::to_string(opt.max_iterations) +

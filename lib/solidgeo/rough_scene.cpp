@@ -177,10 +177,8 @@ std::vector<std::pair<int, int>> side_nodes(const BlockDef& b, int ny, int k) {
 
 const double kSideNormal[4][3] = {{0, -1, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}};
 
-}  // namespace
-
-std::vector<BodySurface> rough_body_surfaces(GmshSession& session, const RoughLayout& L, const RoughSceneParams& p) {
-  namespace geo = gmsh::model::geo;
+// The three z-monotone blocks: top body, wedge, bottom body.
+std::vector<BlockDef> block_definitions(const RoughLayout& L, const RoughSceneParams& p) {
   std::vector<BlockDef> blocks(3);
   blocks[0].name = "top_body", blocks[0].ia = 0, blocks[0].ib = L.nx;
   blocks[0].face[0] = {true, 0, &L.T, "top_body_fracture"};
@@ -194,145 +192,190 @@ std::vector<BodySurface> rough_body_surfaces(GmshSession& session, const RoughLa
   blocks[2].face[0] = {false, 0, nullptr, "bottom"};
   blocks[2].face[1] = {true, 0, &L.B, "bottom_body_fracture"};
   blocks[2].side = {"front", "right", "back", "left"};
+  return blocks;
+}
 
-  // Stage 1: flat faces with gmsh's built-in kernel; rough-face edges are chains of 1-element lines.
-  session.new_model("rough3_faces");
-  const double lc = p.sizes.h_far;
-  std::vector<BlockGeo> g(blocks.size());
-  std::vector<int> ring_points;
-  for (std::size_t b = 0; b < blocks.size(); ++b) {
-    const BlockDef& B = blocks[b];
-    for (int f = 0; f < 2; ++f) {
-      const FaceDef& F = B.face[f];
-      auto point = [&](int i, int j) {
-        const std::size_t k = L.node(i, j);
-        if (F.rough) {
-          auto it = g[b].ring[f].find(k);
-          if (it != g[b].ring[f].end()) return it->second;
-          const int t = geo::addPoint(L.xs[i], L.ys[j], (*F.h)[k], lc);
-          g[b].ring[f][k] = t;
-          ring_points.push_back(t);
-          return t;
-        }
-        return geo::addPoint(L.xs[i], L.ys[j], F.z, lc);
-      };
-      const std::pair<int, int> cs[4] = {{B.ia, 0}, {B.ib, 0}, {B.ib, L.ny}, {B.ia, L.ny}};
-      for (int c = 0; c < 4; ++c) g[b].corner[f][c] = point(cs[c].first, cs[c].second);
-      for (int k = 0; k < 4; ++k) {
-        if (F.rough) {
-          const auto nodes = side_nodes(B, L.ny, k);
-          for (std::size_t q = 0; q + 1 < nodes.size(); ++q) {
-            const int l = geo::addLine(point(nodes[q].first, nodes[q].second), point(nodes[q + 1].first, nodes[q + 1].second));
-            geo::mesh::setTransfiniteCurve(l, 2);
-            g[b].chain[f][k].push_back(l);
-          }
-        } else {
-          g[b].chain[f][k].push_back(geo::addLine(g[b].corner[f][k], g[b].corner[f][(k + 1) % 4]));
-        }
-      }
-      if (!F.rough) {
-        std::vector<int> loop;
-        for (int k = 0; k < 4; ++k) loop.push_back(g[b].chain[f][k][0]);
-        g[b].flat_surface[f] = geo::addPlaneSurface({geo::addCurveLoop(loop)});
-      }
+// Stage 1 for face f of a block: its corner points and side chains (rough faces: chains of
+// 1-element lines through the grid nodes), and a plane surface if the face is flat.
+void add_face_geometry(const BlockDef& B, int f, const RoughLayout& L, double lc, BlockGeo& g,
+                       std::vector<int>& ring_points) {
+  namespace geo = gmsh::model::geo;
+  const FaceDef& F = B.face[f];
+  auto point = [&](int i, int j) {
+    const std::size_t k = L.node(i, j);
+    if (F.rough) {
+      auto it = g.ring[f].find(k);
+      if (it != g.ring[f].end()) return it->second;
+      const int t = geo::addPoint(L.xs[i], L.ys[j], (*F.h)[k], lc);
+      g.ring[f][k] = t;
+      ring_points.push_back(t);
+      return t;
     }
-    for (int c = 0; c < 4; ++c) g[b].vertical[c] = geo::addLine(g[b].corner[0][c], g[b].corner[1][c]);
-    for (int k = 0; k < 4; ++k) {
-      std::vector<int> loop(g[b].chain[0][k].begin(), g[b].chain[0][k].end());
-      loop.push_back(g[b].vertical[(k + 1) % 4]);
-      for (auto it = g[b].chain[1][k].rbegin(); it != g[b].chain[1][k].rend(); ++it) loop.push_back(-*it);
-      loop.push_back(-g[b].vertical[k]);
-      g[b].side_surface[k] = geo::addPlaneSurface({geo::addCurveLoop(loop)});
+    return geo::addPoint(L.xs[i], L.ys[j], F.z, lc);
+  };
+  const std::pair<int, int> cs[4] = {{B.ia, 0}, {B.ib, 0}, {B.ib, L.ny}, {B.ia, L.ny}};
+  for (int c = 0; c < 4; ++c) g.corner[f][c] = point(cs[c].first, cs[c].second);
+  for (int k = 0; k < 4; ++k) {
+    if (F.rough) {
+      const auto nodes = side_nodes(B, L.ny, k);
+      for (std::size_t q = 0; q + 1 < nodes.size(); ++q) {
+        const int l = geo::addLine(point(nodes[q].first, nodes[q].second), point(nodes[q + 1].first, nodes[q + 1].second));
+        geo::mesh::setTransfiniteCurve(l, 2);
+        g.chain[f][k].push_back(l);
+      }
+    } else {
+      g.chain[f][k].push_back(geo::addLine(g.corner[f][k], g.corner[f][(k + 1) % 4]));
     }
   }
-  geo::synchronize();
-  const double extent = std::max({p.lx, p.ly, p.lz});
-  set_size_field(ring_points, {}, {}, int(extent / p.sizes.h_fracture) + 1, p.sizes);
-  session.generate(2, "the flat faces of the rough3 bodies");
+  if (!F.rough) {
+    std::vector<int> loop;
+    for (int k = 0; k < 4; ++k) loop.push_back(g.chain[f][k][0]);
+    g.flat_surface[f] = geo::addPlaneSurface({geo::addCurveLoop(loop)});
+  }
+}
 
-  std::vector<std::size_t> all_tags;
-  std::vector<double> all_xyz, par;
-  gmsh::model::mesh::getNodes(all_tags, all_xyz, par, -1, -1, false, false);
+// Stage 1 for a block: both faces, the vertical edges and the four side surfaces.
+void add_block_geometry(const BlockDef& B, const RoughLayout& L, double lc, BlockGeo& g, std::vector<int>& ring_points) {
+  namespace geo = gmsh::model::geo;
+  for (int f = 0; f < 2; ++f) add_face_geometry(B, f, L, lc, g, ring_points);
+  for (int c = 0; c < 4; ++c) g.vertical[c] = geo::addLine(g.corner[0][c], g.corner[1][c]);
+  for (int k = 0; k < 4; ++k) {
+    std::vector<int> loop(g.chain[0][k].begin(), g.chain[0][k].end());
+    loop.push_back(g.vertical[(k + 1) % 4]);
+    for (auto it = g.chain[1][k].rbegin(); it != g.chain[1][k].rend(); ++it) loop.push_back(-*it);
+    loop.push_back(-g.vertical[k]);
+    g.side_surface[k] = geo::addPlaneSurface({geo::addCurveLoop(loop)});
+  }
+}
+
+// The nodes of gmsh's surface mesh (stage 1), by tag.
+struct GmshNodes {
+  std::vector<std::size_t> tags;
+  std::vector<double> xyz;
   std::unordered_map<std::size_t, std::size_t> pos;
-  for (std::size_t k = 0; k < all_tags.size(); ++k) pos[all_tags[k]] = k;
-  auto node_of_point = [&](int point_tag) {
+
+  GmshNodes() {
+    std::vector<double> par;
+    gmsh::model::mesh::getNodes(tags, xyz, par, -1, -1, false, false);
+    for (std::size_t k = 0; k < tags.size(); ++k) pos[tags[k]] = k;
+  }
+  static std::size_t node_of_point(int point_tag) {
     std::vector<std::size_t> t;
     std::vector<double> c, pc;
     gmsh::model::mesh::getNodes(t, c, pc, 0, point_tag, false, false);
     if (t.size() != 1) throw SolverError("gmsh: geometry point without its mesh node");
     return t[0];
-  };
+  }
+};
 
-  // Stage 2: assemble each body's closed, outward triangulation.
-  std::vector<BodySurface> out;
-  for (std::size_t b = 0; b < blocks.size(); ++b) {
-    const BlockDef& B = blocks[b];
-    BodySurface s;
-    s.name = B.name;
-    std::unordered_map<std::size_t, Index> gmsh_index;  // gmsh node tag -> point
-    std::map<std::pair<int, std::size_t>, Index> grid_index;  // (face, grid node) -> point
-    for (int f = 0; f < 2; ++f) {
-      const FaceDef& F = B.face[f];
-      if (!F.rough) continue;
-      for (int j = 0; j <= L.ny; ++j)
-        for (int i = B.ia; i <= B.ib; ++i) {
-          const std::size_t k = L.node(i, j);
-          grid_index[{f, k}] = Index(s.points.size());
-          s.points.push_back({L.xs[i], L.ys[j], (*F.h)[k]});
-        }
-      for (const auto& [k, pt] : g[b].ring[f]) gmsh_index[node_of_point(pt)] = grid_index.at({f, k});
-    }
-    auto index_of = [&](std::size_t tag) {
-      auto it = gmsh_index.find(tag);
-      if (it != gmsh_index.end()) return it->second;
-      const std::size_t k = pos.at(tag);
-      const Index id = Index(s.points.size());
-      s.points.push_back({all_xyz[3 * k], all_xyz[3 * k + 1], all_xyz[3 * k + 2]});
-      gmsh_index[tag] = id;
-      return id;
-    };
-    auto add_label = [&](const std::string& name, bool refine) {
-      s.labels.push_back(name);
-      s.refine_toward.push_back(refine);
-      return int(s.labels.size() - 1);
-    };
-    auto add_gmsh_surface = [&](int surf, const double* normal, int label) {
-      std::vector<std::size_t> et, nt;
-      gmsh::model::mesh::getElementsByType(2, et, nt, surf);
-      if (et.empty()) throw SolverError("gmsh: no triangles on a face of body '" + B.name + "'");
-      for (std::size_t e = 0; e < et.size(); ++e) {
-        std::array<Index, 3> t{index_of(nt[3 * e]), index_of(nt[3 * e + 1]), index_of(nt[3 * e + 2])};
-        const P3 &a = s.points[t[0]], &c1 = s.points[t[1]], &c2 = s.points[t[2]];
-        const double u[3] = {c1[0] - a[0], c1[1] - a[1], c1[2] - a[2]}, v[3] = {c2[0] - a[0], c2[1] - a[1], c2[2] - a[2]};
-        const double nrm[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-        if (nrm[0] * normal[0] + nrm[1] * normal[1] + nrm[2] * normal[2] < 0) std::swap(t[1], t[2]);
-        s.tris.push_back(t);
-        s.label.push_back(label);
-      }
-    };
+// Stage 2: one body's closed, outward triangulation from its rough face grids and gmsh's flat
+// and side faces.
+class BodySurfaceBuilder {
+ public:
+  BodySurfaceBuilder(const BlockDef& B, const BlockGeo& g, const RoughLayout& L, const GmshNodes& nodes)
+      : B_(B), g_(g), L_(L), nodes_(nodes) {
+    s_.name = B.name;
+  }
+
+  BodySurface build() {
+    for (int f = 0; f < 2; ++f)
+      if (B_.face[f].rough) add_grid_points(f);
     // rough faces first (they own their nodes in the volume mesher)
-    for (int f = 0; f < 2; ++f) {
-      const FaceDef& F = B.face[f];
-      if (!F.rough) continue;
-      const int lab = add_label(F.name, true);
-      for (int j = 0; j < L.ny; ++j)
-        for (int i = B.ia; i < B.ib; ++i) {
-          const Index n00 = grid_index.at({f, L.node(i, j)}), n10 = grid_index.at({f, L.node(i + 1, j)});
-          const Index n11 = grid_index.at({f, L.node(i + 1, j + 1)}), n01 = grid_index.at({f, L.node(i, j + 1)});
-          if (f == 1) {  // upper face, outward +z: counter-clockwise seen from above
-            s.tris.push_back({n00, n10, n11}), s.tris.push_back({n00, n11, n01});
-          } else {
-            s.tris.push_back({n00, n11, n10}), s.tris.push_back({n00, n01, n11});
-          }
-          s.label.push_back(lab), s.label.push_back(lab);
-        }
-    }
+    for (int f = 0; f < 2; ++f)
+      if (B_.face[f].rough) add_rough_triangles(f);
     const double down[3] = {0, 0, -1}, upn[3] = {0, 0, 1};
     for (int f = 0; f < 2; ++f)
-      if (!B.face[f].rough) add_gmsh_surface(g[b].flat_surface[f], f == 0 ? down : upn, add_label(B.face[f].name, false));
-    for (int k = 0; k < 4; ++k) add_gmsh_surface(g[b].side_surface[k], kSideNormal[k], add_label(B.side[k], false));
-    out.push_back(std::move(s));
+      if (!B_.face[f].rough) add_gmsh_surface(g_.flat_surface[f], f == 0 ? down : upn, add_label(B_.face[f].name, false));
+    for (int k = 0; k < 4; ++k) add_gmsh_surface(g_.side_surface[k], kSideNormal[k], add_label(B_.side[k], false));
+    return std::move(s_);
   }
+
+ private:
+  void add_grid_points(int f) {
+    const FaceDef& F = B_.face[f];
+    for (int j = 0; j <= L_.ny; ++j)
+      for (int i = B_.ia; i <= B_.ib; ++i) {
+        const std::size_t k = L_.node(i, j);
+        grid_index_[{f, k}] = Index(s_.points.size());
+        s_.points.push_back({L_.xs[i], L_.ys[j], (*F.h)[k]});
+      }
+    for (const auto& [k, pt] : g_.ring[f]) gmsh_index_[GmshNodes::node_of_point(pt)] = grid_index_.at({f, k});
+  }
+
+  Index index_of(std::size_t tag) {
+    auto it = gmsh_index_.find(tag);
+    if (it != gmsh_index_.end()) return it->second;
+    const std::size_t k = nodes_.pos.at(tag);
+    const Index id = Index(s_.points.size());
+    s_.points.push_back({nodes_.xyz[3 * k], nodes_.xyz[3 * k + 1], nodes_.xyz[3 * k + 2]});
+    gmsh_index_[tag] = id;
+    return id;
+  }
+
+  int add_label(const std::string& name, bool refine) {
+    s_.labels.push_back(name);
+    s_.refine_toward.push_back(refine);
+    return int(s_.labels.size() - 1);
+  }
+
+  // gmsh's triangles of a surface, turned to the outward normal.
+  void add_gmsh_surface(int surf, const double* normal, int label) {
+    std::vector<std::size_t> et, nt;
+    gmsh::model::mesh::getElementsByType(2, et, nt, surf);
+    if (et.empty()) throw SolverError("gmsh: no triangles on a face of body '" + B_.name + "'");
+    for (std::size_t e = 0; e < et.size(); ++e) {
+      std::array<Index, 3> t{index_of(nt[3 * e]), index_of(nt[3 * e + 1]), index_of(nt[3 * e + 2])};
+      const P3 &a = s_.points[t[0]], &c1 = s_.points[t[1]], &c2 = s_.points[t[2]];
+      const double u[3] = {c1[0] - a[0], c1[1] - a[1], c1[2] - a[2]}, v[3] = {c2[0] - a[0], c2[1] - a[1], c2[2] - a[2]};
+      const double nrm[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+      if (nrm[0] * normal[0] + nrm[1] * normal[1] + nrm[2] * normal[2] < 0) std::swap(t[1], t[2]);
+      s_.tris.push_back(t);
+      s_.label.push_back(label);
+    }
+  }
+
+  // Two triangles per grid cell of a rough face, outward (-z for the lower face, +z the upper).
+  void add_rough_triangles(int f) {
+    const int lab = add_label(B_.face[f].name, true);
+    for (int j = 0; j < L_.ny; ++j)
+      for (int i = B_.ia; i < B_.ib; ++i) {
+        const Index n00 = grid_index_.at({f, L_.node(i, j)}), n10 = grid_index_.at({f, L_.node(i + 1, j)});
+        const Index n11 = grid_index_.at({f, L_.node(i + 1, j + 1)}), n01 = grid_index_.at({f, L_.node(i, j + 1)});
+        if (f == 1) {  // upper face, outward +z: counter-clockwise seen from above
+          s_.tris.push_back({n00, n10, n11}), s_.tris.push_back({n00, n11, n01});
+        } else {
+          s_.tris.push_back({n00, n11, n10}), s_.tris.push_back({n00, n01, n11});
+        }
+        s_.label.push_back(lab), s_.label.push_back(lab);
+      }
+  }
+
+  const BlockDef& B_;
+  const BlockGeo& g_;
+  const RoughLayout& L_;
+  const GmshNodes& nodes_;
+  BodySurface s_;
+  std::unordered_map<std::size_t, Index> gmsh_index_;  // gmsh node tag -> point
+  std::map<std::pair<int, std::size_t>, Index> grid_index_;  // (face, grid node) -> point
+};
+
+}  // namespace
+
+std::vector<BodySurface> rough_body_surfaces(GmshSession& session, const RoughLayout& L, const RoughSceneParams& p) {
+  const std::vector<BlockDef> blocks = block_definitions(L, p);
+  // Stage 1: flat faces with gmsh's built-in kernel; rough-face edges are chains of 1-element lines.
+  session.new_model("rough3_faces");
+  std::vector<BlockGeo> g(blocks.size());
+  std::vector<int> ring_points;
+  for (std::size_t b = 0; b < blocks.size(); ++b) add_block_geometry(blocks[b], L, p.sizes.h_far, g[b], ring_points);
+  gmsh::model::geo::synchronize();
+  const double extent = std::max({p.lx, p.ly, p.lz});
+  set_size_field(ring_points, {}, {}, int(extent / p.sizes.h_fracture) + 1, p.sizes);
+  session.generate(2, "the flat faces of the rough3 bodies");
+  const GmshNodes nodes;
+  // Stage 2: assemble each body's closed, outward triangulation.
+  std::vector<BodySurface> out;
+  for (std::size_t b = 0; b < blocks.size(); ++b) out.push_back(BodySurfaceBuilder(blocks[b], g[b], L, nodes).build());
   return out;
 }
 

@@ -66,249 +66,283 @@ CellRef cell_ref(const Mesh& m, Index id) {
   return {&m.cells[b], r};
 }
 
-}  // namespace
+// 1. Cells of the two volumes and the search structure over the source cells.
+struct VolumeSearch {
+  std::vector<Index> vcells, wcells, mine;
+  geom::BucketGrid grid;
+  bool distributed = false;
+  std::vector<int> blocks;  // blocks per row of B and D: every destination cell merges one into each of its rows
+  const std::vector<Index>& cells() const { return distributed ? mine : wcells; }
+};
 
-TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, const TransferOptions& opt) {
-  if (src.dim != dst.dim)
-    throw InputError("assemble-transfer: source mesh is " + std::to_string(src.dim) + "D, destination " +
-                     std::to_string(dst.dim) + "D");
-  const int dim = dst.dim;
-  TransferOperator op;
-  op.multiplier = opt.multiplier;
-  const Index nV = src.num_points(), nW = dst.num_points();
-
-  // 1. Cells of the two volumes and the search structure over the source cells.
-  auto t0 = Clock::now();
-  const auto t_start = t0;
-  const double cpu_start = thread_cpu_seconds();
-  std::vector<Index> vcells = selected_cells(src, opt.src_region, "source");
-  const std::vector<Index> wcells = selected_cells(dst, opt.dst_region, "destination");
-  // The box of the destination volume: source cells whose padded box misses it are never
-  // candidates, so the grid holds only the others (a background mesh larger than W stays out).
+// The box of the destination volume: source cells whose padded box misses it are never
+// candidates, so the grid holds only the others (a background mesh larger than W stays out).
+void keep_candidate_sources(const Mesh& src, const Mesh& dst, VolumeSearch& s) {
   geom::Aabb wbox;
-  for (Index wc : wcells) {
+  for (Index wc : s.wcells) {
     const CellRef w = cell_ref(dst, wc);
     wbox.add(geom::cell_box(dst, *w.block, w.row));
   }
   std::vector<geom::Aabb> vboxes;
-  {
-    std::size_t kept = 0;
-    for (Index vc : vcells) {
-      const CellRef v = cell_ref(src, vc);
-      const geom::Aabb b = geom::cell_box(src, *v.block, v.row);
-      if (geom::overlaps(b.padded(geom::kSearchPad), wbox)) vcells[kept++] = vc, vboxes.push_back(b);
-    }
-    vcells.resize(kept);
+  std::size_t kept = 0;
+  for (Index vc : s.vcells) {
+    const CellRef v = cell_ref(src, vc);
+    const geom::Aabb b = geom::cell_box(src, *v.block, v.row);
+    if (geom::overlaps(b.padded(geom::kSearchPad), wbox)) s.vcells[kept++] = vc, vboxes.push_back(b);
   }
-  const geom::BucketGrid grid(std::move(vboxes));
-  // Under MPI: this rank's destination cells, a spatial block balanced by candidate pairs.
-  std::vector<Index> mine;
-  const bool distributed = mpi_size() > 1;
-  if (distributed) {
-    const auto box = [&](Index i) {
-      const CellRef w = cell_ref(dst, wcells[std::size_t(i)]);
-      return geom::cell_box(dst, *w.block, w.row);
-    };
-    for (Index i : share_items(
-             Index(wcells.size()), [&](Index i) { const geom::Aabb b = box(i); return 0.5 * (b.lo + b.hi); },
-             [&](Index i) {
-               long long n = 0;
-               grid.for_each(box(i), [&](Index) { ++n; });
-               return n;
-             }))
-      mine.push_back(wcells[std::size_t(i)]);
-  }
-  const std::vector<Index>& cells = distributed ? mine : wcells;
-  // Blocks per row of B and D: every destination cell merges one block into each of its rows.
-  std::vector<int> blocks(std::size_t(nW), 0);
-  for (Index wc : cells) {
-    const CellRef w = cell_ref(dst, wc);
-    for (int k = 0; k < nodes_per_cell(w.block->type); ++k) ++blocks[std::size_t(w.block->conn(w.row, k))];
-  }
-  op.stats.seconds_search += seconds_since(t0);
+  s.vcells.resize(kept);
+  s.grid = geom::BucketGrid(std::move(vboxes));
+}
 
-  // 2. Per destination cell: dual coefficients, D, candidates, intersections, B. The clock is
-  // read per phase of each destination cell (intersect all candidates, then assemble), not per pair.
-  using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCellNodes, kMaxCellNodes>;
-  SparseAccumulator Bacc(nW, nV), Dacc(nW, nW);
-  Bacc.stream_rows(blocks);  // rows stream out to CSR when their last destination cell is done
-  Dacc.stream_rows(std::move(blocks));
-  Eigen::VectorXd cov = Eigen::VectorXd::Zero(nW), lumped = Eigen::VectorXd::Zero(nW);
-  SourceCellCache cache(src);
-  std::unique_ptr<geom::CellPieces3> wp3;
-  std::unique_ptr<geom::CellPieces2> wp2, vp2;
-  if (dim == 3) wp3 = std::make_unique<geom::CellPieces3>();
-  else wp2 = std::make_unique<geom::CellPieces2>(), vp2 = std::make_unique<geom::CellPieces2>();
-  std::vector<geom::Tet> tets;
-  std::vector<geom::Triangle2> tris;
-  std::vector<geom::QuadPoint> qp;
-  std::vector<Index> cand;
-  // One intersecting pair of the current destination cell: its simplices [begin, end) in tets/tris,
-  // or (points) quadrature points [begin, end) in qp.
-  struct Hit {
-    Index vc;
-    std::size_t begin, end;
-    bool points;
+// Under MPI: this rank's destination cells, a spatial block balanced by candidate pairs.
+void share_destination_cells(const Mesh& dst, VolumeSearch& s) {
+  const auto box = [&](Index i) {
+    const CellRef w = cell_ref(dst, s.wcells[std::size_t(i)]);
+    return geom::cell_box(dst, *w.block, w.row);
   };
-  std::vector<Hit> hits;
-  CellEvaluator ew;
-  ShapeVector Nw, Nv;
-  SmallMatrix A, Aref_cache;
-  CellType aref_type = CellType::Vertex;
-  QuadratureRule qD;  // D's rule, rebuilt only when the type or order changes
-  double t_int = 0, t_asm = 0;
+  for (Index i : share_items(
+           Index(s.wcells.size()), [&](Index i) { const geom::Aabb b = box(i); return 0.5 * (b.lo + b.hi); },
+           [&](Index i) {
+             long long n = 0;
+             s.grid.for_each(box(i), [&](Index) { ++n; });
+             return n;
+           }))
+    s.mine.push_back(s.wcells[std::size_t(i)]);
+}
 
-  for (Index wc : cells) {
+VolumeSearch search_volumes(const Mesh& src, const Mesh& dst, const TransferOptions& opt) {
+  VolumeSearch s;
+  s.vcells = selected_cells(src, opt.src_region, "source");
+  s.wcells = selected_cells(dst, opt.dst_region, "destination");
+  keep_candidate_sources(src, dst, s);
+  s.distributed = mpi_size() > 1;
+  if (s.distributed) share_destination_cells(dst, s);
+  s.blocks.assign(std::size_t(dst.num_points()), 0);
+  for (Index wc : s.cells()) {
     const CellRef w = cell_ref(dst, wc);
-    const CellType wt = w.block->type;
-    const int nw = nodes_per_cell(wt);
-    const NodeCoords Xw = cell_coordinates(dst, *w.block, w.row);
-    Index wnodes[kMaxCellNodes];
+    for (int k = 0; k < nodes_per_cell(w.block->type); ++k) ++s.blocks[std::size_t(w.block->conn(w.row, k))];
+  }
+  return s;
+}
+
+using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCellNodes, kMaxCellNodes>;
+
+// One destination cell E.
+struct DestCell {
+  Index id;
+  CellRef w;
+  CellType wt;
+  int nw;
+  NodeCoords Xw;
+  Index wnodes[kMaxCellNodes];
+  DestCell(const Mesh& dst, Index wc)
+      : id(wc), w(cell_ref(dst, wc)), wt(w.block->type), nw(nodes_per_cell(wt)), Xw(cell_coordinates(dst, *w.block, w.row)) {
     for (int k = 0; k < nw; ++k) wnodes[k] = w.block->conn(w.row, k);
+  }
+};
+
+// One intersecting pair of the current destination cell: its simplices [begin, end) in tets/tris,
+// or (points) quadrature points [begin, end) in qp.
+struct Hit {
+  Index vc;
+  std::size_t begin, end;
+  bool points;
+};
+
+// 2. Per destination cell: dual coefficients, D, candidates, intersections, B. The clock is read
+// per phase of each destination cell (intersect all candidates, then assemble), not per pair.
+class VolumeAssembler {
+ public:
+  VolumeAssembler(const Mesh& src, const Mesh& dst, const TransferOptions& opt, VolumeSearch& search, TransferOperator& op)
+      : src_(src), dst_(dst), opt_(opt), op_(op), dim_(dst.dim), vcells_(search.vcells), grid_(search.grid),
+        Bacc_(dst.num_points(), src.num_points()), Dacc_(dst.num_points(), dst.num_points()),
+        cov_(Eigen::VectorXd::Zero(dst.num_points())), lumped_(Eigen::VectorXd::Zero(dst.num_points())), cache_(src) {
+    Bacc_.stream_rows(search.blocks);  // rows stream out to CSR when their last destination cell is done
+    Dacc_.stream_rows(std::move(search.blocks));
+    if (dim_ == 3) wp3_ = std::make_unique<geom::CellPieces3>();
+    else wp2_ = std::make_unique<geom::CellPieces2>(), vp2_ = std::make_unique<geom::CellPieces2>();
+  }
+
+  void cell(Index wc) {
+    const DestCell e(dst_, wc);
     auto ta = Clock::now();
-    ew.reinit(wt, Xw);
-    // Dual coefficients: geometry independent on affine cells (A = diag(M1) M^-1 scales away).
-    if (opt.multiplier == Multiplier::Dual) {
-      if (ew.affine()) {
-        if (aref_type != wt) {
-          aref_type = wt;
-          Aref_cache = dual_coefficients(wt, Xw, 2 * degree(wt));
-        }
-        A = Aref_cache;
-      } else {
-        A = dual_coefficients(wt, Xw, 2 * degree(wt) + 2);
-      }
-    }
-    // D: lumped mass (dual) or the mass matrix (L2) of the whole cell.
-    {
-      const int dorder = 2 * degree(wt) + (ew.affine() ? 0 : 2);
-      if (qD.type != wt || qD.order != dorder || qD.size() == 0) qD = rule(wt, dorder);
-      NodeMatrix dN;
-      SmallMatrix M = SmallMatrix::Zero(nw, nw);
-      for (Index p = 0; p < qD.size(); ++p) {
-        const Eigen::Vector3d xi = qD.points.row(p).transpose();
-        shape_values(wt, xi, Nw);
-        shape_gradients(wt, xi, dN);
-        const double jw = qD.weights(p) * std::abs(jacobian_determinant(jacobian(Xw, dN.topRows(nw))));
-        M += jw * Nw.head(nw) * Nw.head(nw).transpose();
-      }
-      Dacc.block_begin(wnodes, nw);
-      for (int k = 0; k < nw; ++k) {
-        lumped(wnodes[k]) += M.row(k).sum();
-        if (opt.multiplier == Multiplier::Dual) {
-          Dacc.block_add(k, wnodes[k], M.row(k).sum());
-        } else {
-          for (int j = 0; j < nw; ++j) Dacc.block_add(k, wnodes[j], M(k, j));
-        }
-      }
-      Dacc.block_end();
-    }
+    ew_.reinit(e.wt, e.Xw);
+    dual_coefficients_of(e);
+    mass(e);
     auto ts = Clock::now();
-    t_asm += std::chrono::duration<double>(ts - ta).count();
-
+    t_asm_ += std::chrono::duration<double>(ts - ta).count();
     // Candidates.
-    cand.clear();
-    grid.query(geom::cell_box(dst, *w.block, w.row), cand);
+    cand_.clear();
+    grid_.query(geom::cell_box(dst_, *e.w.block, e.w.row), cand_);
     auto ti = Clock::now();
-    op.stats.seconds_search += std::chrono::duration<double>(ti - ts).count();
-    if (cand.empty()) {  // an empty block: B's rows of E are done
-      Bacc.block_begin(wnodes, nw);
-      Bacc.block_end();
-      continue;
+    op_.stats.seconds_search += std::chrono::duration<double>(ti - ts).count();
+    if (cand_.empty()) {  // an empty block: B's rows of E are done
+      Bacc_.block_begin(e.wnodes, e.nw);
+      Bacc_.block_end();
+      return;
     }
+    intersect(e);
+    ta = Clock::now();
+    t_int_ += std::chrono::duration<double>(ta - ti).count();
+    assemble_pairs(e);
+    t_asm_ += seconds_since(ta);
+  }
 
-    // 2a. Exact intersection of every candidate pair as simplices. Coinciding cells integrate in
-    // the reference coordinates of E instead (quadrature points): exact also for non-affine Q1 cells.
-    if (dim == 3) geom::cell_pieces(dst, wc, *wp3); else geom::cell_pieces(dst, wc, *wp2);
-    hits.clear();
-    tets.clear();
-    tris.clear();
-    qp.clear();
-    for (Index ci : cand) {
-      const Index vc = vcells[size_t(ci)];
-      ++op.stats.candidate_pairs;
-      const SourceCell& v = cache.get(vc);
+  // 3. Assemble B, D (under MPI: the ranks' parts summed, the same on every rank); T = D^-1 B for
+  // dual multipliers; covered nodes.
+  void finish(bool distributed, Clock::time_point t_start, double cpu_start) {
+    op_.stats.seconds_intersection = t_int_;
+    const Index nW = dst_.num_points();
+    auto ta = Clock::now();
+    {
+      CsrMatrix B = Bacc_.finish(), D = Dacc_.finish();
+      op_.B.swap(B);  // Eigen's operator= would copy
+      op_.D.swap(D);
+    }
+    const double t_work = seconds_since(t_start), cpu_work = thread_cpu_seconds() - cpu_start;
+    if (distributed) {
+      sum_over_ranks(op_.B);
+      sum_over_ranks(op_.D);
+      sum_over_ranks(cov_.data(), std::size_t(nW));
+      sum_over_ranks(lumped_.data(), std::size_t(nW));
+    }
+    op_.coverage = Eigen::VectorXd::Zero(nW);
+    for (Index r = 0; r < nW; ++r)
+      if (lumped_(r) > 0) op_.coverage(r) = std::min(1.0, std::max(0.0, cov_(r) / lumped_(r)));
+    op_.covered.assign(size_t(nW), 0);
+    for (Index r = 0; r < nW; ++r)
+      if (op_.B.outerIndexPtr()[r + 1] > op_.B.outerIndexPtr()[r]) op_.covered[size_t(r)] = 1;
+    if (opt_.multiplier == Multiplier::Dual) {
+      op_.T = op_.B;
+      for (Index r = 0; r < nW; ++r) {
+        const double d = op_.D.coeff(r, r);
+        for (CsrMatrix::InnerIterator it(op_.T, r); it; ++it) it.valueRef() /= d;
+      }
+    }
+    t_asm_ += seconds_since(ta);
+    op_.stats.seconds_assembly = t_asm_;
+    reduce_stats(op_.stats, t_work, cpu_work, seconds_since(t_start));
+  }
+
+ private:
+  // Dual coefficients: geometry independent on affine cells (A = diag(M1) M^-1 scales away).
+  void dual_coefficients_of(const DestCell& e) {
+    if (opt_.multiplier != Multiplier::Dual) return;
+    if (ew_.affine()) {
+      if (aref_type_ != e.wt) {
+        aref_type_ = e.wt;
+        Aref_cache_ = dual_coefficients(e.wt, e.Xw, 2 * degree(e.wt));
+      }
+      A_ = Aref_cache_;
+    } else {
+      A_ = dual_coefficients(e.wt, e.Xw, 2 * degree(e.wt) + 2);
+    }
+  }
+
+  // D: lumped mass (dual) or the mass matrix (L2) of the whole cell.
+  void mass(const DestCell& e) {
+    const int nw = e.nw;
+    const int dorder = 2 * degree(e.wt) + (ew_.affine() ? 0 : 2);
+    if (qD_.type != e.wt || qD_.order != dorder || qD_.size() == 0) qD_ = rule(e.wt, dorder);
+    NodeMatrix dN;
+    SmallMatrix M = SmallMatrix::Zero(nw, nw);
+    for (Index p = 0; p < qD_.size(); ++p) {
+      const Eigen::Vector3d xi = qD_.points.row(p).transpose();
+      shape_values(e.wt, xi, Nw_);
+      shape_gradients(e.wt, xi, dN);
+      const double jw = qD_.weights(p) * std::abs(jacobian_determinant(jacobian(e.Xw, dN.topRows(nw))));
+      M += jw * Nw_.head(nw) * Nw_.head(nw).transpose();
+    }
+    Dacc_.block_begin(e.wnodes, nw);
+    for (int k = 0; k < nw; ++k) {
+      lumped_(e.wnodes[k]) += M.row(k).sum();
+      if (opt_.multiplier == Multiplier::Dual) {
+        Dacc_.block_add(k, e.wnodes[k], M.row(k).sum());
+      } else {
+        for (int j = 0; j < nw; ++j) Dacc_.block_add(k, e.wnodes[j], M(k, j));
+      }
+    }
+    Dacc_.block_end();
+  }
+
+  // 2a. Exact intersection of every candidate pair as simplices. Coinciding cells integrate in
+  // the reference coordinates of E instead (quadrature points): exact also for non-affine Q1 cells.
+  void intersect(const DestCell& e) {
+    if (dim_ == 3) geom::cell_pieces(dst_, e.id, *wp3_); else geom::cell_pieces(dst_, e.id, *wp2_);
+    hits_.clear();
+    tets_.clear();
+    tris_.clear();
+    qp_.clear();
+    for (Index ci : cand_) {
+      const Index vc = vcells_[size_t(ci)];
+      ++op_.stats.candidate_pairs;
+      const SourceCell& v = cache_.get(vc);
       double meas = 0;
       Hit h{vc, 0, 0, false};
-      if (v.block->type == wt && !ew.affine() && same_cell(v.X, Xw)) {
-        const QuadratureRule q = rule(wt, opt.quadrature_order >= 0 ? opt.quadrature_order : 2 * degree(wt) + 2);
-        NodeMatrix dN;
-        h.points = true;
-        h.begin = qp.size();
-        for (Index k = 0; k < q.size(); ++k) {
-          const Eigen::Vector3d xi = q.points.row(k).transpose();
-          shape_gradients(wt, xi, dN);
-          const double jw = q.weights(k) * std::abs(jacobian_determinant(jacobian(Xw, dN.topRows(nw))));
-          const Eigen::Vector3d x = map_to_physical(wt, Xw, xi);
-          qp.push_back({{x.x(), x.y(), x.z()}, jw});
-          meas += jw;
-        }
-        h.end = qp.size();
-      } else if (dim == 3) {
-        h.begin = tets.size();
-        if (v.npieces == 1) meas = geom::intersect(*wp3, v.piece, &tets);
-        else if (v.npieces == 2) meas = geom::intersect(*wp3, cache.pieces3(vc), &tets);
-        h.end = tets.size();
+      if (v.block->type == e.wt && !ew_.affine() && same_cell(v.X, e.Xw)) meas = coinciding_points(e, h);
+      else if (dim_ == 3) {
+        h.begin = tets_.size();
+        if (v.npieces == 1) meas = geom::intersect(*wp3_, v.piece, &tets_);
+        else if (v.npieces == 2) meas = geom::intersect(*wp3_, cache_.pieces3(vc), &tets_);
+        h.end = tets_.size();
       } else {
-        geom::cell_pieces(src, vc, *vp2);
-        h.begin = tris.size();
-        meas = geom::intersect(*wp2, *vp2, &tris);
-        h.end = tris.size();
+        geom::cell_pieces(src_, vc, *vp2_);
+        h.begin = tris_.size();
+        meas = geom::intersect(*wp2_, *vp2_, &tris_);
+        h.end = tris_.size();
       }
       if (!(meas > 0)) {  // empty, or only round-off slivers: drop what was appended
-        if (h.points) qp.resize(h.begin);
-        else if (dim == 3) tets.resize(h.begin);
-        else tris.resize(h.begin);
+        if (h.points) qp_.resize(h.begin);
+        else if (dim_ == 3) tets_.resize(h.begin);
+        else tris_.resize(h.begin);
         continue;
       }
-      ++op.stats.intersecting_pairs;
-      op.stats.overlap_measure += meas;
-      hits.push_back(h);
+      ++op_.stats.intersecting_pairs;
+      op_.stats.overlap_measure += meas;
+      hits_.push_back(h);
     }
-    ta = Clock::now();
-    t_int += std::chrono::duration<double>(ta - ti).count();
+  }
 
-    // 2b. B_loc(k, i) = sum_q w_q psi_k(x_q) phi_i(x_q) on the simplices of each pair: affine
-    // pairs by mapped simplex vertices (affine_local_matrix), others pointwise.
-    Bacc.block_begin(wnodes, nw);
-    for (const Hit& h : hits) {
-      const SourceCell& v = cache.get(h.vc);
-      const CellType vt = v.block->type;
-      const int nv = nodes_per_cell(vt);
-      const int order = opt.quadrature_order >= 0 ? opt.quadrature_order : degree(wt) + degree(vt);
+  // A source cell that coincides with E: quadrature points of E's own rule; returns the measure.
+  double coinciding_points(const DestCell& e, Hit& h) {
+    const QuadratureRule q = rule(e.wt, opt_.quadrature_order >= 0 ? opt_.quadrature_order : 2 * degree(e.wt) + 2);
+    NodeMatrix dN;
+    double meas = 0;
+    h.points = true;
+    h.begin = qp_.size();
+    for (Index k = 0; k < q.size(); ++k) {
+      const Eigen::Vector3d xi = q.points.row(k).transpose();
+      shape_gradients(e.wt, xi, dN);
+      const double jw = q.weights(k) * std::abs(jacobian_determinant(jacobian(e.Xw, dN.topRows(e.nw))));
+      const Eigen::Vector3d x = map_to_physical(e.wt, e.Xw, xi);
+      qp_.push_back({{x.x(), x.y(), x.z()}, jw});
+      meas += jw;
+    }
+    h.end = qp_.size();
+    return meas;
+  }
+
+  // 2b. B_loc(k, i) = sum_q w_q psi_k(x_q) phi_i(x_q) on the simplices of each pair: affine
+  // pairs by mapped simplex vertices (affine_local_matrix), others pointwise.
+  void assemble_pairs(const DestCell& e) {
+    const int nw = e.nw;
+    Bacc_.block_begin(e.wnodes, nw);
+    for (const Hit& h : hits_) {
+      const SourceCell& v = cache_.get(h.vc);
+      const int nv = nodes_per_cell(v.block->type);
       double acc[kMaxCellNodes][kMaxCellNodes] = {};
-      if (!h.points && ew.affine() && v.ev.affine()) {
-        if (dim == 3) affine_local_matrix(ew, v.ev, tets.data() + h.begin, h.end - h.begin, geom::tet_rule(order), acc);
-        else affine_local_matrix(ew, v.ev, tris.data() + h.begin, h.end - h.begin, geom::triangle_rule(order), acc);
-      } else {
-        std::size_t p0 = h.begin, p1 = h.end;
-        if (!h.points) {
-          p0 = qp.size();
-          if (dim == 3) geom::append_quadrature(tets.data() + h.begin, h.end - h.begin, order, qp);
-          else geom::append_quadrature(tris.data() + h.begin, h.end - h.begin, order, qp);
-          p1 = qp.size();
-        }
-        for (std::size_t q = p0; q < p1; ++q) {  // the outer products by hand: no GEMM for 8 x 4
-          const Eigen::Vector3d x(qp[q].x.x, qp[q].x.y, qp[q].x.z);
-          ew.values(x, Nw);
-          v.ev.values(x, Nv);
-          for (int k = 0; k < nw; ++k) {
-            const double wk = qp[q].w * Nw[k];
-            for (int i = 0; i < nv; ++i) acc[k][i] += wk * Nv[i];
-          }
-        }
-      }
+      local_matrix(e, h, v, acc);
       for (int k = 0; k < nw; ++k) {
         double row = 0;
         for (int i = 0; i < nv; ++i) row += acc[k][i];
-        cov(wnodes[k]) += row;
+        cov_(e.wnodes[k]) += row;
       }
       for (int i = 0; i < nv; ++i) {
-        double* col = Bacc.block_column(v.block->conn(v.row, i));
-        if (opt.multiplier == Multiplier::Dual) {
+        double* col = Bacc_.block_column(v.block->conn(v.row, i));
+        if (opt_.multiplier == Multiplier::Dual) {
           for (int k = 0; k < nw; ++k) {
             double b = 0;
-            for (int j = 0; j < nw; ++j) b += A(k, j) * acc[j][i];
+            for (int j = 0; j < nw; ++j) b += A_(k, j) * acc[j][i];
             col[k] += b;
           }
         } else {
@@ -316,42 +350,74 @@ TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, cons
         }
       }
     }
-    Bacc.block_end();
-    t_asm += seconds_since(ta);
+    Bacc_.block_end();
   }
-  op.stats.seconds_intersection = t_int;
 
-  // 3. Assemble B, D (under MPI: the ranks' parts summed, the same on every rank); T = D^-1 B for dual
-  // multipliers; covered nodes.
-  auto ta = Clock::now();
-  {
-    CsrMatrix B = Bacc.finish(), D = Dacc.finish();
-    op.B.swap(B);  // Eigen's operator= would copy
-    op.D.swap(D);
-  }
-  const double t_work = seconds_since(t_start), cpu_work = thread_cpu_seconds() - cpu_start;
-  if (distributed) {
-    sum_over_ranks(op.B);
-    sum_over_ranks(op.D);
-    sum_over_ranks(cov.data(), std::size_t(nW));
-    sum_over_ranks(lumped.data(), std::size_t(nW));
-  }
-  op.coverage = Eigen::VectorXd::Zero(nW);
-  for (Index r = 0; r < nW; ++r)
-    if (lumped(r) > 0) op.coverage(r) = std::min(1.0, std::max(0.0, cov(r) / lumped(r)));
-  op.covered.assign(size_t(nW), 0);
-  for (Index r = 0; r < nW; ++r)
-    if (op.B.outerIndexPtr()[r + 1] > op.B.outerIndexPtr()[r]) op.covered[size_t(r)] = 1;
-  if (opt.multiplier == Multiplier::Dual) {
-    op.T = op.B;
-    for (Index r = 0; r < nW; ++r) {
-      const double d = op.D.coeff(r, r);
-      for (CsrMatrix::InnerIterator it(op.T, r); it; ++it) it.valueRef() /= d;
+  void local_matrix(const DestCell& e, const Hit& h, const SourceCell& v, double (&acc)[kMaxCellNodes][kMaxCellNodes]) {
+    const int nw = e.nw, nv = nodes_per_cell(v.block->type);
+    const int order = opt_.quadrature_order >= 0 ? opt_.quadrature_order : degree(e.wt) + degree(v.block->type);
+    if (!h.points && ew_.affine() && v.ev.affine()) {
+      if (dim_ == 3) affine_local_matrix(ew_, v.ev, tets_.data() + h.begin, h.end - h.begin, geom::tet_rule(order), acc);
+      else affine_local_matrix(ew_, v.ev, tris_.data() + h.begin, h.end - h.begin, geom::triangle_rule(order), acc);
+      return;
+    }
+    std::size_t p0 = h.begin, p1 = h.end;
+    if (!h.points) {
+      p0 = qp_.size();
+      if (dim_ == 3) geom::append_quadrature(tets_.data() + h.begin, h.end - h.begin, order, qp_);
+      else geom::append_quadrature(tris_.data() + h.begin, h.end - h.begin, order, qp_);
+      p1 = qp_.size();
+    }
+    for (std::size_t q = p0; q < p1; ++q) {  // the outer products by hand: no GEMM for 8 x 4
+      const Eigen::Vector3d x(qp_[q].x.x, qp_[q].x.y, qp_[q].x.z);
+      ew_.values(x, Nw_);
+      v.ev.values(x, Nv_);
+      for (int k = 0; k < nw; ++k) {
+        const double wk = qp_[q].w * Nw_[k];
+        for (int i = 0; i < nv; ++i) acc[k][i] += wk * Nv_[i];
+      }
     }
   }
-  t_asm += seconds_since(ta);
-  op.stats.seconds_assembly = t_asm;
-  reduce_stats(op.stats, t_work, cpu_work, seconds_since(t_start));
+
+  const Mesh &src_, &dst_;
+  const TransferOptions& opt_;
+  TransferOperator& op_;
+  const int dim_;
+  const std::vector<Index>& vcells_;
+  const geom::BucketGrid& grid_;
+  SparseAccumulator Bacc_, Dacc_;
+  Eigen::VectorXd cov_, lumped_;
+  SourceCellCache cache_;
+  std::unique_ptr<geom::CellPieces3> wp3_;
+  std::unique_ptr<geom::CellPieces2> wp2_, vp2_;
+  std::vector<geom::Tet> tets_;
+  std::vector<geom::Triangle2> tris_;
+  std::vector<geom::QuadPoint> qp_;
+  std::vector<Index> cand_;
+  std::vector<Hit> hits_;
+  CellEvaluator ew_;
+  ShapeVector Nw_, Nv_;
+  SmallMatrix A_, Aref_cache_;
+  CellType aref_type_ = CellType::Vertex;
+  QuadratureRule qD_;  // D's rule, rebuilt only when the type or order changes
+  double t_int_ = 0, t_asm_ = 0;
+};
+
+}  // namespace
+
+TransferOperator assemble_volume_transfer(const Mesh& src, const Mesh& dst, const TransferOptions& opt) {
+  if (src.dim != dst.dim)
+    throw InputError("assemble-transfer: source mesh is " + std::to_string(src.dim) + "D, destination " +
+                     std::to_string(dst.dim) + "D");
+  TransferOperator op;
+  op.multiplier = opt.multiplier;
+  const auto t_start = Clock::now();
+  const double cpu_start = thread_cpu_seconds();
+  VolumeSearch search = search_volumes(src, dst, opt);
+  op.stats.seconds_search += seconds_since(t_start);
+  VolumeAssembler assembler(src, dst, opt, search, op);
+  for (Index wc : search.cells()) assembler.cell(wc);
+  assembler.finish(search.distributed, t_start, cpu_start);
   return op;
 }
 
