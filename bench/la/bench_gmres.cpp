@@ -5,7 +5,8 @@
 //   loop   the old loop (modified Gram-Schmidt, Givens, right preconditioning), copied below
 //   eigen  la's gmres-bilu0: Eigen::GMRES (Householder Arnoldi) on A M^-1, right preconditioning
 //   left   Eigen::GMRES<SparseMatrix, BlockIlu0>: left preconditioning (stops on |M^-1 r|/|M^-1 b|)
-// Restart 50, tolerance 1e-8 (the fluid's defaults). Median of 5 solves; the ILU setup is common.
+// Restart 50, tolerance 1e-8 (the fluid's defaults). Median of 5 solves (thread CPU time and wall
+// time); the ILU setup is common to all three.
 //   build/bench/bench_gmres            # all systems, a Markdown table on stdout
 //   build/bench/bench_gmres --small    # the small sizes only (a quick check)
 #include <Eigen/Dense>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "base/error.hpp"
+#include "base/resources.hpp"
 #include "fluid/block_ilu_gmres.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "la/block_ilu0.hpp"
@@ -81,13 +83,23 @@ std::vector<System> fluid_systems(const BoxSpec& box) {
 
 struct Run {
   int iterations = 0;
-  double seconds = 0, residual = 0;
+  double seconds = 0, cpu = 0, residual = 0;  // wall and thread CPU time of the solve
 };
+
+// Wall and CPU time of f (the CPU time is what counts on a shared machine).
+template <class F>
+Run timed(F f) {
+  const double c0 = thread_cpu_seconds();
+  la_detail::Stopwatch sw;
+  Run run = f();
+  run.seconds = sw.seconds();
+  run.cpu = thread_cpu_seconds() - c0;
+  return run;
+}
 
 // The hand-written loop of lib/fluid/block_ilu_gmres.cpp before issue 15 (restarted GMRES, Saad &
 // Schultz 1986, right preconditioning), kept here as the reference it was measured against.
 Run old_loop(const SparseMatrix& A, const BlockIlu0& ilu, const Vector& b, int m, int max_it, double tol) {
-  la_detail::Stopwatch sw;
   const Index n = b.size();
   const double bnorm = b.norm();
   Vector x = Vector::Zero(n);
@@ -142,26 +154,21 @@ Run old_loop(const SparseMatrix& A, const BlockIlu0& ilu, const Vector& b, int m
     x += z;
     if (rel <= tol) break;
   }
-  run.seconds = sw.seconds();
   run.residual = la_detail::relative_residual(A, x, b);
   return run;
 }
 
 Run eigen_right(LinearSolver& s, const Vector& b) {
-  la_detail::Stopwatch sw;
   Run run;
   s.solve(b);
-  run.seconds = sw.seconds();
   run.iterations = s.info().iterations;
   run.residual = s.info().residual;
   return run;
 }
 
 Run eigen_left(Eigen::GMRES<SparseMatrix, BlockIlu0>& g, const SparseMatrix& A, const Vector& b) {
-  la_detail::Stopwatch sw;
   Run run;
   const Vector x = g.solve(b);
-  run.seconds = sw.seconds();
   run.iterations = int(g.iterations());
   run.residual = la_detail::relative_residual(A, x, b);
   return run;
@@ -170,9 +177,14 @@ Run eigen_left(Eigen::GMRES<SparseMatrix, BlockIlu0>& g, const SparseMatrix& A, 
 template <class F>
 Run median_of_5(F f) {
   std::vector<Run> r;
-  for (int k = 0; k < 5; ++k) r.push_back(f());
-  std::sort(r.begin(), r.end(), [](const Run& a, const Run& c) { return a.seconds < c.seconds; });
-  return r[2];
+  for (int k = 0; k < 5; ++k) r.push_back(timed(f));
+  Run m = r[0];
+  std::vector<double> w, c;
+  for (const Run& x : r) w.push_back(x.seconds), c.push_back(x.cpu);
+  std::nth_element(w.begin(), w.begin() + 2, w.end());
+  std::nth_element(c.begin(), c.begin() + 2, c.end());
+  m.seconds = w[2], m.cpu = c[2];
+  return m;
 }
 
 void bench(const std::string& name, const BoxSpec& box) {
@@ -201,9 +213,13 @@ void bench(const std::string& name, const BoxSpec& box) {
     const Run a = median_of_5([&] { return old_loop(A, ilu, b, restart, max_it, tol); });
     const Run e = median_of_5([&] { return eigen_right(*right, b); });
     const Run l = median_of_5([&] { return eigen_left(left, A, b); });
-    std::printf("| %s, Newton step %zu | %ld | %.3f | %d / %.3f / %.1e | %d / %.3f / %.1e | %d / %.3f / %.1e |\n",
-                name.c_str(), k + 1, long(A.rows()), setup, a.iterations, a.seconds, a.residual, e.iterations, e.seconds,
-                e.residual, l.iterations, l.seconds, l.residual);
+    auto cell = [](const Run& r) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "%d / %.3f / %.3f / %.1e", r.iterations, r.cpu, r.seconds, r.residual);
+      return std::string(buf);
+    };
+    std::printf("| %s, Newton step %zu | %ld | %.3f | %s | %s | %s |\n", name.c_str(), k + 1, long(A.rows()), setup,
+                cell(a).c_str(), cell(e).c_str(), cell(l).c_str());
     std::fflush(stdout);
   }
 }
@@ -212,8 +228,8 @@ void bench(const std::string& name, const BoxSpec& box) {
 
 int main(int argc, char** argv) {
   const bool small = argc > 1 && std::strcmp(argv[1], "--small") == 0;
-  std::printf("| system | dofs | ILU setup (s) | loop: it / s / residual | eigen (right): it / s / residual "
-              "| eigen left: it / s / residual |\n|---|---|---|---|---|---|\n");
+  std::printf("| system | dofs | ILU setup (s) | loop: it / CPU s / wall s / residual | eigen (right): it / CPU s / wall "
+              "s / residual | eigen left: it / CPU s / wall s / residual |\n|---|---|---|---|---|---|\n");
   BoxSpec d2;
   d2.dim = 2;
   d2.hi = {8, 1, 1};
@@ -222,7 +238,7 @@ int main(int argc, char** argv) {
   BoxSpec d3;
   d3.dim = 3;
   d3.hi = {4, 1, 1};
-  d3.n = small ? std::array<int, 3>{16, 4, 4} : std::array<int, 3>{64, 16, 16};
-  bench(small ? "3D box 16x4x4" : "3D box 64x16x16", d3);
+  d3.n = small ? std::array<int, 3>{16, 4, 4} : std::array<int, 3>{48, 12, 12};
+  bench(small ? "3D box 16x4x4" : "3D box 48x12x12", d3);
   return 0;
 }
