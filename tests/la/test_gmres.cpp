@@ -4,6 +4,7 @@
 // the direct solver.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <unsupported/Eigen/IterativeSolvers>
 #include <vector>
@@ -167,8 +168,13 @@ FluidSolver poiseuille(const Mesh& m, const std::string& linear_solver, Nonlinea
   return s;
 }
 
-void compare_with_direct(const BoxSpec& box) {
-  SCOPED_TRACE(box.dim);
+// A 2 x 1 (x 0.5) channel of n cells per direction, the pressure-driven flow by both solvers.
+void compare_with_direct(int dim, std::array<int, 3> n) {
+  SCOPED_TRACE(dim);
+  BoxSpec box;
+  box.dim = dim;
+  box.hi = {2, 1, 0.5};
+  box.n = n;
   const Mesh m = make_box(box);
   NonlinearReport rd, ri;
   const FluidSolver direct = poiseuille(m, "umfpack", rd);
@@ -190,18 +196,6 @@ void compare_with_direct(const BoxSpec& box) {
 
 }  // namespace
 
-TEST(BlockIluGmres, PoiseuilleAgainstDirectSolver2D) {
-  BoxSpec b;
-  b.dim = 2;
-  b.hi = {2, 1, 1};
-  b.n = {16, 8, 1};
-  compare_with_direct(b);
-}
+TEST(BlockIluGmres, PoiseuilleAgainstDirectSolver2D) { compare_with_direct(2, {16, 8, 1}); }
 
-TEST(BlockIluGmres, PoiseuilleAgainstDirectSolver3D) {
-  BoxSpec b;
-  b.dim = 3;
-  b.hi = {2, 1, 0.5};
-  b.n = {8, 6, 3};
-  compare_with_direct(b);
-}
+TEST(BlockIluGmres, PoiseuilleAgainstDirectSolver3D) { compare_with_direct(3, {8, 6, 3}); }
