@@ -5,7 +5,7 @@
 #include <algorithm>
 
 #include "base/format.hpp"
-#include "cli/tool.hpp"
+#include "app/tool.hpp"
 #include "io/mesh_io.hpp"
 #include "io/output_file.hpp"
 #include "transfer/transfer_io.hpp"

@@ -1,6 +1,6 @@
 // box-mesh: a structured quadrilateral/hexahedral (or simplicial) box mesh with named sides.
 //   box-mesh --dim 2 --size 0.01,0.005 --cells 80,40 -o fluid.h5
-#include "cli/tool.hpp"
+#include "app/tool.hpp"
 #include "io/mesh_io.hpp"
 #include "io/output_file.hpp"
 #include "mesh/box.hpp"

@@ -2,7 +2,7 @@
 //   fracfsi-info fluid.h5
 #include <iostream>
 
-#include "cli/tool.hpp"
+#include "app/tool.hpp"
 #include "io/describe.hpp"
 
 using namespace fracfsi;

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "cli/tool.hpp"
+#include "app/tool.hpp"
 #include "fsi/model_decisions.hpp"
 #include "fsi/scene_file.hpp"
 #include "fsi/staggered_solver.hpp"

@@ -1,6 +1,6 @@
 // mesh-convert: any mesh fracfsi reads (gmsh .msh 2.2/4.1, fracfsi .h5) into the HDF5 contract.
 //   mesh-convert channels.msh -o channels.h5
-#include "cli/tool.hpp"
+#include "app/tool.hpp"
 #include "io/mesh_io.hpp"
 #include "io/output_file.hpp"
 

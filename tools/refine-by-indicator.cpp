@@ -6,7 +6,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "cli/tool.hpp"
+#include "app/tool.hpp"
 #include "io/mesh_io.hpp"
 #include "io/operator_io.hpp"
 #include "io/output_file.hpp"

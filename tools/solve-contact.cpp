@@ -3,7 +3,7 @@
 //   solve-contact blocks.msh --displace bottom=0,0 --displace top=free,-1e-4 --contact lower_top:upper_bottom -o out.h5
 #include <cstdio>
 
-#include "cli/tool.hpp"
+#include "app/tool.hpp"
 #include "io/mesh_io.hpp"
 #include "io/output_file.hpp"
 #include "solid/contact_problem.hpp"

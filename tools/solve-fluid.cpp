@@ -7,7 +7,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "cli/tool.hpp"
+#include "app/tool.hpp"
 #include "fluid/block_ilu_gmres.hpp"
 #include "fluid/fluid_options.hpp"
 #include "fluid/fluid_output.hpp"

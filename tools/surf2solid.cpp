@@ -1,7 +1,7 @@
 // surf2solid: closed solid bodies of a fracture scene, checked and meshed with gmsh.
 //   surf2solid --scene benchmark2d -o solid.h5 --fluid-mesh channels.h5
 //   surf2solid --scene rough3 main.h5 upper.h5 lower.h5 -o solid.h5
-#include "cli/tool.hpp"
+#include "app/tool.hpp"
 #include "io/output_file.hpp"
 #include "rough/surface_io.hpp"
 #include "solidgeo/scene.hpp"

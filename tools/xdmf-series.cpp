@@ -6,7 +6,7 @@
 
 #include <cstdio>
 
-#include "cli/tool.hpp"
+#include "app/tool.hpp"
 #include "io/h5file.hpp"
 #include "io/operator_io.hpp"
 #include "io/xdmf_writer.hpp"

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "base/error.hpp"
-#include "cli/options.hpp"
+#include "app/options.hpp"
 #include "fe/assembly.hpp"
 #include "fe/geometry.hpp"
 #include "fe/lagrange.hpp"

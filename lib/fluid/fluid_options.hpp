@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/options.hpp"
+#include "app/options.hpp"
 #include "fluid/diagnostics.hpp"
 #include "fluid/fluid_problem.hpp"
 #include "mesh/mesh.hpp"

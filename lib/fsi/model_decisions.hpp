@@ -18,7 +18,7 @@
 #include <utility>
 #include <vector>
 
-#include "cli/options.hpp"
+#include "app/options.hpp"
 #include "fluid/fluid_options.hpp"
 #include "mesh/mesh.hpp"
 #include "solid/solid_options.hpp"

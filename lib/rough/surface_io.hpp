@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "cli/options.hpp"
+#include "app/options.hpp"
 #include "io/h5file.hpp"
 #include "rough/heightfield.hpp"
 #include "rough/spectral.hpp"

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "base/error.hpp"
-#include "cli/options.hpp"
+#include "app/options.hpp"
 #include "fe/assembly.hpp"
 #include "io/h5file.hpp"
 #include "io/mesh_io.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/options.hpp"
+#include "app/options.hpp"
 #include "mesh/mesh.hpp"
 #include "solid/contact_constraints.hpp"
 #include "solid/loads.hpp"

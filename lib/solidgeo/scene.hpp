@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "cli/options.hpp"
+#include "app/options.hpp"
 #include "io/h5file.hpp"
 #include "mesh/mesh.hpp"
 #include "rough/surface_io.hpp"

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "base/error.hpp"
-#include "cli/options.hpp"
+#include "app/options.hpp"
 #include "io/provenance.hpp"
 
 namespace fracfsi {

@@ -1,4 +1,4 @@
-#include "cli/tool.hpp"
+#include "app/tool.hpp"
 
 #include <cstdio>
 #include <iostream>
