@@ -70,10 +70,10 @@ target_compile_definitions(fracfsi PUBLIC FRACFSI_VERSION="${PROJECT_VERSION}")
 target_link_libraries(fracfsi PUBLIC Eigen3::Eigen ${HDF5_C_LIBRARIES} ${CHOLMOD_LIB} ${UMFPACK_LIB}
                                      ${AMD_LIB} ${COLAMD_LIB} ${SSCONFIG_LIB} ${OPENBLAS_LIB} ${GMSH_LIB} ${METIS_LIB})
 # Scene files (fsi-step --scene, docs/scene-file.md): toml11, header-only (Debian libtoml11-dev);
-# only lib/fsi/scene_file.cpp sees it. Without it the build has no --scene.
+# only lib/app/scene_file.cpp sees it. Without it the build has no --scene.
 find_path(TOML11_INCLUDE_DIR toml.hpp)
 if(TOML11_INCLUDE_DIR AND EXISTS ${TOML11_INCLUDE_DIR}/toml/parser.hpp)
-  set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/fsi/scene_file.cpp PROPERTIES
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/app/scene_file.cpp PROPERTIES
                               COMPILE_DEFINITIONS FRACFSI_HAVE_TOML11=1)
 else()
   message(STATUS "toml11 not found (libtoml11-dev): fsi-step without --scene")

@@ -161,7 +161,7 @@ def fluid_bc(scene):
 
 
 def model_opts(scene, solid=True):
-    """The model decisions' flags (fsi/model_decisions.hpp); the width of the Reynolds estimate is the
+    """The model decisions' flags (app/model_decisions.hpp); the width of the Reynolds estimate is the
     scene's channel width or aperture."""
     out = ["--flow " + get(scene, "fluid.model", "auto")]
     if get(scene, "fluid.stokes_below") is not None:

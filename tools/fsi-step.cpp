@@ -8,8 +8,8 @@
 #include <iostream>
 
 #include "app/tool.hpp"
-#include "fsi/model_decisions.hpp"
-#include "fsi/scene_file.hpp"
+#include "app/model_decisions.hpp"
+#include "app/scene_file.hpp"
 #include "fsi/staggered_solver.hpp"
 #include "io/operator_io.hpp"
 #include "io/output_file.hpp"
@@ -72,8 +72,7 @@ int main(int argc, char** argv) {
   // A scene file: its options go first (the command line's override them; docs/scene-file.md).
   std::vector<std::string> args;
   try {
-    args = expand_scene_arguments(argc, argv, {"displace", "traction", "contact", "pressure", "velocity", "no-slip",
-                                               "free-slip", "parabolic-inflow", "flux-plane", "young", "poisson"});
+    args = expand_scene_arguments(argc, argv, opts);
   } catch (const UsageError& e) {
     std::cerr << "fsi-step: error: " << e.what() << " (try 'fsi-step --help')\n";
     return 2;
@@ -110,7 +109,7 @@ int main(int argc, char** argv) {
     else if (relax == "none") prm.relaxation = Relaxation::None;
     else {
       prm.relaxation = Relaxation::Fixed;
-      prm.omega = Options::to_double("relaxation", relax);
+      prm.omega = to_double("relaxation", relax);
       if (!(prm.omega > 0 && prm.omega <= 1)) throw UsageError("option '--relaxation': a fixed factor must lie in (0, 1]");
     }
     if (!(prm.tolerance > 0)) throw UsageError("option '--tolerance': must be positive");

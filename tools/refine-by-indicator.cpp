@@ -2,7 +2,7 @@
 // indicator is below a threshold (paper, Sec. "Benchmark problems"), with 2:1 balance and
 // hanging-node constraints. docs/refinement.md.
 //   box-mesh --size 0.01,0.005 --cells 40,20 -o coarse.h5
-//   refine-by-indicator coarse.h5 solid.h5 -o fluid.h5 --levels 4 --indicator-threshold 0.99
+//   refine-by-indicator coarse.h5 solid.h5 -o fluid.h5 --levels 4 --refine-threshold 0.99
 #include <cmath>
 #include <sstream>
 
@@ -26,34 +26,36 @@ std::string num(double x, int digits = 4) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options opts("refine-by-indicator", "FLUID SOLID -o REFINED.h5 --levels N --indicator-threshold T [options]",
+  Options opts("refine-by-indicator", "FLUID SOLID -o REFINED.h5 --levels N --refine-threshold T [options]",
                "Refines a quadrilateral/hexahedral fluid mesh (box-mesh, or any conforming quad/hex mesh) where\n"
                "the solid does not cover it: the indicator of SOLID is transferred to the fluid nodes (volume\n"
                "transfer, docs/transfer.md), every cell with a node whose indicator is below T (the void, the\n"
                "fracture and its boundary) is split 1->4 (2D) / 1->8 (3D), the mesh is 2:1 balanced across faces\n"
                "and edges, and this repeats on the refined mesh N times. REFINED holds the refined mesh (regions\n"
                "and named boundaries carried over), its hanging-node constraints (/mesh/constraints), the point\n"
-               "field `indicator`, the cell field `level` and /results/refine/*.");
+               "field `coverage` (--indicator coverage) or `indicator` (T.1, --indicator dual), the cell field\n"
+               "`level` and /results/refine/*.");
   opts.positionals("FLUID SOLID", "the coarse fluid mesh and the solid mesh (.h5 or .msh)", 2, 2);
   opts.output(true);
   opts.option("levels", "N", "refinement levels below the coarse cells (required)");
-  opts.option("indicator-threshold", "T", "refine cells with a node whose indicator < T, 0 < T <= 1 (required; 0.99\n"
+  opts.option("refine-threshold", "T", "refine cells with a node whose indicator < T, 0 < T <= 1 (required; 0.99\n"
               "      catches every node whose support reaches into the void, 0.5 misses cells on the walls)");
   opts.option("solid-region", "NAME", "restrict the solid to a region");
   opts.option("indicator", "coverage|dual", "coverage: int_overlap phi_k / int phi_k in [0,1]; dual: T.1 of "
               "eq_indicator", "coverage");
+  opts.alias("indicator-threshold", "refine-threshold");
   opts.epilog("Choice of indicator and threshold, balance and constraints: docs/refinement.md.");
   return run_tool(argc, argv, opts, [&](Run& run) {
     // 1. Options.
     if (!opts.has("levels")) throw UsageError("need --levels N");
-    if (!opts.has("indicator-threshold")) throw UsageError("need --indicator-threshold T");
+    if (!opts.has("refine-threshold")) throw UsageError("need --refine-threshold T");
     IndicatorRefineOptions ro;
     const long levels = opts.get_int("levels");
     if (levels < 0 || levels > 20) throw UsageError("option '--levels': must lie in [0, 20], got " + std::to_string(levels));
     ro.levels = int(levels);
-    ro.threshold = opts.get_double("indicator-threshold");
+    ro.threshold = opts.get_double("refine-threshold");
     if (!(ro.threshold > 0 && ro.threshold <= 1))
-      throw UsageError("option '--indicator-threshold': must lie in (0, 1], got " + opts.get("indicator-threshold"));
+      throw UsageError("option '--refine-threshold': must lie in (0, 1], got " + opts.get("refine-threshold"));
     const std::string which = opts.get("indicator");
     if (which != "coverage" && which != "dual")
       throw UsageError("option '--indicator': expected coverage or dual, got '" + which + "'");
@@ -80,6 +82,9 @@ int main(int argc, char** argv) {
     // 4. Write the refined mesh, its fields and the report.
     OutputFile out(opts.output_path());
     write_mesh(out.h5(), res.mesh);
+    // `coverage` or, as in assemble-transfer, `indicator` = T.1; the coverage is also written as
+    // `indicator`, its old name, for one release (docs/hdf5-layout.md).
+    if (ro.indicator == RefineIndicator::Coverage) write_field(out.h5(), Field{"coverage", Location::Point, "1", res.indicator});
     write_field(out.h5(), Field{"indicator", Location::Point, "1", res.indicator});
     Field lev{"level", Location::Cell, "1", {}};
     lev.values.resize(Index(res.level.size()), 1);

@@ -8,7 +8,7 @@
 #include "io/output_file.hpp"
 #include "solid/contact_problem.hpp"
 #include "solid/mortar_pairs.hpp"
-#include "solid/solid_options.hpp"
+#include "app/solid_options.hpp"
 
 using namespace fracfsi;
 using namespace fracfsi::solid;

@@ -1,6 +1,7 @@
 // surf2solid: closed solid bodies of a fracture scene, checked and meshed with gmsh.
 //   surf2solid --scene benchmark2d -o solid.h5 --fluid-mesh channels.h5
 //   surf2solid --scene rough3 main.h5 upper.h5 lower.h5 -o solid.h5
+#include "app/scene_options.hpp"
 #include "app/tool.hpp"
 #include "io/output_file.hpp"
 #include "rough/surface_io.hpp"
@@ -28,7 +29,7 @@ int main(int argc, char** argv) {
     const double scale = opts.get_double("input-scale");
     std::vector<rough::FracturePair> fractures;
     for (const auto& spec : opts.inputs()) {
-      for (const auto& file : Options::split(spec, ',')) run.input(file);
+      for (const auto& file : split(spec, ',')) run.input(file);
       fractures.push_back(rough::read_fracture(spec, scale));
       for (const auto* h : {&fractures.back().upper, &fractures.back().lower})
         if (!h->note.empty()) run.decide("surface " + h->source, h->note);

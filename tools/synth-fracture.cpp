@@ -1,5 +1,6 @@
 // synth-fracture: a pair of synthetic rough fracture surfaces by spectral synthesis (Glover et al. 1998).
 //   synth-fracture --size 0.1,0.1 --grid 256,256 --fractal-dimension 2.5 --seed 7 -o fracture.h5
+#include "app/synth_options.hpp"
 #include "app/tool.hpp"
 #include "io/mesh_io.hpp"
 #include "io/operator_io.hpp"

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "base/error.hpp"
+#include "base/format.hpp"
 #include "base/parallel.hpp"
 
 namespace fracfsi {
@@ -26,6 +27,11 @@ void Options::option(const std::string& name, const std::string& metavar, const 
                      const std::string& default_value, bool repeatable) {
   if (!specs_.count(name)) order_.push_back(name);
   specs_[name] = Spec{metavar, help, default_value, false, repeatable};
+}
+
+void Options::alias(const std::string& old_name, const std::string& name) {
+  if (!specs_.count(name)) throw std::logic_error("alias --" + old_name + " of undeclared --" + name);
+  aliases_.emplace_back(old_name, name);
 }
 
 void Options::positionals(const std::string& metavar, const std::string& help, int min_count, int max_count) {
@@ -68,6 +74,12 @@ bool Options::parse(int argc, char** argv) {
       if (auto eq = name.find('='); eq != std::string::npos) {
         value = name.substr(eq + 1), name = name.substr(0, eq), inline_value = true;
       }
+      for (const auto& [old_name, new_name] : aliases_)
+        if (name == old_name && !specs_.count(name)) {
+          std::cerr << tool_ << ": --" << old_name << " is deprecated, use --" << new_name << "\n";
+          name = new_name;
+          break;
+        }
       auto it = specs_.find(name);
       if (it == specs_.end()) throw UsageError("unknown option '--" + name + "'");
       if (it->second.is_flag) {
@@ -105,6 +117,18 @@ bool Options::parse(int argc, char** argv) {
   return true;
 }
 
+std::string Options::canonical(const std::string& name) const {
+  if (specs_.count(name)) return name;
+  for (const auto& [old_name, new_name] : aliases_)
+    if (old_name == name) return new_name;
+  return name;
+}
+
+bool Options::repeatable(const std::string& name) const {
+  const auto it = specs_.find(canonical(name));
+  return it != specs_.end() && it->second.repeatable;
+}
+
 bool Options::has(const std::string& name) const { return values_.count(name) > 0; }
 
 std::string Options::get(const std::string& name) const {
@@ -121,14 +145,6 @@ std::vector<std::string> Options::get_all(const std::string& name) const {
   return d.empty() ? std::vector<std::string>{} : std::vector<std::string>{d};
 }
 
-double Options::to_double(const std::string& option, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
-    throw UsageError("option '--" + option + "': expected a finite number, got '" + text + "'");
-  return v;
-}
-
 double Options::get_double(const std::string& name) const { return to_double(name, get(name)); }
 
 long Options::get_int(const std::string& name) const {
@@ -137,15 +153,6 @@ long Options::get_int(const std::string& name) const {
   const long v = std::strtol(t.c_str(), &end, 10);
   if (t.empty() || end != t.c_str() + t.size()) throw UsageError("option '--" + name + "': expected an integer, got '" + t + "'");
   return v;
-}
-
-std::vector<std::string> Options::split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string part;
-  while (std::getline(ss, part, sep)) out.push_back(part);
-  if (!s.empty() && s.back() == sep) out.push_back("");
-  return out;
 }
 
 std::vector<double> Options::get_numbers(const std::string& name, int expect) const {
@@ -157,18 +164,12 @@ std::vector<double> Options::get_numbers(const std::string& name, int expect) co
   return out;
 }
 
-std::pair<std::string, std::string> Options::name_value(const std::string& option, const std::string& value) {
-  auto eq = value.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw UsageError("option '--" + option + "': expected NAME=VALUE, got '" + value + "'");
-  return {value.substr(0, eq), value.substr(eq + 1)};
-}
-
-std::pair<std::string, std::vector<double>> Options::name_numbers(const std::string& option, const std::string& value) {
-  auto [name, rest] = name_value(option, value);
-  std::vector<double> v;
-  for (const auto& p : split(rest, ',')) v.push_back(to_double(option, p));
-  return {name, v};
+std::string default_text(double v) {
+  std::string s = format_number(v, 6);
+  for (const char* pad : {"e-0", "e+0"})
+    if (auto at = s.find(pad); at != std::string::npos) s.erase(at + 2, 1);
+  if (auto at = s.find("e+"); at != std::string::npos) s.erase(at + 1, 1);
+  return s;
 }
 
 std::string Options::help_text() const {
@@ -186,6 +187,10 @@ std::string Options::help_text() const {
     o << "\n";
   }
   if (!epilog_.empty()) o << "\n" << epilog_ << "\n";
+  if (!aliases_.empty()) {
+    o << "\nDeprecated names (still accepted for one release, with a notice on stderr):\n";
+    for (const auto& [old_name, new_name] : aliases_) o << "  --" << old_name << " -> --" << new_name << "\n";
+  }
   if (have_petsc())
     o << "\nPETSc options (-ksp_type, -pc_type, -ksp_monitor, -log_view, ...) follow the tool's own options\n"
          "(or `--`) and go to PETSc's options database; they act on --linear-solver petsc. Under\n"

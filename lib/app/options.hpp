@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "base/parse.hpp"  // split, to_double, name_value, name_numbers
+
 namespace fracfsi {
 
 class Options {
@@ -20,11 +22,18 @@ class Options {
               const std::string& default_value = "", bool repeatable = false);
   void positionals(const std::string& metavar, const std::string& help, int min_count, int max_count);
   void output(bool required);        // -o / --output FILE
+  // An old name of option `name`, kept for one release (docs/cli.md, "Vocabulary"): accepted as
+  // `name`, with the one-line notice "TOOL: --OLD is deprecated, use --NAME" on stderr; --help lists
+  // it under "Deprecated names" only.
+  void alias(const std::string& old_name, const std::string& name);
   void epilog(const std::string& text) { epilog_ = text; }
 
   // Returns false if --help or --version was handled (already printed); throws UsageError.
   bool parse(int argc, char** argv);
 
+  // The declared name of `name` (itself, or the new name of an old alias); its repeatability.
+  std::string canonical(const std::string& name) const;
+  bool repeatable(const std::string& name) const;
   bool has(const std::string& name) const;          // given on the command line (or flag set)
   std::string get(const std::string& name) const;   // value or default
   std::vector<std::string> get_all(const std::string& name) const;
@@ -40,12 +49,6 @@ class Options {
   const std::string& command_line() const { return command_; }
   std::string help_text() const;
 
-  // Parsing helpers shared by tools: "NAME=1,2,3" -> ("NAME", {1,2,3}).
-  static std::pair<std::string, std::vector<double>> name_numbers(const std::string& option, const std::string& value);
-  static std::pair<std::string, std::string> name_value(const std::string& option, const std::string& value);
-  static double to_double(const std::string& option, const std::string& text);
-  static std::vector<std::string> split(const std::string& s, char sep);
-
  private:
   struct Spec {
     std::string metavar, help, default_value;
@@ -54,11 +57,16 @@ class Options {
   std::string tool_, synopsis_, purpose_, epilog_, command_;
   std::vector<std::string> order_;
   std::map<std::string, Spec> specs_;
+  std::vector<std::pair<std::string, std::string>> aliases_;  // (old, new) in declaration order
   std::map<std::string, std::vector<std::string>> values_;
   std::vector<std::string> inputs_;
   std::string pos_metavar_, pos_help_;
   int pos_min_ = 0, pos_max_ = 0;
   bool output_required_ = false, has_output_ = false;
 };
+
+// A default value for --help from the parameter struct's own default: %g without exponent padding
+// (1e-4 -> "0.0001", 1e-9 -> "1e-9"), so that each default is written once.
+std::string default_text(double v);
 
 }  // namespace fracfsi

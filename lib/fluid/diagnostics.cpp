@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "base/error.hpp"
-#include "app/options.hpp"
+#include "base/parse.hpp"
 #include "fe/assembly.hpp"
 #include "fe/geometry.hpp"
 #include "fe/lagrange.hpp"
@@ -58,7 +58,7 @@ double boundary_flow_rate(const Mesh& mesh, const Eigen::MatrixXd& v, const std:
 }
 
 FluxPlane parse_flux_plane(const std::string& option, const std::string& value, int dim) {
-  auto [name, nums] = Options::name_numbers(option, value);
+  auto [name, nums] = name_numbers(option, value);
   if (int(nums.size()) != 2 * dim)
     throw UsageError("option '--" + option + "': expected NAME=POINT,NORMAL with " + std::to_string(2 * dim) +
                      " numbers in " + std::to_string(dim) + "D, got '" + value + "'");

@@ -1,5 +1,8 @@
 #include "fluid/fluid_output.hpp"
 
+#include <cmath>
+
+#include "base/format.hpp"
 #include "fluid/boundary_data.hpp"
 #include "io/mesh_io.hpp"
 #include "io/operator_io.hpp"
@@ -69,6 +72,39 @@ void write_fluid_output(h5::File& f, const FluidSolver& s, const FluidRunLog& lo
 void write_solid_force(h5::File& f, const FluidSolver& s) {
   write_mesh(f, *s.coupling()->in.solid);
   write_field(f, point_field("fluid_force", s.solid_nodal_force(), "N"));
+}
+
+FluidInitialState read_fluid_initial_state(const h5::File& f, const Mesh& fluid) {
+  FluidInitialState st;
+  st.velocity = read_field(f, "velocity", fluid).values.leftCols(fluid.dim);
+  if (has_field(f, "velocity_old")) st.velocity_old = read_field(f, "velocity_old", fluid).values.leftCols(fluid.dim);
+  if (has_field(f, "pressure")) st.pressure = read_field(f, "pressure", fluid).values.col(0);
+  if (f.exists("/results/time")) st.time = f.read_double("/results/time").at(0);
+  if (f.exists("/results/time_step")) st.time_step = f.read_double("/results/time_step").at(0);
+  return st;
+}
+
+std::vector<std::pair<std::string, std::string>> start_fluid(FluidSolver& s, const FluidInitialState& init) {
+  const FluidParameters& prm = s.parameters();
+  const Eigen::VectorXd* p = init.pressure.size() ? &init.pressure : nullptr;
+  if (prm.scheme == TimeScheme::Steady) {
+    if (init.velocity.size()) s.set_initial(init.velocity, nullptr, p);
+    return {};
+  }
+  std::vector<std::pair<std::string, std::string>> decisions;
+  const bool history = init.velocity_old.size() > 0;
+  const double dt = prm.time_step;
+  if (history && init.time_step > 0 && std::abs(init.time_step - dt) > 1e-12 * dt)
+    decisions.emplace_back("BDF2 history", "the initial state used dt = " + format_number(init.time_step, 4) +
+                                               ", this run " + format_number(dt, 4) +
+                                               ": the history is used with the constant-step formula");
+  const Eigen::MatrixXd v0 =
+      init.velocity.size() ? init.velocity : Eigen::MatrixXd::Zero(s.mesh().num_points(), s.dim());
+  s.set_initial(v0, history ? &init.velocity_old : nullptr, p, init.time);
+  decisions.emplace_back("time integration", std::string(history ? "BDF2 from the given history"
+                                                                 : "BDF1 first step, then BDF2") +
+                                                 ", dt = " + format_number(dt, 4));
+  return decisions;
 }
 
 }  // namespace fracfsi

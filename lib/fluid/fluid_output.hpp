@@ -44,4 +44,18 @@ void write_fluid_output(h5::File& f, const FluidSolver& s, const FluidRunLog& lo
 // Writes the solid mesh with the point field `fluid_force` (B^T lambda, N) into f.
 void write_solid_force(h5::File& f, const FluidSolver& s);
 
+// A state to start from (solve-fluid --initial): an earlier output on the same fluid mesh.
+struct FluidInitialState {
+  Eigen::MatrixXd velocity;      // n x dim
+  Eigen::MatrixXd velocity_old;  // BDF2 history (empty: none)
+  Eigen::VectorXd pressure;      // (empty: none)
+  double time = 0;               // /results/time
+  double time_step = 0;          // /results/time_step of the run that wrote it (0: none)
+};
+// Fields velocity, [velocity_old], [pressure] and /results/time[_step] of `f` on `fluid`.
+FluidInitialState read_fluid_initial_state(const h5::File& f, const Mesh& fluid);
+// Starts `s` from `init`: a steady solve takes its velocity and pressure as the first iterate, a
+// transient run also the history and time. Returns the decisions taken (BDF2 history, time integration).
+std::vector<std::pair<std::string, std::string>> start_fluid(FluidSolver& s, const FluidInitialState& init);
+
 }  // namespace fracfsi

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "fluid/diagnostics.hpp"
+
 namespace fracfsi {
 
 // Space-time data: f(x, t).
@@ -46,12 +48,35 @@ struct FluidParameters {
   double linear_tolerance = 1e-8;      // iterative solvers: relative residual
   int quadrature_order = 3;
   bool viscous_reconstruction = false;  // consistent r_M via projected grad v, lagged (ns_element.hpp)
-  // Fictitious domain: on cells whose nodes are all coupled, tau_M includes the reaction of a relative
-  // penalty 1e-4 (Brinkman-consistent), so that PSPG moves no mass through the solid (fluid_solver.cpp).
-  // With --coupling multiplier or penalty; the augmented coupling's Uzawa iteration stagnates with it.
+  // Fictitious domain (--solid-stabilization reaction): on cells whose nodes are all coupled, tau_M
+  // includes the reaction kappa_k / (rho m_k) of the relative penalty solid_reaction_penalty
+  // (Brinkman-consistent), so that PSPG moves no mass through the solid (fluid_solver.cpp). With
+  // --coupling multiplier or penalty; the augmented coupling's Uzawa iteration stagnates with it.
   bool solid_reaction = false;
+  double solid_reaction_penalty = 1e-4;  // --solid-reaction-penalty: relative, like CouplingParameters'
+  // InputError naming the flag of the first parameter out of range.
+  void check() const;
 };
 
 enum class CouplingKind { Augmented, Penalty, Multiplier };
+const char* coupling_kind_name(CouplingKind k);  // "augmented", "penalty", "multiplier"
+
+// The fictitious-domain coupling to an immersed solid (eq_coupling_weak, eq_indicator; fsi_coupling.hpp).
+struct CouplingParameters {
+  CouplingKind kind = CouplingKind::Augmented;
+  // eps of the penalty P_f = eps^-1 I M_f: kappa_k = (mu int|grad phi_k|^2 + rho/dt int phi_k) / eps.
+  double relative_penalty = 1e-4;
+  double threshold = 0.1;  // eq_indicator t: the fluid nodes with T_fsi 1 > t are coupled
+  // InputError naming the flag (--relative-penalty, --coupling-threshold) of a value out of range.
+  void check() const;
+};
+
+// Everything solve-fluid and fsi-step ask of the fluid (app/fluid_options.hpp fills it from options).
+struct FluidSetup {
+  FluidParameters prm;
+  FluidBoundaryConditions bc;
+  std::vector<FluxPlane> planes;  // flow rates to report
+  CouplingParameters coupling;
+};
 
 }  // namespace fracfsi

@@ -18,9 +18,6 @@
 
 namespace fracfsi {
 
-// Relative penalty whose reaction enters tau_M on cells inside the solid (assemble()).
-constexpr double kSolidReactionEps = 1e-4;
-
 namespace {
 
 std::string fmt(double v) { return format_number(v); }
@@ -29,8 +26,19 @@ double inf_norm(const Vector& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0
 
 }  // namespace
 
-FluidSolver::FluidSolver(const Mesh& mesh, FluidParameters prm, FluidBoundaryConditions bc)
-    : mesh_(mesh), prm_(std::move(prm)), bc_(std::move(bc)), dim_(mesh.dim) {}
+void FluidParameters::check() const {
+  if (!(density > 0) || !std::isfinite(density)) throw InputError("--density must be a positive number");
+  if (!(viscosity > 0) || !std::isfinite(viscosity))
+    throw InputError("--viscosity must be a positive number (dynamic viscosity, Pa s)");
+  if (scheme == TimeScheme::BDF2 && !(time_step > 0 && std::isfinite(time_step)))
+    throw InputError("--time-step must be a positive number");
+  if (!(solid_reaction_penalty > 0) || !std::isfinite(solid_reaction_penalty))
+    throw InputError("--solid-reaction-penalty must be a positive number");
+}
+
+FluidSolver::FluidSolver(const Mesh& mesh, FluidParameters prm, FluidBoundaryConditions bc,
+                         CouplingParameters coupling)
+    : mesh_(mesh), prm_(std::move(prm)), bc_(std::move(bc)), coupling_prm_(coupling), dim_(mesh.dim) {}
 
 void FluidSolver::set_coupling(FsiCouplingInput in) { coupling_input_ = std::move(in); }
 
@@ -38,11 +46,7 @@ void FluidSolver::set_coupling(FsiCouplingInput in) { coupling_input_ = std::mov
 // 1. Setup: dofs, pattern, boundary data, coupling, constraints.
 void FluidSolver::setup() {
   if (dim_ != 2 && dim_ != 3) throw InputError("fluid mesh must be 2D or 3D");
-  if (!(prm_.density > 0) || !std::isfinite(prm_.density)) throw InputError("--density must be a positive number");
-  if (!(prm_.viscosity > 0) || !std::isfinite(prm_.viscosity))
-    throw InputError("--viscosity must be a positive number (dynamic viscosity, Pa s)");
-  if (prm_.scheme == TimeScheme::BDF2 && !(prm_.time_step > 0 && std::isfinite(prm_.time_step)))
-    throw InputError("--time-step must be a positive number");
+  prm_.check();
   const int c = components();
   ndofs_ = mesh_.num_points() * c;
   AssemblyOptions ao;
@@ -104,19 +108,19 @@ void FluidSolver::setup() {
     mass_diag_ = M * Eigen::VectorXd::Ones(M.cols());
     coupling_ = std::make_unique<FsiCoupling>();
     coupling_->in = *coupling_input_;
+    coupling_->prm = coupling_prm_;
     const double dt = prm_.scheme == TimeScheme::BDF2 ? prm_.time_step : 0.0;
     coupling_->setup(mesh_, prm_.density, prm_.viscosity, dt, viscous_diag_, mass_diag_);
-    const char* kinds[] = {"augmented", "penalty", "multiplier"};
-    decide("fsi coupling", std::string(kinds[int(coupling_->in.kind)]) + " on " +
+    decide("fsi coupling", std::string(coupling_kind_name(coupling_prm_.kind)) + " on " +
                                std::to_string(coupling_->nodes.size()) + " of " + std::to_string(mesh_.num_points()) +
-                               " fluid nodes with T_fsi 1 > " + fmt(coupling_->in.threshold) + " (eq_indicator)");
-    if (coupling_->in.kind != CouplingKind::Multiplier)
-      decide("fsi penalty", "eps = " + fmt(coupling_->in.penalty) +
+                               " fluid nodes with T_fsi 1 > " + fmt(coupling_prm_.threshold) + " (eq_indicator)");
+    if (coupling_prm_.kind != CouplingKind::Multiplier)
+      decide("fsi penalty", "eps = " + fmt(coupling_prm_.relative_penalty) +
                                 " relative to each node's viscous + inertial diagonal, mu int|grad phi_k|^2 + rho/dt int "
                                 "phi_k (docs/fluid.md)");
     if (prm_.solid_reaction)
       decide("fsi stabilisation", "tau_M of cells whose nodes are all coupled includes the reaction kappa_k / (rho m_k) "
-                                  "of a relative penalty 1e-4 (Brinkman-consistent), so that PSPG carries no Darcy flux "
+                                  "of a relative penalty " + fmt(prm_.solid_reaction_penalty) + " (Brinkman-consistent), so that PSPG carries no Darcy flux "
                                   "(tau_M / rho) grad p through the solid (--solid-stabilization reaction)");
     if (coupling_->nodes.empty())
       decide("fsi overlap", "no fluid node passes the indicator: the solid does not constrain the flow");
@@ -138,6 +142,11 @@ void FluidSolver::setup() {
     const auto masters = constraints_.node_masters(mesh_.num_points(), c);
     pattern_ = sparsity_pattern(mesh_.num_points(), c, local_sets_, &masters);
   }
+  std::string chosen;  // the kind --linear-solver auto resolves to (and a check of the kind)
+  make_fluid_linear_solver(prm_.linear_solver, dim_, long(mesh_.num_points()), {}, &chosen);
+  decide("linear solver", chosen + (prm_.linear_solver == "auto" ? " (auto: " + std::to_string(mesh_.num_points()) +
+                                                                       " nodes, " + std::to_string(dim_) + "D)"
+                                                                 : ""));
   setup_done_ = true;
 }
 
@@ -180,7 +189,7 @@ void FluidSolver::build_constraints(double t) {
       constraints_.add_line(dof, std::move(e), 0.0);
     }
   // Multiplier coupling: v_k = g_k on the indicated nodes (row C with Dhat diagonal).
-  if (coupling_ && coupling_->in.kind == CouplingKind::Multiplier)
+  if (coupling_ && coupling_prm_.kind == CouplingKind::Multiplier)
     for (size_t r = 0; r < coupling_->nodes.size(); ++r) {
       const Index k = coupling_->nodes[r];
       for (int i = 0; i < d; ++i)
@@ -232,7 +241,7 @@ void FluidSolver::assemble(const Vector& x, bool matrix, bool picard, bool with_
       s.reaction = 0;
       if (prm_.solid_reaction && coupling_ && !coupling_->nodes.empty()) {
         // --solid-stabilization reaction: on a cell whose nodes are all tied to the solid, the reaction
-        // kappa_k / (rho m_k) of a relative penalty kSolidReactionEps enters tau_M (Brinkman-consistent),
+        // kappa_k / (rho m_k) of the relative penalty --solid-reaction-penalty enters tau_M (Brinkman-consistent),
         // so that PSPG's (tau_M / rho) grad q . grad p moves no mass through the solid (with the
         // fluid's tau_M it carries a Darcy-like flux through coarse solid cells, from the inlet side
         // to the outlet side, that doubled the 2D benchmark's outlet flow rate).
@@ -241,7 +250,7 @@ void FluidSolver::assemble(const Vector& x, bool matrix, bool picard, bool with_
           const Index k = ev.node(a);
           if (coupling_->index_of[size_t(k)] < 0 || !(mass_diag_[k] > 0)) sigma = -1;
           else sigma += (prm_.viscosity * viscous_diag_[k] + (dt_ > 0 ? prm_.density / dt_ : 0.0) * mass_diag_[k]) /
-                        (kSolidReactionEps * prm_.density * mass_diag_[k]) / nn;
+                        (prm_.solid_reaction_penalty * prm_.density * mass_diag_[k]) / nn;
         }
         if (sigma > 0) s.reaction = sigma;
       }
@@ -255,17 +264,17 @@ void FluidSolver::assemble(const Vector& x, bool matrix, bool picard, bool with_
   if (distributed_) mpi_sum(R.data(), size_t(R.size()));
   R -= neumann_;
   // Penalty P_f = eps^-1 I M_f (lumped) and the Uzawa multiplier (eq_coupling_weak).
-  if (with_coupling && coupling_ && coupling_->in.kind != CouplingKind::Multiplier)
+  if (with_coupling && coupling_ && coupling_prm_.kind != CouplingKind::Multiplier)
     for (size_t r = 0; r < coupling_->nodes.size(); ++r) {
       const Index k = coupling_->nodes[r];
-      const double kap = coupling_->kappa[Index(r)];
+      const double kappa = coupling_->kappa[Index(r)];
       for (int i = 0; i < d; ++i) {
         const Index dof = k * c + i;
-        R[dof] += kap * (x[dof] - coupling_->target(Index(r), i)) + coupling_->uzawa(Index(r), i);
+        R[dof] += kappa * (x[dof] - coupling_->target(Index(r), i)) + coupling_->uzawa(Index(r), i);
         if (matrix && distributed_ && partition_.node_part[size_t(k)] == mpi_rank())
-          constraints_.add_condensed_element_matrix(*J, {dof}, Eigen::MatrixXd::Constant(1, 1, kap));
+          constraints_.add_condensed_element_matrix(*J, {dof}, Eigen::MatrixXd::Constant(1, 1, kappa));
         else if (matrix && !distributed_)
-          J->coeffRef(int(dof), int(dof)) += kap;
+          J->coeffRef(int(dof), int(dof)) += kappa;
       }
     }
 }
@@ -415,10 +424,10 @@ NonlinearReport FluidSolver::newton() {
     newton_loop(rep);
     if (!coupling_ || coupling_->nodes.empty()) break;
     rep.constraint_violation = coupling_->violation(velocity());
-    if (coupling_->in.kind != CouplingKind::Augmented || rep.constraint_violation <= 1e-9) break;
+    if (coupling_prm_.kind != CouplingKind::Augmented || rep.constraint_violation <= 1e-9) break;
     if (round == max_rounds)
       throw SolverError("augmented coupling: " + std::to_string(max_rounds) + " Uzawa updates left a velocity mismatch of " +
-                        fmt(rep.constraint_violation) + " on the solid; --penalty " + fmt(coupling_->in.penalty) +
+                        fmt(rep.constraint_violation) + " on the solid; --relative-penalty " + fmt(coupling_prm_.relative_penalty) +
                         " is too large (use 1e-4 or smaller)");
     // Uzawa: Lambda += eps^-1 I M_f (v - g)
     const Eigen::MatrixXd v = velocity();
@@ -440,8 +449,8 @@ std::string FluidSolver::diagnose_stagnation() const {
   if (re > 2 && prm_.scheme == TimeScheme::Steady)
     return s + ": convection-dominated steady flow, refine the mesh (cell Reynolds number above ~50 rarely converges), "
                "try --picard 5 or time stepping (--time-step, --steps)";
-  if (coupling_ && coupling_->in.kind != CouplingKind::Multiplier && coupling_->in.penalty < 1e-10)
-    return s + "; the coupling penalty (--penalty " + fmt(coupling_->in.penalty) +
+  if (coupling_ && coupling_prm_.kind != CouplingKind::Multiplier && coupling_prm_.relative_penalty < 1e-10)
+    return s + "; the coupling penalty (--relative-penalty " + fmt(coupling_prm_.relative_penalty) +
            ") may be at the round-off limit: try --coupling multiplier";
   return s + "; check the boundary conditions and the mesh quality";
 }

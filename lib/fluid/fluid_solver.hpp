@@ -4,7 +4,7 @@
 // (rows F and C of eq_discrete_system; fsi_coupling.hpp).
 //
 // Rhythm of a deal.II tutorial program:
-//   FluidSolver s(mesh, parameters, conditions);
+//   FluidSolver s(mesh, parameters, conditions, coupling_parameters);
 //   s.set_coupling(...);            // optional
 //   s.setup();                      // dofs, sparsity pattern, Neumann data, constraints
 //   s.solve_steady();  or  s.set_initial(...); for (...) s.advance();
@@ -46,7 +46,8 @@ struct NonlinearReport {
 
 class FluidSolver {
  public:
-  FluidSolver(const Mesh& mesh, FluidParameters prm, FluidBoundaryConditions bc);
+  // `coupling`: how an immersed solid given by set_coupling is coupled (eq_coupling_weak, eq_indicator).
+  FluidSolver(const Mesh& mesh, FluidParameters prm, FluidBoundaryConditions bc, CouplingParameters coupling = {});
 
   // Immersed solid (fictitious domain); before setup().
   void set_coupling(FsiCouplingInput in);
@@ -99,6 +100,7 @@ class FluidSolver {
   const Mesh& mesh_;
   FluidParameters prm_;
   FluidBoundaryConditions bc_;
+  CouplingParameters coupling_prm_;
   int dim_ = 0;
   Index ndofs_ = 0;
   SparseMatrix pattern_;           // distributed_: this rank's cells, constraints eliminated per element

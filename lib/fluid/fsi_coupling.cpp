@@ -7,6 +7,18 @@
 
 namespace fracfsi {
 
+const char* coupling_kind_name(CouplingKind k) {
+  const char* names[] = {"augmented", "penalty", "multiplier"};
+  return names[int(k)];
+}
+
+void CouplingParameters::check() const {
+  if (!(threshold < 1) || !std::isfinite(threshold))
+    throw InputError("--coupling-threshold must be a number < 1 (eq_indicator compares T 1 > t)");
+  if (!(relative_penalty > 0) || !std::isfinite(relative_penalty))
+    throw InputError("--relative-penalty must be a positive number");
+}
+
 void FsiCoupling::setup(const Mesh& fluid, double rho, double mu, double dt, const Eigen::VectorXd& viscous_diag,
                         const Eigen::VectorXd& mass_diag) {
   dim = fluid.dim;
@@ -22,9 +34,7 @@ void FsiCoupling::setup(const Mesh& fluid, double rho, double mu, double dt, con
   if (D.rows() != nf || D.cols() != nf)
     throw InputError("transfer operator D is " + std::to_string(D.rows()) + " x " + std::to_string(D.cols()) +
                      ", expected " + std::to_string(nf) + " x " + std::to_string(nf));
-  if (!(in.threshold < 1) || !std::isfinite(in.threshold))
-    throw InputError("--indicator-threshold must be a number < 1 (eq_indicator compares T 1 > t)");
-  if (!(in.penalty > 0) || !std::isfinite(in.penalty)) throw InputError("--penalty must be a positive number");
+  prm.check();
   Eigen::MatrixXd u = in.solid_velocity;
   if (u.size() == 0) u = Eigen::MatrixXd::Zero(ns, dim);
   if (u.rows() != ns || u.cols() < dim) throw InputError("solid velocity has the wrong shape");
@@ -37,7 +47,7 @@ void FsiCoupling::setup(const Mesh& fluid, double rho, double mu, double dt, con
   for (Index k = 0; k < nf; ++k) {
     const double dk = D.coeff(k, k);
     if (dk > 0) t_one[k] = b1[k] / dk;
-    if (t_one[k] > in.threshold && b1[k] > 0) {
+    if (t_one[k] > prm.threshold && b1[k] > 0) {
       index_of[size_t(k)] = Index(nodes.size());
       nodes.push_back(k);
     }
@@ -52,7 +62,7 @@ void FsiCoupling::setup(const Mesh& fluid, double rho, double mu, double dt, con
     const Index k = nodes[size_t(r)];
     dhat[r] = b1[k];
     target.row(r) = bu.row(k) / b1[k];
-    kappa[r] = (mu * viscous_diag[k] + inertial * mass_diag[k]) / in.penalty;
+    kappa[r] = (mu * viscous_diag[k] + inertial * mass_diag[k]) / prm.relative_penalty;
   }
 }
 
@@ -113,6 +123,22 @@ std::map<std::string, Eigen::Vector3d> FsiCoupling::region_forces(const Eigen::M
     ++ri;
   }
   return out;
+}
+
+TransferOperator assemble_fsi_transfer(const Mesh& solid, const Mesh& fluid, const std::vector<std::string>& regions) {
+  TransferOptions to;
+  if (regions.size() <= 1) {
+    if (regions.size() == 1) to.src_region = regions[0];
+    return assemble_volume_transfer(solid, fluid, to);
+  }
+  TransferOperator t;
+  for (const auto& r : regions) {
+    to.src_region = r;
+    TransferOperator op = assemble_volume_transfer(solid, fluid, to);
+    if (t.B.size() == 0) t = std::move(op);
+    else t.B += op.B;
+  }
+  return t;
 }
 
 }  // namespace fracfsi

@@ -35,19 +35,17 @@ struct FsiCouplingInput {
   TransferOperator transfer;                          // B, D: fluid nodes x solid nodes
   Eigen::MatrixXd solid_velocity;                     // n_solid x dim (empty: at rest)
   std::map<std::string, std::vector<Index>> regions;  // solid regions for the force report (empty: whole solid)
-  CouplingKind kind = CouplingKind::Augmented;
-  double penalty = 1e-4;    // relative eps
-  double threshold = 0.1;   // eq_indicator t
 };
 
 struct FsiCoupling {
   FsiCouplingInput in;
+  CouplingParameters prm;               // kind, relative penalty eps, indicator threshold t
   int dim = 0;
   Eigen::VectorXd t_one;                // (T_fsi 1)_k for every fluid node
   std::vector<Index> nodes;             // indicated fluid nodes
   Eigen::VectorXd dhat;                 // (B 1)_k per indicated node
   Eigen::MatrixXd target;               // g_k per indicated node (x dim)
-  Eigen::VectorXd kappa;                // absolute penalty per indicated node
+  Eigen::VectorXd kappa;                // absolute penalty kappa_k = (mu K_kk + rho/dt m_k) / eps per indicated node
   Eigen::MatrixXd uzawa;                // Lambda_k, nodal force (augmented)
   std::vector<Index> index_of;          // fluid node -> row in nodes, or -1
 
@@ -63,5 +61,10 @@ struct FsiCoupling {
   // Total force per solid region (nodes shared by regions split evenly).
   std::map<std::string, Eigen::Vector3d> region_forces(const Eigen::MatrixXd& solid_nodal_force) const;
 };
+
+// T_fsi of the solid's `regions` (the whole solid when empty) onto `fluid`, assembled on the fly
+// (dual multipliers, exact intersections; transfer.hpp): B is additive over disjoint regions, D is
+// the fluid's.
+TransferOperator assemble_fsi_transfer(const Mesh& solid, const Mesh& fluid, const std::vector<std::string>& regions);
 
 }  // namespace fracfsi

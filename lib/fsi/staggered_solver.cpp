@@ -40,7 +40,7 @@ void StaggeredSolver::setup() {
   } else {
     fluid_.prm.scheme = TimeScheme::Steady;
   }
-  // "time", "solid", "contact" and "flow" are the tool's decisions (fsi/model_decisions.hpp).
+  // "time", "solid", "contact" and "flow" are the tool's decisions (app/model_decisions.hpp).
   if (!prm_.fluid) decisions.emplace_back("fluid", "none: dry contact, no fluid force");
 }
 
@@ -67,9 +67,6 @@ void StaggeredSolver::solve_fluid() {
   deformed_.points.leftCols(d) += state_.displacement;
   FsiCouplingInput in;
   in.solid = &deformed_;
-  in.kind = fluid_.coupling;
-  in.penalty = fluid_.penalty;
-  in.threshold = fluid_.threshold;
   for (const auto& [r, cells] : deformed_.regions) in.regions[r] = cells;
   // The fluid box follows the solid's extent (scenes whose solid fills the box: the loaded faces move,
   // and no fluid layer opens between them and the box): each axis mapped affinely onto the deformed
@@ -90,7 +87,7 @@ void StaggeredSolver::solve_fluid() {
   in.transfer = assemble_volume_transfer(deformed_, fluid_mesh_, TransferOptions{});
   if (prm_.time_step > 0) in.solid_velocity = (state_.displacement - u_start_) / prm_.time_step;
   fluid_solver_.reset();  // it refers to fluid_mesh_
-  auto solver = std::make_unique<FluidSolver>(fluid_mesh_, fluid_.prm, fluid_.bc);
+  auto solver = std::make_unique<FluidSolver>(fluid_mesh_, fluid_.prm, fluid_.bc, fluid_.coupling);
   solver->set_coupling(std::move(in));
   solver->setup();
   // Start from the last iterate (steady) or from the step's history (BDF2).

@@ -20,13 +20,13 @@
 #include <string>
 #include <vector>
 
-#include "fluid/fluid_options.hpp"
 #include "fluid/fluid_output.hpp"
+#include "fluid/fluid_problem.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "fsi/fsi_state.hpp"
 #include "io/h5file.hpp"
 #include "solid/contact_problem.hpp"
-#include "solid/solid_options.hpp"
+#include "solid/solid_setup.hpp"
 
 namespace fracfsi {
 
@@ -80,7 +80,7 @@ class StaggeredSolver {
   const FsiState& state() const { return state_; }
   const FluidSetup& fluid_setup() const { return fluid_; }
   const solid::SolidSetup& solid_setup() const { return solid_; }
-  // What setup() modelled beyond the tool's decisions (fsi/model_decisions.hpp), for Run::decide.
+  // What setup() modelled beyond the tool's decisions (app/model_decisions.hpp), for Run::decide.
   std::vector<std::pair<std::string, std::string>> decisions;
 
  private:

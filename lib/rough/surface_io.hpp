@@ -5,15 +5,11 @@
 
 #include <string>
 
-#include "app/options.hpp"
 #include "io/h5file.hpp"
 #include "rough/heightfield.hpp"
 #include "rough/spectral.hpp"
 
 namespace fracfsi::rough {
-
-// --size, --grid, --fractal-dimension, ... of synth-fracture; UsageError naming the option.
-SynthParams synth_params_from_options(const Options& o);
 
 // Mesh, fields, results and the /surface attribute group.
 void write_surface_pair(h5::File& f, const SynthParams& p, const SurfacePairGrid& g, const PairStats& st);

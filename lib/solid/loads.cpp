@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "base/error.hpp"
-#include "app/options.hpp"
+#include "base/parse.hpp"
 #include "fe/assembly.hpp"
 #include "io/h5file.hpp"
 #include "io/mesh_io.hpp"
@@ -13,7 +13,7 @@ namespace fracfsi::solid {
 namespace {
 
 std::vector<std::string> components(const std::string& option, const std::string& rest, int dim, const char* what) {
-  auto parts = Options::split(rest, ',');
+  auto parts = split(rest, ',');
   if (int(parts.size()) != dim)
     throw UsageError("option '--" + option + "': expected NAME=" + what + " with " + std::to_string(dim) +
                      " components, got '" + rest + "'");
@@ -23,24 +23,24 @@ std::vector<std::string> components(const std::string& option, const std::string
 }  // namespace
 
 DisplacementSpec parse_displacement(const std::string& option, const std::string& text, int dim) {
-  auto [name, rest] = Options::name_value(option, text);
+  auto [name, rest] = name_value(option, text);
   DisplacementSpec s;
   s.boundary = name;
   const auto parts = components(option, rest, dim, dim == 2 ? "UX,UY" : "UX,UY,UZ");
   for (int c = 0; c < dim; ++c) {
     if (parts[c] == "free") continue;
-    s.value[c] = Options::to_double(option, parts[c]);
+    s.value[c] = to_double(option, parts[c]);
     s.fixed[c] = true;
   }
   return s;
 }
 
 TractionSpec parse_traction(const std::string& option, const std::string& text, int dim) {
-  auto [name, rest] = Options::name_value(option, text);
+  auto [name, rest] = name_value(option, text);
   TractionSpec s;
   s.boundary = name;
   const auto parts = components(option, rest, dim, dim == 2 ? "TX,TY" : "TX,TY,TZ");
-  for (int c = 0; c < dim; ++c) s.traction[c] = Options::to_double(option, parts[c]);
+  for (int c = 0; c < dim; ++c) s.traction[c] = to_double(option, parts[c]);
   return s;
 }
 

@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "app/options.hpp"
 #include "io/h5file.hpp"
 #include "mesh/mesh.hpp"
 #include "rough/surface_io.hpp"
@@ -31,11 +30,6 @@ struct SceneRequest {
   bool origin_given = false;
   bool verbose = false;                   // gmsh's own log on the terminal
 };
-
-// Declares surf2solid's scene options (with their defaults as documented) on `o`.
-void declare_scene_options(Options& o);
-// Reads them, applying the scene's defaults; UsageError naming the option.
-SceneRequest scene_request_from_options(const Options& o);
 
 struct SceneNumber {
   std::string name;

@@ -33,15 +33,13 @@ FdResult run(int n, double a, double b, CouplingKind kind, double eps = 1e-4, do
   in.solid = &solid;
   in.transfer = assemble_volume_transfer(solid, fluid, {});
   in.regions = solid.regions;
-  in.kind = kind;
-  in.penalty = eps;
   FluidParameters prm;
   prm.density = rho;
   prm.viscosity = mu;
   FluidBoundaryConditions bc;
   bc.no_slip = {"bottom", "top"};
   bc.pressure = {{"left", 1.0}, {"right", 0.0}};
-  FluidSolver s(fluid, prm, bc);
+  FluidSolver s(fluid, prm, bc, {kind, eps});
   s.set_coupling(in);
   s.setup();
   const NonlinearReport rep = s.solve_steady();

@@ -19,9 +19,9 @@
 #include <vector>
 
 #include "app/options.hpp"
-#include "fluid/fluid_options.hpp"
+#include "app/fluid_options.hpp"
 #include "mesh/mesh.hpp"
-#include "solid/solid_options.hpp"
+#include "app/solid_options.hpp"
 
 namespace fracfsi {
 

@@ -1,4 +1,4 @@
-#include "fluid/fluid_options.hpp"
+#include "app/fluid_options.hpp"
 
 #include "base/error.hpp"
 #include "fluid/block_ilu_gmres.hpp"
@@ -10,7 +10,7 @@ namespace fracfsi {
 std::vector<std::string> name_list(const Options& o, const std::string& option) {
   std::vector<std::string> out;
   for (const auto& v : o.get_all(option))
-    for (const auto& n : Options::split(v, ','))
+    for (const auto& n : split(v, ','))
       if (!n.empty()) out.push_back(n);
   return out;
 }
@@ -25,25 +25,40 @@ void declare_fluid_options(Options& o, const std::string& prefix) {
            true);
   o.option("pressure", "NAME=P", "traction -p n on NAME (Pa); e.g. --pressure left=1 --pressure right=0", "", true);
   o.option("flux-plane", "NAME=POINT,NORMAL", "report the flow rate through a plane, e.g. mid=0.5,0,1,0", "", true);
-  o.option("coupling", "KIND", "augmented (penalty + Uzawa multiplier), penalty, multiplier (exact)", "augmented");
-  o.option("penalty", "EPS", "relative penalty eps: kappa_k = (mu int|grad phi_k|^2 + rho/dt int phi_k) / eps",
-           "1e-4");
-  o.option("indicator-threshold", "T", "fluid nodes with T_fsi 1 > T are coupled (eq_indicator)", "0.1");
+  const FluidParameters fp;
+  const CouplingParameters cp;
+  o.option("coupling", "KIND", "augmented (penalty + Uzawa multiplier), penalty, multiplier (exact)",
+           coupling_kind_name(cp.kind));
+  o.option("relative-penalty", "EPS", "relative penalty eps of the coupling: kappa_k = (mu int|grad phi_k|^2 + "
+           "rho/dt int phi_k) / eps", default_text(cp.relative_penalty));
+  o.option("coupling-threshold", "T", "fluid nodes with T_fsi 1 > T are coupled (eq_indicator)",
+           default_text(cp.threshold));
   o.option("solid-stabilization", "KIND",
            "fictitious domain, cells inside the solid: fluid (the fluid's tau_M) or reaction (tau_M with the "
-           "penalty's reaction: no PSPG mass flux through the solid; with --coupling multiplier or penalty)",
-           "fluid");
+           "reaction kappa_k / (rho m_k) of --solid-reaction-penalty: no PSPG mass flux through the solid; with "
+           "--coupling multiplier or penalty)", "fluid");
+  o.option("solid-reaction-penalty", "EPS", "relative penalty whose reaction enters tau_M under "
+           "--solid-stabilization reaction (like --relative-penalty, but only in the stabilisation)",
+           default_text(fp.solid_reaction_penalty));
   o.flag("stokes", "drop the convection term (Stokes flow)");
-  o.option("picard", "N", "Picard iterations before Newton", "0");
+  o.option(prefix + "picard", "N", "Picard iterations before Newton", std::to_string(fp.picard_iterations));
   o.option(prefix + "tolerance", "TOL", "fluid nonlinear solve: residual reduction relative to the first residual",
-           "1e-9");
-  o.option(prefix + "max-iterations", "N", "fluid nonlinear iterations per solve (per Uzawa round)", "50");
-  o.option("linear-solver", "KIND", std::string("auto (umfpack in 2D and up to 100000 nodes in 3D, gmres-bilu0 "
-           "above), umfpack, gmres-bilu0, bicgstab, gmres") +
+           default_text(fp.tolerance));
+  o.option(prefix + "max-iterations", "N", "fluid nonlinear iterations per solve (per Uzawa round)",
+           std::to_string(fp.max_iterations));
+  o.option(prefix + "linear-solver", "KIND", std::string("auto (umfpack in 2D and up to 100000 nodes in 3D, "
+           "gmres-bilu0 above), umfpack, gmres-bilu0, bicgstab, gmres") +
            (have_petsc_solver() ? ", petsc (KSP, MPI-distributed; PETSc options after the tool's own)" : ""),
-           "auto");
-  o.option("linear-tolerance", "TOL", "iterative linear solvers: relative residual", "1e-8");
-  o.option("quadrature-order", "N", "polynomial degree integrated exactly", "3");
+           fp.linear_solver);
+  o.option(prefix + "linear-tolerance", "TOL", "iterative linear solvers: relative residual",
+           default_text(fp.linear_tolerance));
+  o.option(prefix + "quadrature-order", "N", "polynomial degree integrated exactly", std::to_string(fp.quadrature_order));
+  // Old names (docs/cli.md, "Vocabulary").
+  o.alias("penalty", "relative-penalty");
+  o.alias("indicator-threshold", "coupling-threshold");
+  if (!prefix.empty())
+    for (const char* knob : {"picard", "linear-solver", "linear-tolerance", "quadrature-order"})
+      o.alias(knob, prefix + knob);
 }
 
 FluidSetup fluid_setup_from_options(const Options& o, const Mesh& fluid, const std::string& source,
@@ -57,14 +72,14 @@ FluidSetup fluid_setup_from_options(const Options& o, const Mesh& fluid, const s
   if (solid_stab != "fluid" && solid_stab != "reaction")
     throw UsageError("option '--solid-stabilization': expected fluid or reaction, got '" + solid_stab + "'");
   prm.solid_reaction = solid_stab == "reaction";
-  prm.picard_iterations = int(o.get_int("picard"));
+  prm.solid_reaction_penalty = o.get_double("solid-reaction-penalty");
+  prm.picard_iterations = int(o.get_int(prefix + "picard"));
   prm.tolerance = o.get_double(prefix + "tolerance");
   prm.max_iterations = int(o.get_int(prefix + "max-iterations"));
-  prm.linear_solver = o.get("linear-solver");
-  prm.linear_tolerance = o.get_double("linear-tolerance");
-  prm.quadrature_order = int(o.get_int("quadrature-order"));
-  if (!(prm.density > 0)) throw UsageError("option '--density': must be positive");
-  if (!(prm.viscosity > 0)) throw UsageError("option '--viscosity': must be positive (dynamic viscosity, Pa s)");
+  prm.linear_solver = o.get(prefix + "linear-solver");
+  prm.linear_tolerance = o.get_double(prefix + "linear-tolerance");
+  prm.quadrature_order = int(o.get_int(prefix + "quadrature-order"));
+  prm.check();
   if (prm.max_iterations < 1) throw UsageError("option '--" + prefix + "max-iterations': must be >= 1");
   make_fluid_linear_solver(prm.linear_solver, 2, 0, {});  // validates the kind (UsageError)
 
@@ -72,17 +87,17 @@ FluidSetup fluid_setup_from_options(const Options& o, const Mesh& fluid, const s
   bc.no_slip = name_list(o, "no-slip");
   bc.free_slip = name_list(o, "free-slip");
   for (const auto& v : o.get_all("pressure")) {
-    auto [n, p] = Options::name_numbers("pressure", v);
+    auto [n, p] = name_numbers("pressure", v);
     if (p.size() != 1) throw UsageError("option '--pressure': expected NAME=P, got '" + v + "'");
     bc.pressure[n] = p[0];
   }
   for (const auto& v : o.get_all("parabolic-inflow")) {
-    auto [n, p] = Options::name_numbers("parabolic-inflow", v);
+    auto [n, p] = name_numbers("parabolic-inflow", v);
     if (p.size() != 1) throw UsageError("option '--parabolic-inflow': expected NAME=UMAX, got '" + v + "'");
     bc.parabolic_inflow[n] = p[0];
   }
   for (const auto& v : o.get_all("velocity")) {
-    auto [n, u] = Options::name_numbers("velocity", v);
+    auto [n, u] = name_numbers("velocity", v);
     if (int(u.size()) != fluid.dim)
       throw UsageError("option '--velocity': expected NAME=" + std::string(fluid.dim == 2 ? "UX,UY" : "UX,UY,UZ") +
                        ", got '" + v + "'");
@@ -98,12 +113,12 @@ FluidSetup fluid_setup_from_options(const Options& o, const Mesh& fluid, const s
   const std::string kind = o.get("coupling");
   if (kind != "augmented" && kind != "penalty" && kind != "multiplier")
     throw UsageError("option '--coupling': expected augmented, penalty or multiplier, got '" + kind + "'");
-  s.coupling = kind == "augmented" ? CouplingKind::Augmented
-               : kind == "penalty" ? CouplingKind::Penalty
-                                   : CouplingKind::Multiplier;
-  s.penalty = o.get_double("penalty");
-  s.threshold = o.get_double("indicator-threshold");
-  if (!(s.penalty > 0)) throw UsageError("option '--penalty': must be positive (relative eps, docs/fluid.md)");
+  s.coupling.kind = kind == "augmented" ? CouplingKind::Augmented
+                    : kind == "penalty" ? CouplingKind::Penalty
+                                        : CouplingKind::Multiplier;
+  s.coupling.relative_penalty = o.get_double("relative-penalty");
+  s.coupling.threshold = o.get_double("coupling-threshold");
+  s.coupling.check();
   return s;
 }
 

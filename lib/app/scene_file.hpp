@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "app/options.hpp"
+
 namespace fracfsi {
 
 bool scene_files_supported();
@@ -20,7 +22,7 @@ std::vector<std::pair<std::string, std::string>> scene_fsi_step_options(const st
 // argv with the scene's options first (fsi-step --scene FILE): options given on the command line win
 // (a scalar option given there is not taken from the scene; repeatable ones, e.g. --displace, come
 // after the scene's, so that the command line's win on shared nodes and names; --stokes replaces the
-// scene's --flow, --rigid its --model-solid). `repeatable` names the repeatable options.
-std::vector<std::string> expand_scene_arguments(int argc, char** argv, const std::vector<std::string>& repeatable);
+// scene's --flow, --rigid its --model-solid). Old option names count as their new ones (opts' aliases).
+std::vector<std::string> expand_scene_arguments(int argc, char** argv, const Options& opts);
 
 }  // namespace fracfsi

@@ -1,4 +1,4 @@
-#include "solid/solid_options.hpp"
+#include "app/solid_options.hpp"
 
 #include "base/error.hpp"
 #include "la/petsc_solver.hpp"
@@ -13,11 +13,12 @@ void declare_solid_options(Options& o, const std::string& prefix) {
   o.option("traction", "NAME=TX,TY[,TZ]", "traction vector (Pa) on a boundary", "", true);
   o.option("contact", "MORTAR:NONMORTAR", "contact pair of boundaries; the non-mortar side carries the "
            "multiplier and is projected onto the mortar side", "", true);
-  o.option("search-distance", "D", "how far (m) the projection looks along the normals; -1: half the body size", "-1");
+  o.option(prefix + "search-distance", "D", "how far (m) the projection looks along the normals; -1: half the body size", "-1");
   o.option(prefix + "max-iterations", "N", "semismooth Newton steps before giving up", "50");
   o.option(prefix + "linear-solver", "KIND", std::string("solver of the SPD steps: cholmod, auto, umfpack, cg") +
            (have_petsc_solver() ? ", petsc (KSP, MPI-distributed; PETSc options after the tool's own)" : ""),
            "cholmod");
+  if (!prefix.empty()) o.alias("search-distance", prefix + "search-distance");
 }
 
 SolidSetup solid_setup_from_options(const Options& o, const Mesh& mesh, const std::string& source,
@@ -28,11 +29,11 @@ SolidSetup solid_setup_from_options(const Options& o, const Mesh& mesh, const st
   for (const char* key : {"young", "poisson"})
     for (const std::string& v : o.get_all(key)) {
       if (v.find('=') == std::string::npos) {
-        (std::string(key) == "young" ? fallback.young : fallback.poisson) = Options::to_double(key, v);
+        (std::string(key) == "young" ? fallback.young : fallback.poisson) = to_double(key, v);
         continue;
       }
-      const auto [region, text] = Options::name_value(key, v);
-      (std::string(key) == "young" ? young : poisson).emplace_back(region, Options::to_double(key, text));
+      const auto [region, text] = name_value(key, v);
+      (std::string(key) == "young" ? young : poisson).emplace_back(region, to_double(key, text));
     }
   SolidSetup s{MaterialMap(mesh, fallback), {}, {}, -1, {}};
   for (const auto& [region, E] : young) s.materials.set_young(mesh, region, E, source);
@@ -41,7 +42,7 @@ SolidSetup solid_setup_from_options(const Options& o, const Mesh& mesh, const st
   for (const auto& v : o.get_all("displace")) s.loads.displace.push_back(parse_displacement("displace", v, mesh.dim));
   for (const auto& v : o.get_all("traction")) s.loads.traction.push_back(parse_traction("traction", v, mesh.dim));
   for (const auto& v : o.get_all("contact")) s.pairs.push_back(parse_contact_pair(v));
-  s.search_distance = o.get_double("search-distance");
+  s.search_distance = o.get_double(prefix + "search-distance");
   s.newton.max_iterations = int(o.get_int(prefix + "max-iterations"));
   s.newton.linear_solver = o.get(prefix + "linear-solver");
   if (s.newton.max_iterations < 1) throw UsageError("option '--" + prefix + "max-iterations': must be >= 1");

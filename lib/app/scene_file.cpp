@@ -1,8 +1,9 @@
-#include "fsi/scene_file.hpp"
+#include "app/scene_file.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <iostream>
 #include <set>
 #include <stdexcept>
 
@@ -126,14 +127,23 @@ std::vector<std::pair<std::string, std::string>> scene_fsi_step_options(const st
       {"materials.solid", "young", "young"},          {"materials.solid", "poisson", "poisson"},
       {"materials.fluid", "density", "density"},      {"materials.fluid", "viscosity", "viscosity"},
       {"fluid", "model", "flow"},                     {"fluid", "stokes_below", "stokes-below"},
-      {"fluid", "linear_solver", "linear-solver"},    {"solid", "model", "model-solid"},
+      {"fluid", "linear_solver", "fluid-linear-solver"}, {"solid", "model", "model-solid"},
       {"solid", "rigid_below", "rigid-below"},        {"contact", "model", "model-contact"},
-      {"contact", "search_distance", "search-distance"}, {"coupling", "kind", "coupling"},
-      {"coupling", "penalty", "penalty"},             {"coupling", "indicator_threshold", "indicator-threshold"},
-      {"coupling", "solid_stabilization", "solid-stabilization"}, {"coupling", "tolerance", "tolerance"},
+      {"contact", "search_distance", "contact-search-distance"}, {"coupling", "kind", "coupling"},
+      {"coupling", "relative_penalty", "relative-penalty"}, {"coupling", "threshold", "coupling-threshold"},
+      {"coupling", "solid_stabilization", "solid-stabilization"},
+      {"coupling", "solid_reaction_penalty", "solid-reaction-penalty"}, {"coupling", "tolerance", "tolerance"},
       {"coupling", "max_iterations", "max-iterations"}, {"load", "time_step", "time-step"}};
   for (const auto& s : scalars)
     if (const auto* v = r.find(s[0], s[1])) o.emplace_back(s[2], r.scalar(*v, std::string(s[0]) + " " + s[1]));
+  // Old keys, kept for one release (docs/scene-file.md): (section, old key, new key, option).
+  const char* old_keys[][4] = {{"coupling", "penalty", "relative_penalty", "relative-penalty"},
+                               {"coupling", "indicator_threshold", "threshold", "coupling-threshold"}};
+  for (const auto& k : old_keys)
+    if (const auto* v = r.find(k[0], k[1])) {
+      std::cerr << "fsi-step: " << path << ": [" << k[0] << "] " << k[1] << " is deprecated, use " << k[2] << "\n";
+      o.emplace_back(k[3], r.scalar(*v, std::string(k[0]) + " " + k[1]));
+    }
   const toml::value* w = r.find("fluid", "channel_width");
   if (!w) w = r.find("geometry", "aperture");
   if (w) o.emplace_back("channel-width", number_text(r.number(*w, "geometry aperture")));
@@ -151,7 +161,7 @@ std::vector<std::pair<std::string, std::string>> scene_fsi_step_options(const st
 
 #endif
 
-std::vector<std::string> expand_scene_arguments(int argc, char** argv, const std::vector<std::string>& repeatable) {
+std::vector<std::string> expand_scene_arguments(int argc, char** argv, const Options& opts) {
   std::vector<std::string> args(argv, argv + argc);
   std::string scene, load_text;
   double load = 0;
@@ -160,7 +170,7 @@ std::vector<std::string> expand_scene_arguments(int argc, char** argv, const std
     const std::string& a = args[i];
     if (a.rfind("--", 0) != 0) continue;
     const auto eq = a.find('=');
-    const std::string name = a.substr(2, eq == std::string::npos ? std::string::npos : eq - 2);
+    const std::string name = opts.canonical(a.substr(2, eq == std::string::npos ? std::string::npos : eq - 2));
     given.insert(name);
     const bool inline_value = eq != std::string::npos;
     const std::string value = inline_value ? a.substr(eq + 1) : (i + 1 < args.size() ? args[i + 1] : "");
@@ -179,7 +189,7 @@ std::vector<std::string> expand_scene_arguments(int argc, char** argv, const std
   }
   std::vector<std::string> out{args[0]};
   for (const auto& [name, value] : scene_fsi_step_options(scene, load)) {
-    const bool rep = std::find(repeatable.begin(), repeatable.end(), name) != repeatable.end();
+    const bool rep = opts.repeatable(name);
     if (!rep && given.count(name)) continue;
     if (name == "flow" && given.count("stokes")) continue;
     if (name == "model-solid" && given.count("rigid")) continue;

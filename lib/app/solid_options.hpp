@@ -9,20 +9,9 @@
 
 #include "app/options.hpp"
 #include "mesh/mesh.hpp"
-#include "solid/contact_constraints.hpp"
-#include "solid/loads.hpp"
-#include "solid/material.hpp"
-#include "solid/semismooth_newton.hpp"
+#include "solid/solid_setup.hpp"
 
 namespace fracfsi::solid {
-
-struct SolidSetup {
-  MaterialMap materials;
-  LoadCase loads;
-  std::vector<ContactPair> pairs;
-  double search_distance = -1;
-  NewtonOptions newton;
-};
 
 void declare_solid_options(Options& o, const std::string& prefix = "");
 // Reads them for `mesh` (read from `source`); UsageError naming the option, InputError naming an

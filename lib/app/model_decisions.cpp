@@ -1,4 +1,4 @@
-#include "fsi/model_decisions.hpp"
+#include "app/model_decisions.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
