@@ -40,7 +40,8 @@ COUPLING            ?= multiplier
 # reaction: tau_M inside the solid with the penalty's reaction, no PSPG mass flux through the solid
 SOLID_STABILIZATION ?= reaction
 PENALTY             ?= 1e-4
-INDICATOR_THRESHOLD ?= 0.1
+# INDICATOR_THRESHOLD: the old name of COUPLING_THRESHOLD, kept for one release
+COUPLING_THRESHOLD  ?= $(if $(INDICATOR_THRESHOLD),$(INDICATOR_THRESHOLD),0.1)
 LINEAR_SOLVER       ?= auto
 QUIET               ?= --quiet
 
@@ -49,7 +50,7 @@ SCENE_OPTS = --scene $(SCENE) --size $(SIZE_ARG) --aperture $(APERTURE) --inters
 FLUID_EXTRA ?=
 FLUID_OPTS = --density $(DENSITY) --viscosity $(VISCOSITY) --linear-solver $(LINEAR_SOLVER) \
              $(foreach p,$(FLUX_PLANES),--flux-plane $(p)) $(FLUID_EXTRA)
-FD_OPTS    = --coupling $(COUPLING) --solid-stabilization $(SOLID_STABILIZATION) --penalty $(PENALTY) --indicator-threshold $(INDICATOR_THRESHOLD) \
+FD_OPTS    = --coupling $(COUPLING) --solid-stabilization $(SOLID_STABILIZATION) --relative-penalty $(PENALTY) --coupling-threshold $(COUPLING_THRESHOLD) \
              --pressure left=$(P_IN) --pressure right=$(P_OUT) --no-slip $(FD_NO_SLIP)
 BF_OPTS    = --pressure inlet=$(P_IN) --pressure outlet=$(P_OUT) --no-slip $(BF_NO_SLIP)
 
@@ -73,7 +74,7 @@ $(OUT)/coarse.h5: | $(OUT)/.dir
 	$(BIN)/box-mesh --size $(SIZE_ARG) --cells $(COARSE_CELLS) $(QUIET) -o $@
 
 $(OUT)/fluid.h5: $(OUT)/coarse.h5 $(OUT)/solid.h5
-	$(BIN)/refine-by-indicator $^ --levels $(LEVELS) --indicator-threshold $(REFINE_THRESHOLD) \
+	$(BIN)/refine-by-indicator $^ --levels $(LEVELS) --refine-threshold $(REFINE_THRESHOLD) \
 	  --indicator $(INDICATOR) $(QUIET) -o $@
 
 $(OUT)/transfer.h5: $(OUT)/solid.h5 $(OUT)/fluid.h5
@@ -113,7 +114,7 @@ $(OUT)/conv/%/coarse.h5: | $(OUT)/.dir
 	mkdir -p $(@D)
 	$(BIN)/box-mesh --size $(SIZE_ARG) --cells $(call conv_cells,$*) $(QUIET) -o $@
 $(OUT)/conv/%/fluid.h5: $(OUT)/conv/%/coarse.h5 $(OUT)/solid.h5
-	$(BIN)/refine-by-indicator $^ --levels $(call conv_levels,$*) --indicator-threshold $(REFINE_THRESHOLD) \
+	$(BIN)/refine-by-indicator $^ --levels $(call conv_levels,$*) --refine-threshold $(REFINE_THRESHOLD) \
 	  --indicator $(INDICATOR) $(QUIET) -o $@
 $(OUT)/conv/%/transfer.h5: $(OUT)/solid.h5 $(OUT)/conv/%/fluid.h5
 	$(MPIRUN) $(BIN)/assemble-transfer $^ $(QUIET) -o $@
@@ -125,7 +126,7 @@ $(OUT)/conv/%/fd.h5: $(OUT)/conv/%/fluid.h5 $(OUT)/solid.h5 $(OUT)/conv/%/transf
 $(OUT)/summary.json: $(SRC)/scripts/compare_benchmark.py $(OUT)/solid.h5 $(OUT)/channels.h5 $(OUT)/fluid.h5 \
                      $(OUT)/transfer.h5 $(OUT)/fd.h5 $(OUT)/bf.h5 $(OUT)/fd_on_channels.h5 $(BF_COARSE) $(CONV_FILES)
 	$(PYTHON) $(SRC)/scripts/compare_benchmark.py --scene $(SCENE) --dir $(OUT) --size $(SIZE) \
-	  --notes "coupling=$(COUPLING) solid_stabilization=$(SOLID_STABILIZATION) penalty=$(PENALTY) indicator_threshold=$(INDICATOR_THRESHOLD) refine_threshold=$(REFINE_THRESHOLD) coarse=$(COARSE_CELLS) levels=$(LEVELS) h_fluid=$(H_FLUID) rho=$(DENSITY) mu=$(VISCOSITY) p_in=$(P_IN) p_out=$(P_OUT)" \
+	  --notes "coupling=$(COUPLING) solid_stabilization=$(SOLID_STABILIZATION) penalty=$(PENALTY) coupling_threshold=$(COUPLING_THRESHOLD) refine_threshold=$(REFINE_THRESHOLD) coarse=$(COARSE_CELLS) levels=$(LEVELS) h_fluid=$(H_FLUID) rho=$(DENSITY) mu=$(VISCOSITY) p_in=$(P_IN) p_out=$(P_OUT)" \
 	  $(foreach f,$(CONV_FILES),--conv $(f)) -o $@
 
 $(OUT)/figures.stamp: $(SRC)/scripts/plot_benchmark.py $(OUT)/summary.json

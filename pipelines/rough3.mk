@@ -103,11 +103,11 @@ FLUID_BC = --pressure left=$(DP) --pressure right=0 --no-slip top,bottom,front,b
 # MPIRUN="mpirun -n 2" runs every step on 2 ranks with the PETSc solvers (docs/scale.md)
 MPIRUN ?=
 ifneq ($(strip $(MPIRUN)),)
-FLOW += --linear-solver petsc --contact-linear-solver petsc
+FLOW += --fluid-linear-solver petsc --contact-linear-solver petsc
 endif
 FSI = $(MPIRUN) $(BIN)/fsi-step --quiet $(SOLID_BC) $(CONTACT) $(FLUID_BC) $(FLOW) \
       --young $(YOUNG) --poisson $(POISSON) --density $(DENSITY) --viscosity $(VISCOSITY) \
-      --coupling $(COUPLING) --penalty $(PENALTY) --indicator-threshold $(THRESHOLD) \
+      --coupling $(COUPLING) --relative-penalty $(PENALTY) --coupling-threshold $(THRESHOLD) \
       --solid-stabilization $(SOLID_STABILIZATION) --fluid-follows-solid \
       --tolerance $(TOLERANCE) --max-iterations $(MAX_ITERATIONS)
 
@@ -135,7 +135,7 @@ $(OUT)/solid.h5: $(OUT)/fracture_main.h5 $(OUT)/fracture_upper.h5 $(OUT)/fractur
 $(OUT)/fluid_box.h5: | $(OUT)
 	$(BIN)/box-mesh --quiet --size $(BOX) --cells $(FLUID_CELLS) -o $@
 $(OUT)/fluid.h5: $(OUT)/fluid_box.h5 $(OUT)/solid.h5
-	$(BIN)/refine-by-indicator --quiet $^ --levels $(LEVELS) --indicator-threshold $(REFINE_THRESHOLD) -o $@
+	$(BIN)/refine-by-indicator --quiet $^ --levels $(LEVELS) --refine-threshold $(REFINE_THRESHOLD) -o $@
 
 # 4. Load steps: step 0 is the unloaded scene, step N starts from step N-1.
 $(OUT)/step_000.h5: $(OUT)/solid.h5 $(OUT)/fluid.h5

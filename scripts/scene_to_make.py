@@ -34,13 +34,16 @@ SCHEMA = {
     "contact": {"model": "str", "pairs": "list", "search_distance": "num"},
     "fluid": {"model": "str", "stokes_below": "num", "channel_width": "num", "no_slip": "list", "free_slip": "list",
               "pressure": "table", "velocity": "table", "linear_solver": "str"},
-    "coupling": {"kind": "str", "penalty": "num", "indicator_threshold": "num", "solid_stabilization": "str",
-                 "indicator": "str", "tolerance": "num", "max_iterations": "int"},
+    "coupling": {"kind": "str", "relative_penalty": "num", "threshold": "num", "solid_stabilization": "str",
+                 "solid_reaction_penalty": "num", "indicator": "str", "tolerance": "num", "max_iterations": "int",
+                 "penalty": "num", "indicator_threshold": "num"},  # the last two: old keys (OLD_KEYS)
     "load": {"steps": "int", "closure": "num", "time_step": "num", "displace": "table"},
     "resolution": {"h_fracture": "num", "h_far": "num", "h_fluid": "num", "fluid_cells": "nums", "levels": "int",
                    "refine_threshold": "num"},
     "make": None,  # the pipeline's own variables, passed through
 }
+# Old keys, kept for one release (docs/scene-file.md): (section, old, new); read as the new key.
+OLD_KEYS = [("coupling", "penalty", "relative_penalty"), ("coupling", "indicator_threshold", "threshold")]
 # Variables the pipelines assign with `=` (not `?=`): the scene's value needs an override.
 FORCED = {"SOLID_BC", "CONTACT", "FLUID_BC", "FD_NO_SLIP", "BF_NO_SLIP"}
 
@@ -128,6 +131,13 @@ def load(path):
     for p in scene.get("contact", {}).get("pairs", []):
         if p.count(":") != 1 or not all(p.split(":")):
             raise SceneError("%s: [contact] pairs: expected MORTAR:NONMORTAR, got '%s'" % (path, p))
+    for sec, old, new in OLD_KEYS:
+        t = scene.get(sec, {})
+        if old in t:
+            if new in t:
+                raise SceneError("%s: [%s] has both %s and its old name %s" % (path, sec, new, old))
+            sys.stderr.write("scene_to_make.py: %s: [%s] %s is deprecated, use %s\n" % (path, sec, old, new))
+            t[new] = t.pop(old)
     scene["scene"]["dim"] = dim
     return scene
 
@@ -195,7 +205,7 @@ def variables(scene, pipeline):
                         ("DENSITY", "materials.fluid.density"),
                         ("VISCOSITY", "materials.fluid.viscosity"),
                         ("COUPLING", "coupling.kind"),
-                        ("PENALTY", "coupling.penalty"),
+                        ("PENALTY", "coupling.relative_penalty"),
                         ("SOLID_STABILIZATION", "coupling.solid_stabilization")):
         put(var, dotted)
     if pipeline == "rough3":
@@ -213,7 +223,7 @@ def variables(scene, pipeline):
         put("CLOSURE", "load.closure")
         put("YOUNG", "materials.solid.young")
         put("POISSON", "materials.solid.poisson")
-        put("THRESHOLD", "coupling.indicator_threshold")
+        put("THRESHOLD", "coupling.threshold")
         put("TOLERANCE", "coupling.tolerance")
         put("MAX_ITERATIONS", "coupling.max_iterations")
         p = get(scene, "fluid.pressure", {})
@@ -245,7 +255,7 @@ def variables(scene, pipeline):
             v += [("ANGLE_UP", fmt(ang[0])), ("ANGLE_LOW", fmt(ang[1]))]
         put("H_FLUID", "resolution.h_fluid")
         put("COARSE_CELLS", "resolution.fluid_cells", csv)
-        put("INDICATOR_THRESHOLD", "coupling.indicator_threshold")
+        put("COUPLING_THRESHOLD", "coupling.threshold")
         put("INDICATOR", "coupling.indicator")
         put("LINEAR_SOLVER", "fluid.linear_solver")
         p = get(scene, "fluid.pressure", {})
@@ -283,11 +293,12 @@ def fsi_step_args(scene, load_value):
         a.append("--displace %s=%s" % (n, csv("free" if x == "free" else x * load_value for x in f)))
     for opt, key in (("--young", "materials.solid.young"), ("--poisson", "materials.solid.poisson"),
                      ("--density", "materials.fluid.density"), ("--viscosity", "materials.fluid.viscosity"),
-                     ("--coupling", "coupling.kind"), ("--penalty", "coupling.penalty"),
-                     ("--indicator-threshold", "coupling.indicator_threshold"),
+                     ("--coupling", "coupling.kind"), ("--relative-penalty", "coupling.relative_penalty"),
+                     ("--coupling-threshold", "coupling.threshold"),
                      ("--solid-stabilization", "coupling.solid_stabilization"),
+                     ("--solid-reaction-penalty", "coupling.solid_reaction_penalty"),
                      ("--tolerance", "coupling.tolerance"), ("--max-iterations", "coupling.max_iterations"),
-                     ("--time-step", "load.time_step"), ("--search-distance", "contact.search_distance")):
+                     ("--time-step", "load.time_step"), ("--contact-search-distance", "contact.search_distance")):
         x = get(scene, key)
         if x is not None:
             a.append("%s %s" % (opt, fmt(x)))

@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   opts.positionals("STATE_IN", "state file of the previous step, or the solid mesh on the first step", 1, 1);
   opts.output(true);
   opts.option("fluid-mesh", "FLUID.h5", "first step only: the fluid mesh (quadrilaterals/hexahedra, may be refined)");
-  opts.option("scene", "SCENE.toml", std::string("scene file (docs/scene-file.md): its materials, conditions, contact pairs, "
+  opts.option("scene-file", "SCENE.toml", std::string("scene file (docs/scene-file.md): its materials, conditions, contact pairs, "
               "models and the displacement of the step at --load; options given here override") +
               (scene_files_supported() ? "" : " (not in this build: no libtoml11-dev)"));
   opts.option("tolerance", "TOL", "coupling: relative step length to stop at", "1e-9");
@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
   opts.flag("dry", "no fluid solve (contact only, no fluid force)");
   opts.flag("fluid-follows-solid", "map the fluid box, axis by axis, onto the deformed solid's bounding box (scenes\n"
             "      whose solid fills the box: no fluid layer opens between a loaded face and the box)");
+  opts.alias("scene", "scene-file");  // surf2solid's --scene names a scene, this one reads a file
   solid::declare_solid_options(opts, "contact-");
   declare_solid_model_options(opts);
   declare_fluid_options(opts, "fluid-");
@@ -84,9 +85,9 @@ int main(int argc, char** argv) {
   for (auto& a : args) arg_ptrs.push_back(a.data());
   arg_ptrs.push_back(nullptr);
   return run_tool(int(args.size()), arg_ptrs.data(), opts, [&](Run& run) {
-    if (opts.has("scene")) {
-      run.input(opts.get("scene"));
-      run.log("scene " + opts.get("scene") + ": " + std::to_string(args.size() - std::size_t(argc)) +
+    if (opts.has("scene-file")) {
+      run.input(opts.get("scene-file"));
+      run.log("scene " + opts.get("scene-file") + ": " + std::to_string(args.size() - std::size_t(argc)) +
               " options taken from it (the command line's win)");
     }
     // 1. Read the state (or the first step's solid and fluid meshes).

@@ -155,7 +155,7 @@ std::vector<std::pair<std::string, std::string>> scene_fsi_step_options(const st
 bool scene_files_supported() { return false; }
 
 std::vector<std::pair<std::string, std::string>> scene_fsi_step_options(const std::string&, double) {
-  throw UsageError("option '--scene': this build has no TOML reader (install libtoml11-dev and rebuild; or take the "
+  throw UsageError("option '--scene-file': this build has no TOML reader (install libtoml11-dev and rebuild; or take the "
                    "scene through the pipelines, docs/scene-file.md)");
 }
 
@@ -174,7 +174,7 @@ std::vector<std::string> expand_scene_arguments(int argc, char** argv, const Opt
     given.insert(name);
     const bool inline_value = eq != std::string::npos;
     const std::string value = inline_value ? a.substr(eq + 1) : (i + 1 < args.size() ? args[i + 1] : "");
-    if (name == "scene") scene = value;
+    if (name == "scene-file") scene = value;
     if (name == "load") load_text = value;
   }
   if (scene.empty()) return args;

@@ -1,6 +1,6 @@
-// Scene files (TOML, docs/scene-file.md) for fsi-step --scene: the scene's materials, boundary
+// Scene files (TOML, docs/scene-file.md) for fsi-step --scene-file: the scene's materials, boundary
 // conditions, contact pairs, model choices and the displacement of one load step as fsi-step options.
-// Read with toml11 (Debian libtoml11-dev, header-only); without it the build has no --scene
+// Read with toml11 (Debian libtoml11-dev, header-only); without it the build has no --scene-file
 // (scene_files_supported() is false) and the scene reaches the tools through the pipelines'
 // variables (scripts/scene_to_make.py). scripts/scene_to_make.py --check validates the schema.
 #pragma once
@@ -19,7 +19,7 @@ bool scene_files_supported();
 // InputError naming the file and key for a missing file, bad TOML or a value of the wrong type.
 std::vector<std::pair<std::string, std::string>> scene_fsi_step_options(const std::string& path, double load);
 
-// argv with the scene's options first (fsi-step --scene FILE): options given on the command line win
+// argv with the scene's options first (fsi-step --scene-file FILE): options given on the command line win
 // (a scalar option given there is not taken from the scene; repeatable ones, e.g. --displace, come
 // after the scene's, so that the command line's win on shared nodes and names; --stokes replaces the
 // scene's --flow, --rigid its --model-solid). Old option names count as their new ones (opts' aliases).
