@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "base/format.hpp"
+#include "app/side_names.hpp"
 #include "app/tool.hpp"
 #include "io/mesh_io.hpp"
 #include "io/output_file.hpp"
@@ -49,7 +50,9 @@ int main(int argc, char** argv) {
   return run_tool(argc, argv, opts, [&](Run& run) {
     // 1. Read the two meshes.
     const std::string src_path = run.input(opts.inputs()[0]), dst_path = run.input(opts.inputs()[1]);
-    const Mesh src = read_mesh(src_path), dst = read_mesh(dst_path);
+    Mesh src = read_mesh(src_path), dst = read_mesh(dst_path);
+    add_axis_sides(src, opts);
+    add_axis_sides(dst, opts);
     const bool surface = opts.has("src-boundary") || opts.has("dst-boundary");
     if (surface && !(opts.has("src-boundary") && opts.has("dst-boundary")))
       throw UsageError("surface transfer needs both --src-boundary and --dst-boundary");

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "app/side_names.hpp"
 #include "app/tool.hpp"
 #include "app/model_decisions.hpp"
 #include "app/scene_file.hpp"
@@ -93,7 +94,9 @@ int main(int argc, char** argv) {
     // 1. Read the state (or the first step's solid and fluid meshes).
     const std::string in_path = run.input(opts.inputs().at(0));
     const std::string fluid_path = opts.has("fluid-mesh") ? run.input(opts.get("fluid-mesh")) : std::string();
-    const FsiState state = read_fsi_state(in_path, fluid_path);
+    FsiState state = read_fsi_state(in_path, fluid_path);
+    add_axis_sides(state.solid, opts);
+    add_axis_sides(state.fluid, opts);
     const int dim = state.solid.dim;
     // 2. The solid's and the fluid's problems, and the coupling.
     solid::SolidSetup solid = solid::solid_setup_from_options(opts, state.solid, in_path, "contact-");

@@ -3,6 +3,7 @@
 //   solve-contact blocks.msh --displace bottom=0,0 --displace top=free,-1e-4 --contact lower_top:upper_bottom -o out.h5
 #include <cstdio>
 
+#include "app/side_names.hpp"
 #include "app/tool.hpp"
 #include "io/mesh_io.hpp"
 #include "io/output_file.hpp"
@@ -41,7 +42,8 @@ int main(int argc, char** argv) {
   return run_tool(argc, argv, opts, [&](Run& run) {
     // 1. Read the mesh: the bodies are its connected parts.
     const std::string mesh_path = run.input(opts.inputs().at(0));
-    const Mesh mesh = read_mesh(mesh_path);
+    Mesh mesh = read_mesh(mesh_path);
+    add_axis_sides(mesh, opts);
     const int dim = mesh.dim;
     // 2. Materials, boundary conditions, loads and contact pairs.
     SolidSetup setup = solid_setup_from_options(opts, mesh, mesh_path);

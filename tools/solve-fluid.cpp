@@ -6,6 +6,7 @@
 #include "app/fluid_options.hpp"
 #include "app/fluid_run.hpp"
 #include "app/model_decisions.hpp"
+#include "app/side_names.hpp"
 #include "app/tool.hpp"
 #include "io/mesh_io.hpp"
 #include "io/output_file.hpp"
@@ -34,7 +35,8 @@ int main(int argc, char** argv) {
   return run_tool(argc, argv, opts, [&](Run& run) {
     // 1. The fluid mesh; material, boundary conditions, coupling, solver settings, time stepping.
     const std::string fluid_path = run.input(opts.inputs()[0]);
-    const Mesh fluid = read_mesh(fluid_path);
+    Mesh fluid = read_mesh(fluid_path);
+    add_axis_sides(fluid, opts);
     if (fluid.dim != 2 && fluid.dim != 3) throw InputError(fluid_path + ": mesh must be 2D or 3D");
     FluidSetup setup = fluid_setup_from_options(opts, fluid, fluid_path);
     fluid_time_stepping_from_options(opts, fluid.dim, setup.prm);

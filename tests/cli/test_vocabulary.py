@@ -182,6 +182,27 @@ class Vocabulary(unittest.TestCase):
         self.assertIn("refine-by-indicator: --indicator-threshold is deprecated, use --refine-threshold", r.stderr)
         self.assertIn("'--refine-threshold' given twice", r.stderr)
 
+    def test_axis_side_names(self):
+        """xmin..ymax name box-mesh's left/right/bottom/top sides: the same flow, the same flow rates."""
+        if not BIN or not os.path.isdir(BIN):
+            self.skipTest("FRACFSI_BIN is not set")
+        d = tempfile.mkdtemp(prefix="sides_", dir=TMP if os.path.isdir(TMP) else None)
+        box = os.path.join(d, "box.h5")
+        r = subprocess.run([os.path.join(BIN, "box-mesh"), "--size", "2,1", "--cells", "8,4", "-o", box, "--quiet"],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=60)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        q = {}
+        for label, names in (("old", ("bottom,top", "left", "right")), ("axis", ("ymin,ymax", "xmin", "xmax"))):
+            r = subprocess.run([os.path.join(BIN, "solve-fluid"), box, "-o", os.path.join(d, label + ".h5"),
+                                "--density", "1", "--viscosity", "1", "--stokes", "--no-slip", names[0],
+                                "--pressure", names[1] + "=1", "--pressure", names[2] + "=0", "--quiet"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=120)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            q[label] = dict(re.findall(r"Q\[(\w+)\] = ([-0-9.e+]+)", r.stdout))
+        self.assertEqual(q["axis"]["xmin"], q["old"]["left"])
+        self.assertEqual(q["axis"]["xmax"], q["old"]["right"])
+        self.assertNotEqual(float(q["old"]["right"]), 0.0)
+
 
 if __name__ == "__main__":
     unittest.main()
