@@ -93,6 +93,22 @@ def help_of(tool):
                           text=True, timeout=60)
 
 
+def run(tool, *args, timeout=120):
+    return subprocess.run([os.path.join(BIN, tool)] + [str(a) for a in args], stdout=subprocess.PIPE,
+                          stderr=subprocess.PIPE, text=True, timeout=timeout)
+
+
+def scratch_box(test, prefix, size, cells):
+    """A box-mesh in a fresh scratch directory: (directory, mesh path)."""
+    if not BIN or not os.path.isdir(BIN):
+        test.skipTest("FRACFSI_BIN is not set")
+    d = tempfile.mkdtemp(prefix=prefix, dir=TMP if os.path.isdir(TMP) else None)
+    box = os.path.join(d, "box.h5")
+    r = run("box-mesh", "--size", size, "--cells", cells, "-o", box, "--quiet")
+    test.assertEqual(r.returncode, 0, r.stderr)
+    return d, box
+
+
 def tools():
     return sorted(t for t in os.listdir(BIN) if os.access(os.path.join(BIN, t), os.X_OK)
                   and not os.path.isdir(os.path.join(BIN, t)))
@@ -157,13 +173,7 @@ class Vocabulary(unittest.TestCase):
         self.assertEqual(table_problems(rows), ["--density has two rows (two meanings)"])
 
     def test_an_old_name_works_with_a_notice(self):
-        if not BIN or not os.path.isdir(BIN):
-            self.skipTest("FRACFSI_BIN is not set")
-        d = tempfile.mkdtemp(prefix="vocabulary_", dir=TMP if os.path.isdir(TMP) else None)
-        box = os.path.join(d, "box.h5")
-        r = subprocess.run([os.path.join(BIN, "box-mesh"), "--size", "1,1", "--cells", "4,4", "-o", box, "--quiet"],
-                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=60)
-        self.assertEqual(r.returncode, 0, r.stderr)
+        d, box = scratch_box(self, "vocabulary_", "1,1", "4,4")
         runs = {}
         for label, opt in (("old", "--penalty"), ("new", "--relative-penalty")):
             out = os.path.join(d, label + ".h5")
@@ -184,13 +194,7 @@ class Vocabulary(unittest.TestCase):
 
     def test_axis_side_names(self):
         """xmin..ymax name box-mesh's left/right/bottom/top sides: the same flow, the same flow rates."""
-        if not BIN or not os.path.isdir(BIN):
-            self.skipTest("FRACFSI_BIN is not set")
-        d = tempfile.mkdtemp(prefix="sides_", dir=TMP if os.path.isdir(TMP) else None)
-        box = os.path.join(d, "box.h5")
-        r = subprocess.run([os.path.join(BIN, "box-mesh"), "--size", "2,1", "--cells", "8,4", "-o", box, "--quiet"],
-                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, timeout=60)
-        self.assertEqual(r.returncode, 0, r.stderr)
+        d, box = scratch_box(self, "sides_", "2,1", "8,4")
         q = {}
         for label, names in (("old", ("bottom,top", "left", "right")), ("axis", ("ymin,ymax", "xmin", "xmax"))):
             r = subprocess.run([os.path.join(BIN, "solve-fluid"), box, "-o", os.path.join(d, label + ".h5"),
