@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "app/fsi_run.hpp"
 #include "app/side_names.hpp"
 #include "app/tool.hpp"
 #include "app/model_decisions.hpp"
@@ -16,24 +17,6 @@
 #include "io/output_file.hpp"
 
 using namespace fracfsi;
-
-namespace {
-
-std::string vec_text(const Eigen::Vector3d& v, int dim) {
-  char buf[96];
-  if (dim == 2) std::snprintf(buf, sizeof buf, "(%.4g, %.4g)", v[0], v[1]);
-  else std::snprintf(buf, sizeof buf, "(%.4g, %.4g, %.4g)", v[0], v[1], v[2]);
-  return buf;
-}
-
-// STATE_OUT.h5 -> STATE_OUT.unconverged.h5: where a failed step keeps its last iterate.
-std::string unconverged_path(const std::string& out) {
-  const auto dot = out.find_last_of('.'), slash = out.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return out + ".unconverged.h5";
-  return out.substr(0, dot) + ".unconverged" + out.substr(dot);
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   Options opts("fsi-step", "STATE_IN.h5 -o STATE_OUT.h5 [--fluid-mesh FLUID.h5] [options]",
@@ -46,25 +29,7 @@ int main(int argc, char** argv) {
                "pressure), with sidecars STATE_OUT.xdmf (solid) and STATE_OUT_fluid.xdmf (fluid).");
   opts.positionals("STATE_IN", "state file of the previous step, or the solid mesh on the first step", 1, 1);
   opts.output(true);
-  opts.option("fluid-mesh", "FLUID.h5", "first step only: the fluid mesh (quadrilaterals/hexahedra, may be refined)");
-  opts.option("scene-file", "SCENE.toml", std::string("scene file (docs/scene-file.md): its materials, conditions, contact pairs, "
-              "models and the displacement of the step at --load; options given here override") +
-              (scene_files_supported() ? "" : " (not in this build: no libtoml11-dev)"));
-  opts.option("tolerance", "TOL", "coupling: relative step length to stop at", "1e-9");
-  opts.option("max-iterations", "N", "coupling iterations before the step fails (exit 1)", "20");
-  opts.option("load", "VALUE", "load parameter of this step, recorded for closure curves (e.g. the closure in m)", "0");
-  opts.option("relaxation", "aitken|none|OMEGA", "relaxation of the solid displacement between coupling iterations: "
-              "Aitken's dynamic factor in (0, 1], none (the paper's plain block Gauss-Seidel), or a fixed factor", "none");
-  opts.option("time-step", "DT", "one BDF2 step of DT s (solid velocity (u - u_n)/DT); default: quasi-static, steady");
-  opts.flag("rigid", "no solid solve: the solid keeps its displacement (a rigid immersed body); = --model-solid rigid");
-  opts.flag("dry", "no fluid solve (contact only, no fluid force)");
-  opts.flag("fluid-follows-solid", "map the fluid box, axis by axis, onto the deformed solid's bounding box (scenes\n"
-            "      whose solid fills the box: no fluid layer opens between a loaded face and the box)");
-  opts.alias("scene", "scene-file");  // surf2solid's --scene names a scene, this one reads a file
-  solid::declare_solid_options(opts, "contact-");
-  declare_solid_model_options(opts);
-  declare_fluid_options(opts, "fluid-");
-  declare_flow_model_options(opts);
+  declare_fsi_step_options(opts);
   opts.epilog("Solid and fluid options mean what they mean in solve-contact and solve-fluid; their solver limits are\n"
               "--contact-max-iterations, --fluid-tolerance, --fluid-max-iterations here. A step that does not converge\n"
               "exits 1 and keeps its last iterate in STATE_OUT.unconverged.h5. Model decisions (solid rigid or elastic,\n"
@@ -97,28 +62,10 @@ int main(int argc, char** argv) {
     FsiState state = read_fsi_state(in_path, fluid_path);
     add_axis_sides(state.solid, opts);
     add_axis_sides(state.fluid, opts);
-    const int dim = state.solid.dim;
-    // 2. The solid's and the fluid's problems, and the coupling.
+    // 2. The solid's and the fluid's problems, and the coupling iteration.
     solid::SolidSetup solid = solid::solid_setup_from_options(opts, state.solid, in_path, "contact-");
     FluidSetup fluid = fluid_setup_from_options(opts, state.fluid, fluid_path.empty() ? in_path : fluid_path, "fluid-");
-    StaggeredParameters prm;
-    prm.tolerance = opts.get_double("tolerance");
-    prm.max_iterations = int(opts.get_int("max-iterations"));
-    prm.load = opts.get_double("load");
-    prm.fluid = !opts.has("dry");
-    prm.fluid_follows_solid = opts.has("fluid-follows-solid");
-    if (opts.has("time-step")) prm.time_step = opts.get_double("time-step");
-    const std::string relax = opts.get("relaxation");
-    if (relax == "aitken") prm.relaxation = Relaxation::Aitken;
-    else if (relax == "none") prm.relaxation = Relaxation::None;
-    else {
-      prm.relaxation = Relaxation::Fixed;
-      prm.omega = to_double("relaxation", relax);
-      if (!(prm.omega > 0 && prm.omega <= 1)) throw UsageError("option '--relaxation': a fixed factor must lie in (0, 1]");
-    }
-    if (!(prm.tolerance > 0)) throw UsageError("option '--tolerance': must be positive");
-    if (prm.max_iterations < 1) throw UsageError("option '--max-iterations': must be >= 1");
-    if (opts.has("time-step") && !(prm.time_step > 0)) throw UsageError("option '--time-step': must be positive");
+    StaggeredParameters prm = staggered_parameters_from_options(opts);
     // 3. What the scene requires (docs/scene-file.md, "Model decisions"): each printed and recorded.
     const ReynoldsEstimate re =
         estimate_reynolds(state.fluid, fluid.prm, fluid.bc, channel_width_option(opts), &state.solid);
@@ -163,38 +110,8 @@ int main(int argc, char** argv) {
     write_result(out.h5(), "model/rigid_below", {opts.get_double("rigid-below")}, "1");
     write_result(out.h5(), "model/contact_pairs", {double(step.solid_setup().pairs.size())}, "1");
     out.commit(run.prov);
-    const auto& last = step.history().back();
-    if (!converged) {
-      // Diverging (the steps grew over the last iterations) or merely slow?
-      const auto& h = step.history();
-      const bool growing = h.size() >= 3 && h[h.size() - 1].step_solid > h[h.size() - 3].step_solid;
-      char buf[160];
-      std::snprintf(buf, sizeof buf, " (last relative steps: solid %.3g, fluid %.3g, relaxation %.3g)", last.step_solid,
-                    last.step_fluid, last.omega);
-      throw SolverError(std::string(growing ? "the coupling diverges: the solid's steps grow" : "the coupling did not converge") +
-                        " in " + std::to_string(prm.max_iterations) + " iterations" + buf +
-                        (growing ? "; the solid is too soft for the fluid force of this step (load it in smaller "
-                                   "steps, e.g. of pressure, or check its stiffness)" : "") +
-                        "; last iterate kept in " + out_path);
-    }
+    if (!converged) throw SolverError(coupling_failure(step.history(), prm.max_iterations, out_path));
     // 6. One line: iterations, flow, contact.
-    std::string s = "step " + std::to_string(step.state().step) + ": " + std::to_string(step.history().size()) +
-                    " coupling iterations";
-    for (const auto& [name, q] : step.fluid_summary().flow_rates)
-      if (name == "right" || name == "outlet") {
-        char buf[64];
-        std::snprintf(buf, sizeof buf, ", Q[%s] = %.4g", name.c_str(), q);
-        s += buf;
-      }
-    for (const PlaneStats& p : step.plane_stats()) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, ", %s: aperture %.4g m, contact %.3g", p.name.c_str(), p.mean_aperture,
-                    p.contact_fraction);
-      s += buf;
-    }
-    Eigen::Vector3d F = Eigen::Vector3d::Zero();
-    F.head(dim) = step.state().fluid_force.colwise().sum().transpose();
-    if (prm.fluid) s += ", fluid force " + vec_text(F, dim) + " N";
-    run.summary = s;
+    run.summary = fsi_step_summary(step, prm.fluid);
   });
 }

@@ -1,6 +1,7 @@
 #include "app/options.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
@@ -165,11 +166,20 @@ std::vector<double> Options::get_numbers(const std::string& name, int expect) co
 }
 
 std::string default_text(double v) {
-  std::string s = format_number(v, 6);
-  for (const char* pad : {"e-0", "e+0"})
-    if (auto at = s.find(pad); at != std::string::npos) s.erase(at + 2, 1);
-  if (auto at = s.find("e+"); at != std::string::npos) s.erase(at + 1, 1);
-  return s;
+  // The shorter of %g and the shortest exact %e: 0.1, 1000, 1e-4, 1e-9, 3e-4.
+  const std::string g = format_number(v, 6);
+  std::string e = g;
+  for (int p = 0; p < 6; ++p) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%.*e", p, v);
+    if (std::strtod(b, nullptr) == std::strtod(g.c_str(), nullptr)) {
+      e = b;
+      break;
+    }
+  }
+  if (auto at = e.find("e-0"); at != std::string::npos) e.erase(at + 2, 1);
+  if (auto at = e.find("e+"); at != std::string::npos) e.erase(at + 1, e[at + 2] == '0' ? 2 : 1);
+  return e.size() < g.size() ? e : g;
 }
 
 std::string Options::help_text() const {
@@ -193,7 +203,7 @@ std::string Options::help_text() const {
   }
   if (have_petsc())
     o << "\nPETSc options (-ksp_type, -pc_type, -ksp_monitor, -log_view, ...) follow the tool's own options\n"
-         "(or `--`) and go to PETSc's options database; they act on --linear-solver petsc. Under\n"
+         "(or `--`) and go to PETSc's options database; they act on the solves whose linear solver is petsc. Under\n"
          "`mpirun -n N` the PETSc solves are distributed, rank 0 writes the output (docs/scale.md).\n";
   o << "\nExit status: 0 success, 1 solver or runtime failure, 2 usage error or bad input.\n";
   return o.str();
