@@ -194,10 +194,10 @@ if(CGAL_FOUND)
   target_compile_definitions(fracfsi_solidgeo PUBLIC FRACFSI_HAVE_CGAL=1)
 endif()
 # Scene files (fsi-step --scene, docs/scene-file.md): toml11, header-only (Debian libtoml11-dev);
-# only lib/fsi/scene_file.cpp sees it. Without it the build has no --scene.
+# only lib/app/scene_file.cpp sees it. Without it the build has no --scene.
 find_path(TOML11_INCLUDE_DIR toml.hpp)
 if(TOML11_INCLUDE_DIR AND EXISTS ${TOML11_INCLUDE_DIR}/toml/parser.hpp)
-  set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/fsi/scene_file.cpp PROPERTIES
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/lib/app/scene_file.cpp PROPERTIES
                               COMPILE_DEFINITIONS FRACFSI_HAVE_TOML11=1)
 else()
   message(STATUS "toml11 not found (libtoml11-dev): fsi-step without --scene")

@@ -18,10 +18,10 @@
 #include <utility>
 #include <vector>
 
-#include "cli/options.hpp"
-#include "fluid/fluid_options.hpp"
+#include "app/options.hpp"
+#include "app/fluid_options.hpp"
 #include "mesh/mesh.hpp"
-#include "solid/solid_options.hpp"
+#include "app/solid_options.hpp"
 
 namespace fracfsi {
 
