@@ -10,6 +10,7 @@
 
 #include "base/error.hpp"
 #include "base/parallel.hpp"
+#include "base/path.hpp"
 #include "io/temp_files.hpp"
 #include "io/xdmf_writer.hpp"
 
@@ -30,14 +31,6 @@ h5::File create_temp(const std::string& path, const std::string& tmp) {
   } catch (const InputError&) {
     throw InputError(path + ": cannot create output file (missing directory or no write permission)");
   }
-}
-std::string dir_of(const std::string& p) {
-  const auto s = p.find_last_of('/');
-  return s == std::string::npos ? "." : (s == 0 ? "/" : p.substr(0, s));
-}
-std::string base_of(const std::string& p) {
-  const auto s = p.find_last_of('/');
-  return s == std::string::npos ? p : p.substr(s + 1);
 }
 bool exists(const std::string& p) {
   struct stat st {};
@@ -124,7 +117,7 @@ void validate_output_paths(const OutputPaths& outputs) {
     struct stat st {};
     if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
       throw UsageError(what + ": " + path + " is a directory; give a file name");
-    const std::string dir = dir_of(path);
+    const std::string dir = path_dir(path);
     char real[PATH_MAX];
     if (!realpath(dir.c_str(), real))
       throw InputError(what + ": " + path + ": the directory " + dir + " does not exist");
@@ -143,7 +136,7 @@ void validate_output_paths(const OutputPaths& outputs) {
       }
     }
     for (const auto& name : {path, x, xdmf_boundaries_path_for(path)}) {
-      const std::string key = std::string(real) + "/" + base_of(name);
+      const std::string key = std::string(real) + "/" + path_base(name);
       const auto [it, fresh] = owner.emplace(key, opt);
       if (!fresh)
         throw UsageError(what + " and option '" + it->second + "' write the same file " + name +

@@ -10,6 +10,7 @@
 #include <mutex>
 
 #include "base/parallel.hpp"
+#include "base/path.hpp"
 
 namespace fracfsi {
 
@@ -49,14 +50,6 @@ std::string host_name() {
   return h;
 }
 
-std::string dir_of(const std::string& p) {
-  const auto s = p.find_last_of('/');
-  return s == std::string::npos ? "." : (s == 0 ? "/" : p.substr(0, s));
-}
-std::string base_of(const std::string& p) {
-  const auto s = p.find_last_of('/');
-  return s == std::string::npos ? p : p.substr(s + 1);
-}
 
 bool pid_alive(long pid) { return pid > 0 && (kill(pid_t(pid), 0) == 0 || errno != ESRCH); }
 
@@ -90,7 +83,7 @@ std::vector<std::string> remove_stale_temps(const std::vector<std::string>& name
   std::vector<std::string> removed;
   const std::string host = host_name();
   for (const auto& name : names) {
-    const std::string dir = dir_of(name), prefix = base_of(name) + ".tmp." + host + ".";
+    const std::string dir = path_dir(name), prefix = path_base(name) + ".tmp." + host + ".";
     DIR* d = opendir(dir.c_str());
     if (!d) continue;
     while (dirent* e = readdir(d)) {

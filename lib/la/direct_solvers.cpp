@@ -44,13 +44,8 @@ class DirectSolver : public LinearSolver {
     Stopwatch sw;
     Vector x = backend_.solve(b);
     if (backend_.info() != Eigen::Success) throw SolverError(info_.method + ": solve failed");
-    la_detail::check_finite(x, info_.method);
-    const double be = la_detail::backward_error(A_, x, b);
-    info_.residual = la_detail::relative_residual(A_, x, b);
+    info_.residual = la_detail::check_direct_solution(A_, x, b, opt_.max_backward_error, info_.method);
     info_.seconds = sw.seconds();
-    if (!(be <= opt_.max_backward_error))
-      throw SolverError(info_.method + ": inaccurate solution, backward error " + std::to_string(be) +
-                        " (matrix singular or nearly so)");
     return x;
   }
 

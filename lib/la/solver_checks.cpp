@@ -51,4 +51,14 @@ void check_finite(const Vector& x, const std::string& who) {
   if (!x.allFinite()) throw SolverError(who + ": solution is not finite (singular matrix?)");
 }
 
+double check_direct_solution(const SparseMatrix& A, const Vector& x, const Vector& b, double max_backward_error,
+                             const std::string& who) {
+  check_finite(x, who);
+  const double be = backward_error(A, x, b);
+  if (!(be <= max_backward_error))
+    throw SolverError(who + ": inaccurate solution, backward error " + std::to_string(be) +
+                      " (matrix singular or nearly so)");
+  return relative_residual(A, x, b);
+}
+
 }  // namespace fracfsi::la_detail

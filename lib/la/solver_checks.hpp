@@ -20,6 +20,10 @@ double backward_error(const SparseMatrix& A, const Vector& x, const Vector& b);
 bool looks_spd(const SparseMatrix& A);
 // Throws SolverError if x has NaN/Inf.
 void check_finite(const Vector& x, const std::string& who);
+// A direct solve's result: finite, backward error <= max_backward_error (SolverError otherwise);
+// returns the relative residual |b - A x| / |b|.
+double check_direct_solution(const SparseMatrix& A, const Vector& x, const Vector& b, double max_backward_error,
+                             const std::string& who);
 
 class Stopwatch {
  public:

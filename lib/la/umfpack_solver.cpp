@@ -80,13 +80,8 @@ class UmfpackSolver : public LinearSolver {
     const int st = umfpack_dl_solve(UMFPACK_A, Ap_.data(), Ai_.data(), A_.valuePtr(), x.data(), b.data(), numeric_,
                                     control_, info_arr_);
     if (st != UMFPACK_OK) throw SolverError(info_.method + ": solve failed (" + status_text(st) + ")");
-    la_detail::check_finite(x, info_.method);
-    const double be = la_detail::backward_error(A_, x, b);
-    info_.residual = la_detail::relative_residual(A_, x, b);
+    info_.residual = la_detail::check_direct_solution(A_, x, b, opt_.max_backward_error, info_.method);
     info_.seconds = sw.seconds();
-    if (!(be <= opt_.max_backward_error))
-      throw SolverError(info_.method + ": inaccurate solution, backward error " + std::to_string(be) +
-                        " (matrix singular or nearly so)");
     return x;
   }
 
