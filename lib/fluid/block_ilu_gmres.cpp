@@ -1,5 +1,6 @@
 #include "fluid/block_ilu_gmres.hpp"
 
+#include <functional>
 #include <stdexcept>
 
 #include "base/error.hpp"
@@ -13,10 +14,51 @@ std::unique_ptr<LinearSolver> make_block_ilu_gmres(const SolverOptions& opt, int
   return make_block_ilu_gmres_solver(o);
 }
 
+namespace {
+
+// "auto" on a direct kind: the LU, unless its factors would not fit the memory limit (predicted by
+// the symbolic analysis, la/umfpack_solver.cpp); then the iterative kind, for the rest of the run.
+class DirectOrIterative : public LinearSolver {
+ public:
+  DirectOrIterative(std::unique_ptr<LinearSolver> direct, std::function<std::unique_ptr<LinearSolver>()> iterative)
+      : impl_(std::move(direct)), iterative_(std::move(iterative)) {}
+  void factorize(const SparseMatrix& A) override {
+    try {
+      impl_->factorize(A);
+    } catch (const FactorMemoryError& e) {
+      if (switched_) throw;
+      impl_ = iterative_();
+      switched_ = true;
+      reason_ = e.what();
+      impl_->factorize(A);
+    }
+  }
+  Vector solve(const Vector& b) override { return impl_->solve(b); }
+  SolveInfo info() const override {
+    SolveInfo i = impl_->info();
+    if (switched_) i.method += " (auto: " + reason_ + ")";
+    return i;
+  }
+
+ private:
+  std::unique_ptr<LinearSolver> impl_;
+  std::function<std::unique_ptr<LinearSolver>()> iterative_;
+  bool switched_ = false;
+  std::string reason_;
+};
+
+}  // namespace
+
 std::unique_ptr<LinearSolver> make_fluid_linear_solver(const std::string& kind, int dim, long num_nodes,
                                                       const SolverOptions& opt, std::string* chosen) {
   std::string k = kind;
-  if (k == "auto") k = (dim == 2 || num_nodes <= kAutoIterativeNodeLimit) ? "umfpack" : "gmres-bilu0";
+  if (k == "auto") {
+    k = (dim == 2 || num_nodes <= kAutoIterativeNodeLimit) ? "umfpack" : "gmres-bilu0";
+    if (chosen) *chosen = k;
+    if (k == "umfpack")
+      return std::make_unique<DirectOrIterative>(make_solver(k, opt),
+                                                 [opt, dim] { return make_block_ilu_gmres(opt, dim + 1); });
+  }
   if (chosen) *chosen = k;
   if (k == "gmres-bilu0") return make_block_ilu_gmres(opt, dim + 1);
   if (k == "petsc") {  // rows split by whole nodes, the (d+1) x (d+1) node blocks known to PETSc

@@ -17,7 +17,9 @@ namespace fracfsi {
 std::unique_ptr<LinearSolver> make_block_ilu_gmres(const SolverOptions& opt, int block_size);
 
 // The fluid solver's linear-solver choice: "auto" = umfpack for 2D and for 3D up to
-// auto_node_limit nodes, gmres-bilu0 above; "gmres-bilu0"; or any la/ kind.
+// kAutoIterativeNodeLimit nodes, gmres-bilu0 above, and gmres-bilu0 also where the LU's predicted
+// memory exceeds the limit (base/memory_limit; the method then says why); "gmres-bilu0"; or any la/
+// kind (an explicit "umfpack" that does not fit throws FactorMemoryError: exit 1).
 std::unique_ptr<LinearSolver> make_fluid_linear_solver(const std::string& kind, int dim, long num_nodes,
                                                       const SolverOptions& opt, std::string* chosen = nullptr);
 constexpr long kAutoIterativeNodeLimit = 100000;

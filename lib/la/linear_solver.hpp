@@ -19,9 +19,16 @@
 #include <string>
 #include <vector>
 
+#include "base/error.hpp"
 #include "la/types.hpp"
 
 namespace fracfsi {
+
+// A direct factorization refused before it started because its predicted memory exceeds the
+// limit (base/memory_limit): "auto" choices take an iterative path instead.
+struct FactorMemoryError : SolverError {
+  using SolverError::SolverError;
+};
 
 struct SolveInfo {
   int iterations = 0;          // 0 for direct solvers

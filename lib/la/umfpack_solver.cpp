@@ -117,7 +117,7 @@ class UmfpackSolver : public LinearSolver {
   void check_memory() const {
     const MemoryLimit lim = memory_limit();
     if (lim.bytes > 0 && estimate_bytes_ > lim.bytes)
-      throw SolverError(info_.method + ": the LU factors need about " + human_bytes(estimate_bytes_) +
+      throw FactorMemoryError(info_.method + ": the LU factors need about " + human_bytes(estimate_bytes_) +
                         " (UMFPACK's symbolic estimate), more than the " + human_bytes(lim.bytes) +
                         " available (" + lim.source + "); use an iterative --linear-solver");
   }

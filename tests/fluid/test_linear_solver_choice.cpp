@@ -1,0 +1,68 @@
+// fluid/block_ilu_gmres make_fluid_linear_solver: "auto" never factors what does not fit (issue 17).
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "base/memory_limit.hpp"
+#include "fluid/block_ilu_gmres.hpp"
+
+using namespace fracfsi;
+
+namespace {
+
+// 4 interleaved unknowns per node on an m^3 grid (the 3D velocity-pressure layout), nonsymmetric,
+// diagonally dominant: both UMFPACK and GMRES with the node-block ILU(0) solve it.
+SparseMatrix node_block_system(int m) {
+  std::vector<Eigen::Triplet<double>> t;
+  const int c = 4, n = m * m * m;
+  auto id = [m](int i, int j, int k) { return i + m * (j + m * k); };
+  for (int k = 0; k < m; ++k)
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i < m; ++i)
+        for (int d = 0; d < 3; ++d)
+          for (int s : {-1, 1}) {
+            int ii = i + (d == 0) * s, jj = j + (d == 1) * s, kk = k + (d == 2) * s;
+            if (ii < 0 || jj < 0 || kk < 0 || ii >= m || jj >= m || kk >= m) continue;
+            for (int a = 0; a < c; ++a) t.emplace_back(c * id(i, j, k) + a, c * id(ii, jj, kk) + a, -1.0 + 0.2 * s);
+          }
+  for (int p = 0; p < n; ++p)
+    for (int a = 0; a < c; ++a)
+      for (int b = 0; b < c; ++b) t.emplace_back(c * p + a, c * p + b, a == b ? 8.0 : 0.3);
+  SparseMatrix A(c * n, c * n);
+  A.setFromTriplets(t.begin(), t.end());
+  return A;
+}
+
+struct LimitGuard {
+  explicit LimitGuard(std::int64_t b) { set_memory_limit(b, "--max-memory"); }
+  ~LimitGuard() { set_memory_limit(0, ""); }
+};
+
+TEST(FluidLinearSolverChoice, AutoTakesTheIterativePathWhenTheLuDoesNotFit) {
+  const SparseMatrix A = node_block_system(8);
+  const Vector x_exact = Vector::LinSpaced(A.rows(), -1.0, 1.0);
+  const Vector b = A * x_exact;
+  {  // memory for everything: the LU
+    auto s = make_fluid_linear_solver("auto", 3, 512, SolverOptions{});
+    s->factorize(A);
+    EXPECT_LT((s->solve(b) - x_exact).norm() / x_exact.norm(), 1e-10);
+    EXPECT_EQ(s->info().method, "umfpack");
+  }
+  LimitGuard tiny(64 << 10);
+  auto s = make_fluid_linear_solver("auto", 3, 512, SolverOptions{});
+  s->factorize(A);
+  EXPECT_LT((s->solve(b) - x_exact).norm() / x_exact.norm(), 1e-6);
+  const std::string m = s->info().method;
+  EXPECT_EQ(m.rfind("gmres+bilu0", 0), 0u) << m;
+  EXPECT_NE(m.find("LU factors need about"), std::string::npos) << m;
+  EXPECT_GT(s->info().iterations, 0);
+}
+
+TEST(FluidLinearSolverChoice, AnExplicitLuThatDoesNotFitIsARuntimeFailure) {
+  const SparseMatrix A = node_block_system(8);
+  LimitGuard tiny(64 << 10);
+  auto s = make_fluid_linear_solver("umfpack", 3, 512, SolverOptions{});
+  EXPECT_THROW(s->factorize(A), FactorMemoryError);
+}
+
+}  // namespace
