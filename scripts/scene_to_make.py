@@ -11,37 +11,16 @@ FLUID_BC, FD_NO_SLIP, ...) an `override` guarded by `$(origin VAR)`, so that the
 there too. pipelines/rough3.mk includes it when SCENE=FILE.toml is given; for the other pipelines
 put it first: `make -f scene.mk -f pipelines/benchmark2d.mk`.
 
-Python 3.11 (tomllib); errors are one line naming the file, section and key, exit 2."""
+Python 3.11 (tomllib); errors are one line naming the file, section and key, exit 2. The file is
+validated by fsi-step --scene-file F --check (the one schema, lib/app/scene_file.cpp), found by --bin,
+$FRACFSI_BIN or build/bin."""
 import argparse
 import os
+import subprocess
 import sys
 import tomllib
 
 PIPELINES = ("rough3", "benchmark2d", "benchmark3d")
-MODELS = {"solid": ("auto", "elastic", "rigid"), "contact": ("auto", "none"),
-          "fluid": ("auto", "stokes", "navier-stokes")}
-# The schema: section -> key -> type ("num", "int", "str", "list", "nums", "table", "bool").
-SCHEMA = {
-    "scene": {"name": "str", "pipeline": "str", "description": "str", "dim": "int"},
-    "geometry": {"kind": "str", "box": "nums", "aperture": "num", "intersection_x": "num", "branch_angles": "nums",
-                 "fracture": "table"},
-    "geometry.fracture": {"size": "nums", "grid": "nums", "roughness_std": "num", "transition_length": "num",
-                          "mismatch_length": "num", "fractal_dimension": "num", "anisotropy": "num", "seed": "int"},
-    "materials": {"solid": "table", "fluid": "table"},
-    "materials.solid": {"young": "num", "poisson": "num"},
-    "materials.fluid": {"density": "num", "viscosity": "num"},
-    "solid": {"model": "str", "rigid_below": "num", "displace": "table", "traction": "table"},
-    "contact": {"model": "str", "pairs": "list", "search_distance": "num"},
-    "fluid": {"model": "str", "stokes_below": "num", "channel_width": "num", "no_slip": "list", "free_slip": "list",
-              "pressure": "table", "velocity": "table", "linear_solver": "str"},
-    "coupling": {"kind": "str", "relative_penalty": "num", "threshold": "num", "solid_stabilization": "str",
-                 "solid_reaction_penalty": "num", "indicator": "str", "tolerance": "num", "max_iterations": "int",
-                 "penalty": "num", "indicator_threshold": "num"},  # the last two: old keys (OLD_KEYS)
-    "load": {"steps": "int", "closure": "num", "time_step": "num", "displace": "table"},
-    "resolution": {"h_fracture": "num", "h_far": "num", "h_fluid": "num", "fluid_cells": "nums", "levels": "int",
-                   "refine_threshold": "num"},
-    "make": None,  # the pipeline's own variables, passed through
-}
 # Old keys, kept for one release (docs/scene-file.md): (section, old, new); read as the new key.
 OLD_KEYS = [("coupling", "penalty", "relative_penalty"), ("coupling", "indicator_threshold", "threshold")]
 # Variables the pipelines assign with `=` (not `?=`): the scene's value needs an override.
@@ -64,33 +43,28 @@ def csv(values):
     return ",".join(fmt(v) for v in values)
 
 
-def check_types(path, table, section):
-    spec = SCHEMA[section]
-    if spec is None:
-        for k, v in table.items():
-            if isinstance(v, (dict, list)):
-                raise SceneError("%s: [%s] %s: expected a number or a string" % (path, section, k))
-        return
-    for k, v in table.items():
-        if k not in spec:
-            raise SceneError("%s: [%s] unknown key '%s' (known: %s)" % (path, section, k, ", ".join(sorted(spec))))
-        t = spec[k]
-        ok = {"num": isinstance(v, (int, float)) and not isinstance(v, bool),
-              "int": isinstance(v, int) and not isinstance(v, bool),
-              "str": isinstance(v, str),
-              "list": isinstance(v, list) and all(isinstance(x, str) for x in v),
-              "nums": isinstance(v, list) and all(isinstance(x, (int, float)) for x in v),
-              "table": isinstance(v, dict)}[t]
-        if not ok:
-            raise SceneError("%s: [%s] %s: expected %s" % (path, section, k, {
-                "num": "a number", "int": "an integer", "str": "a string", "list": "a list of strings",
-                "nums": "a list of numbers", "table": "a table"}[t]))
-        sub = section + "." + k
-        if t == "table" and sub in SCHEMA:
-            check_types(path, v, sub)
+def fsi_step_binary(bin_dir):
+    """fsi-step of the build: --bin DIR, else $FRACFSI_BIN, else build/bin beside this script's checkout."""
+    for d in (bin_dir, os.environ.get("FRACFSI_BIN"),
+              os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "build", "bin")):
+        if d and os.access(os.path.join(d, "fsi-step"), os.X_OK):
+            return os.path.join(d, "fsi-step")
+    raise SceneError("cannot validate: no fsi-step found (give --bin BUILD/bin or set FRACFSI_BIN)")
 
 
-def load(path):
+def validate(path, bin_dir):
+    """The one validator of scene files is fsi-step's (lib/app/scene_file.cpp): fsi-step --scene-file F --check."""
+    r = subprocess.run([fsi_step_binary(bin_dir), "--scene-file", path, "--check"], capture_output=True, text=True)
+    if r.returncode != 0:
+        lines = [l for l in r.stderr.splitlines() if l.strip()]
+        msg = lines[-1] if lines else "fsi-step --check exited %d" % r.returncode
+        for prefix in ("fsi-step: error: ", "fsi-step: failed: "):
+            if msg.startswith(prefix):
+                msg = msg[len(prefix):]
+        raise SceneError(msg)
+
+
+def load(path, bin_dir=None):
     try:
         with open(path, "rb") as f:
             scene = tomllib.load(f)
@@ -98,44 +72,12 @@ def load(path):
         raise SceneError("%s: no such file" % path)
     except tomllib.TOMLDecodeError as e:
         raise SceneError("%s: not valid TOML: %s" % (path, e))
-    for sec, table in scene.items():
-        if sec not in SCHEMA:
-            raise SceneError("%s: unknown section [%s] (known: %s)" % (path, sec, ", ".join(
-                s for s in SCHEMA if "." not in s)))
-        if not isinstance(table, dict):
-            raise SceneError("%s: '%s' must be a section [%s]" % (path, sec, sec))
-        check_types(path, table, sec)
-    s = scene.get("scene", {})
-    if "name" not in s or "pipeline" not in s:
-        raise SceneError("%s: [scene] needs name and pipeline" % path)
-    if s["pipeline"] not in PIPELINES:
-        raise SceneError("%s: [scene] pipeline: expected %s, got '%s'" % (path, " or ".join(PIPELINES), s["pipeline"]))
+    validate(path, bin_dir)
+    s = scene["scene"]
     dim = s.get("dim", 2 if s["pipeline"] == "benchmark2d" else 3)
-    if dim not in (2, 3):
-        raise SceneError("%s: [scene] dim: expected 2 or 3" % path)
-    for sec, key in (("solid", "model"), ("contact", "model"), ("fluid", "model")):
-        m = scene.get(sec, {}).get(key)
-        if m is not None and m not in MODELS[sec]:
-            raise SceneError("%s: [%s] model: expected %s, got '%s'" % (path, sec, " | ".join(MODELS[sec]), m))
-    for sec in ("solid.displace", "solid.traction", "load.displace", "fluid.velocity"):
-        a, b = sec.split(".")
-        for name, v in scene.get(a, {}).get(b, {}).items():
-            free_ok = sec != "solid.traction" and sec != "fluid.velocity"
-            if not isinstance(v, list) or len(v) != dim or not all(
-                    (isinstance(x, (int, float)) and not isinstance(x, bool)) or (free_ok and x == "free") for x in v):
-                raise SceneError("%s: [%s] %s: expected %d numbers%s" % (path, sec, name, dim,
-                                                                          " or \"free\"" if free_ok else ""))
-    for name, v in scene.get("fluid", {}).get("pressure", {}).items():
-        if not isinstance(v, (int, float)) or isinstance(v, bool):
-            raise SceneError("%s: [fluid.pressure] %s: expected a number (Pa)" % (path, name))
-    for p in scene.get("contact", {}).get("pairs", []):
-        if p.count(":") != 1 or not all(p.split(":")):
-            raise SceneError("%s: [contact] pairs: expected MORTAR:NONMORTAR, got '%s'" % (path, p))
     for sec, old, new in OLD_KEYS:
         t = scene.get(sec, {})
         if old in t:
-            if new in t:
-                raise SceneError("%s: [%s] has both %s and its old name %s" % (path, sec, new, old))
             sys.stderr.write("scene_to_make.py: %s: [%s] %s is deprecated, use %s\n" % (path, sec, old, new))
             t[new] = t.pop(old)
     scene["scene"]["dim"] = dim
@@ -313,10 +255,11 @@ def main(argv=None):
     ap.add_argument("-o", "--output", help="write the makefile fragment here (default: stdout)")
     ap.add_argument("--fsi-step-args", action="store_true", help="print fsi-step's options for one load step")
     ap.add_argument("--load", type=float, default=0.0, help="with --fsi-step-args: the step's load (default 0)")
-    ap.add_argument("--check", action="store_true", help="validate only")
+    ap.add_argument("--check", action="store_true", help="validate only (fsi-step --scene-file F --check)")
+    ap.add_argument("--bin", help="the build's bin directory with fsi-step (default: $FRACFSI_BIN, else build/bin)")
     a = ap.parse_args(argv)
     try:
-        scene = load(a.scene)
+        scene = load(a.scene, a.bin)
         pipeline = a.pipeline or scene["scene"]["pipeline"]
         if a.check:
             variables(scene, pipeline)

@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
   opts.option("search-distance", "D", "surface transfer: how far along the normal to look, m (-1: half "
               "the size of the two boundaries)", "-1");
   return run_tool(argc, argv, opts, [&](Run& run) {
+    run.output();  // checked before any work
     // 1. Read the two meshes.
     const std::string src_path = run.input(opts.inputs()[0]), dst_path = run.input(opts.inputs()[1]);
     Mesh src = read_mesh(src_path), dst = read_mesh(dst_path);
@@ -58,7 +59,7 @@ int main(int argc, char** argv) {
       throw UsageError("surface transfer needs both --src-boundary and --dst-boundary");
     const std::string mult = opts.get("multiplier");
     if (mult != "dual" && mult != "l2") throw UsageError("option '--multiplier': expected dual or l2, got '" + mult + "'");
-    OutputFile out(opts.output_path());
+    OutputFile& out = run.open(opts.output_path());
     write_mesh(out.h5(), dst);
 
     if (surface) {
@@ -78,7 +79,7 @@ int main(int argc, char** argv) {
                           "' found nothing (check the boundary names, orientation and --search-distance)");
       write_mortar(out.h5(), op, dst.num_points(), src.num_points(), dst.dim,
                    {src_path + ":P1 trace:" + mo.mortar_boundary, dst_path + ":P1 trace:" + mo.nonmortar_boundary});
-      out.commit(run.prov);
+      run.commit();
       run.summary = "mortar " + mo.nonmortar_boundary + " -> " + mo.mortar_boundary + ": " +
                     std::to_string(op.nonmortar_nodes.size()) + " x " + std::to_string(op.mortar_nodes.size()) +
                     ", " + std::to_string(op.stats.intersecting_pairs) + " facet pairs, area " +
@@ -112,7 +113,7 @@ int main(int argc, char** argv) {
       }
       write_field(out.h5(), f);
     }
-    out.commit(run.prov);
+    run.commit();
     const Index uncovered = Index(std::count(op.covered.begin(), op.covered.end(), 0));
     run.summary = "T " + std::to_string(op.B.rows()) + " x " + std::to_string(op.B.cols()) + ", nnz " +
                   std::to_string(op.B.nonZeros()) + ", " + std::to_string(op.stats.intersecting_pairs) + " of " +

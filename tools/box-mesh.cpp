@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   opts.flag("simplex", "split into triangles / tetrahedra (Kuhn subdivision)");
   opts.output(true);
   return run_tool(argc, argv, opts, [&](Run& run) {
+    run.output();  // checked before any work
     // 1. Parse the box.
     if (!opts.has("size") || !opts.has("cells")) throw UsageError("need --size and --cells");
     auto size = opts.get_numbers("size");
@@ -36,9 +37,9 @@ int main(int argc, char** argv) {
     // 2. Mesh it.
     Mesh m = make_box(spec);
     // 3. Write it.
-    OutputFile out(opts.output_path());
+    OutputFile& out = run.open(opts.output_path());
     write_mesh(out.h5(), m);
-    out.commit(run.prov);
+    run.commit();
     run.summary = "wrote " + opts.output_path() + ": " + std::to_string(m.num_points()) + " points, " +
                   std::to_string(m.num_cells()) + " " + cell_type_name(m.cell_block().type) + " cells";
   });

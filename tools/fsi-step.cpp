@@ -35,11 +35,19 @@ int main(int argc, char** argv) {
               "exits 1 and keeps its last iterate in STATE_OUT.unconverged.h5. Model decisions (solid rigid or elastic,\n"
               "contact or none, Stokes or Navier-Stokes, steady or BDF2) are printed, recorded in the provenance\n"
               "attribute model_decisions and in /results/model/*, and overridden by --model-solid, --model-contact,\n"
-              "--flow, --time-step (docs/scene-file.md). Layout and algorithm: docs/fsi.md.");
+              "--flow, --time-step (docs/scene-file.md). STATE_IN must be a converged state: an .unconverged.h5 file, or one\n"
+              "whose /state converged is 0, exits 2 unless --accept-unconverged. --scene-file F --check validates the\n"
+              "scene file and does nothing else (exit 0 or 2). Layout and algorithm: docs/fsi.md.");
   // A scene file: its options go first (the command line's override them; docs/scene-file.md).
   std::vector<std::string> args;
+  bool check = false;
+  for (int i = 1; i < argc; ++i) check |= std::string(argv[i]) == "--check";
   try {
-    args = expand_scene_arguments(argc, argv, opts);
+    args = expand_scene_arguments(argc, argv, opts);  // reads and validates the scene file
+    if (check && !scene_file_argument(argc, argv, opts).empty()) {  // --scene-file F --check: nothing else to do
+      std::cout << "fsi-step: " << scene_file_argument(argc, argv, opts) << ": valid scene file" << std::endl;
+      return 0;
+    }
   } catch (const UsageError& e) {
     std::cerr << "fsi-step: error: " << e.what() << " (try 'fsi-step --help')\n";
     return 2;
@@ -51,6 +59,9 @@ int main(int argc, char** argv) {
   for (auto& a : args) arg_ptrs.push_back(a.data());
   arg_ptrs.push_back(nullptr);
   return run_tool(int(args.size()), arg_ptrs.data(), opts, [&](Run& run) {
+    if (opts.has("check")) throw UsageError("option '--check' needs --scene-file");
+    // 0. The output (or, for a step that does not converge, its .unconverged.h5), checked before any work.
+    run.outputs({{"--output", opts.output_path()}, {"--output (unconverged)", unconverged_path(opts.output_path())}});
     if (opts.has("scene-file")) {
       run.input(opts.get("scene-file"));
       run.log("scene " + opts.get("scene-file") + ": " + std::to_string(args.size() - std::size_t(argc)) +
@@ -59,7 +70,7 @@ int main(int argc, char** argv) {
     // 1. Read the state (or the first step's solid and fluid meshes).
     const std::string in_path = run.input(opts.inputs().at(0));
     const std::string fluid_path = opts.has("fluid-mesh") ? run.input(opts.get("fluid-mesh")) : std::string();
-    FsiState state = read_fsi_state(in_path, fluid_path);
+    FsiState state = read_fsi_state(in_path, fluid_path, opts.has("accept-unconverged"));
     add_axis_sides(state.solid, opts);
     add_axis_sides(state.fluid, opts);
     // 2. The solid's and the fluid's problems, and the coupling iteration.
@@ -99,7 +110,7 @@ int main(int argc, char** argv) {
     for (std::size_t k = decided; k < step.decisions.size(); ++k) run.decide(step.decisions[k].first, step.decisions[k].second);
     // 5. Write the state (a failed step: its last iterate, under a name that says so).
     const std::string out_path = converged ? opts.output_path() : unconverged_path(opts.output_path());
-    OutputFile out(out_path);
+    OutputFile& out = run.open(out_path);
     out.add_sidecar("/fluid", "_fluid");
     step.output(out.h5());
     write_result(out.h5(), "model/reynolds_estimate", {re.reynolds}, "1");
@@ -109,7 +120,7 @@ int main(int argc, char** argv) {
     write_result(out.h5(), "model/rigid_displacement_ratio", {rigid_est.ratio}, "1");
     write_result(out.h5(), "model/rigid_below", {opts.get_double("rigid-below")}, "1");
     write_result(out.h5(), "model/contact_pairs", {double(step.solid_setup().pairs.size())}, "1");
-    out.commit(run.prov);
+    run.commit();
     if (!converged) throw SolverError(coupling_failure(step.history(), prm.max_iterations, out_path));
     // 6. One line: iterations, flow, contact.
     run.summary = fsi_step_summary(step, prm.fluid);

@@ -14,12 +14,13 @@ int main(int argc, char** argv) {
   opts.positionals("MESH", "input mesh (.msh or .h5)", 1, 1);
   opts.output(true);
   return run_tool(argc, argv, opts, [&](Run& run) {
+    run.output();  // checked before any work
     // 1. Read and validate.
     Mesh m = read_mesh(run.input(opts.inputs()[0]));
     // 2. Write.
-    OutputFile out(opts.output_path());
+    OutputFile& out = run.open(opts.output_path());
     write_mesh(out.h5(), m);
-    out.commit(run.prov);
+    run.commit();
     run.summary = "wrote " + opts.output_path() + ": " + std::to_string(m.num_points()) + " points, " +
                   std::to_string(m.num_cells()) + " cells, " + std::to_string(m.regions.size()) + " regions, " +
                   std::to_string(m.boundaries.size()) + " boundaries";

@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   opts.alias("indicator-threshold", "refine-threshold");
   opts.epilog("Choice of indicator and threshold, balance and constraints: docs/refinement.md.");
   return run_tool(argc, argv, opts, [&](Run& run) {
+    run.output();  // checked before any work
     // 1. Options.
     if (!opts.has("levels")) throw UsageError("need --levels N");
     if (!opts.has("refine-threshold")) throw UsageError("need --refine-threshold T");
@@ -80,7 +81,7 @@ int main(int argc, char** argv) {
                                                     " of " + std::to_string(ro.levels) + " passes: nothing left below the threshold");
 
     // 4. Write the refined mesh, its fields and the report.
-    OutputFile out(opts.output_path());
+    OutputFile& out = run.open(opts.output_path());
     write_mesh(out.h5(), res.mesh);
     // `coverage` or, as in assemble-transfer, `indicator` = T.1; the coverage is also written as
     // `indicator`, its old name, for one release (docs/hdf5-layout.md).
@@ -106,7 +107,7 @@ int main(int argc, char** argv) {
     write_result(out.h5(), "refine/nodes_per_pass", std::vector<double>(res.nodes.begin(), res.nodes.end()), "1");
     write_result(out.h5(), "refine/seconds_indicator", {res.seconds_indicator}, "s");
     write_result(out.h5(), "refine/seconds_refine", {res.seconds_refine}, "s");
-    out.commit(run.prov);
+    run.commit();
 
     std::string cpl;
     for (size_t l = 0; l < res.cells_per_level.size(); ++l) cpl += (l ? "/" : "") + std::to_string(res.cells_per_level[l]);

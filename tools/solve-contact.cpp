@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   opts.epilog("Exit 1 when the active set cycles, when a body is not held against rigid motion (named), or when a\n"
               "pair's projection finds nothing (named). Layout of the output: docs/contact.md.");
   return run_tool(argc, argv, opts, [&](Run& run) {
+    run.output();  // checked before any work
     // 1. Read the mesh: the bodies are its connected parts.
     const std::string mesh_path = run.input(opts.inputs().at(0));
     Mesh mesh = read_mesh(mesh_path);
@@ -71,10 +72,10 @@ int main(int argc, char** argv) {
       run.log(buf);
     });
     // 5. Write fields and results.
-    OutputFile out(opts.output_path());
+    OutputFile& out = run.open(opts.output_path());
     write_mesh(out.h5(), mesh);
     problem.output(out.h5());
-    out.commit(run.prov);
+    run.commit();
     // 6. One line: iterations, contact force, reaction.
     std::string s = std::to_string(problem.solution().iterations) + " Newton iterations";
     for (const PairResult& p : problem.pair_results())

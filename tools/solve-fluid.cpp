@@ -33,6 +33,11 @@ int main(int argc, char** argv) {
               "--flow and --time-step (docs/scene-file.md).\n"
               "Exit 1 names the cause when a solve fails (no NaN is ever written).");
   return run_tool(argc, argv, opts, [&](Run& run) {
+    // 0. Every output, checked before any work (distinct files and sidecars, writable directories).
+    if (opts.has("solid-output") && !opts.has("solid")) throw UsageError("option '--solid-output' needs --solid");
+    OutputPaths outputs{{"--output", opts.output_path()}};
+    if (opts.has("solid-output")) outputs.emplace_back("--solid-output", opts.get("solid-output"));
+    run.outputs(outputs);
     // 1. The fluid mesh; material, boundary conditions, coupling, solver settings, time stepping.
     const std::string fluid_path = run.input(opts.inputs()[0]);
     Mesh fluid = read_mesh(fluid_path);
@@ -63,19 +68,17 @@ int main(int argc, char** argv) {
 
     // 6. Diagnostics and output.
     const FluidSummary sum = fluid_summary(solver, setup.planes);
-    OutputFile out(opts.output_path());
+    OutputFile& out = run.open(opts.output_path());
     write_mesh(out.h5(), fluid);
     write_fluid_output(out.h5(), solver, log, sum);
     write_result(out.h5(), "model/reynolds_estimate", {re.reynolds}, "1");
     write_result(out.h5(), "model/stokes_below", {opts.get_double("stokes-below")}, "1");
     write_result(out.h5(), "model/stokes", {setup.prm.stokes ? 1.0 : 0.0}, "1");
-    out.commit(run.prov);
     if (opts.has("solid-output")) {
       if (!solver.has_coupling()) throw UsageError("option '--solid-output' needs --solid");
-      OutputFile so(opts.get("solid-output"));
-      write_solid_force(so.h5(), solver);
-      so.commit(run.prov);
+      write_solid_force(run.open(opts.get("solid-output")).h5(), solver);
     }
+    run.commit();  // both files, or neither
     run.summary = fluid_summary_line(solver, log, sum);
   });
 }

@@ -24,6 +24,10 @@ int main(int argc, char** argv) {
   opts.output(true);
   opts.epilog("Layouts, defaults and names: docs/geometry.md.");
   return run_tool(argc, argv, opts, [&](Run& run) {
+    // 0. Every output, checked before any work (distinct files and sidecars, writable directories).
+    OutputPaths outputs{{"--output", opts.output_path()}};
+    if (opts.has("fluid-mesh")) outputs.emplace_back("--fluid-mesh", opts.get("fluid-mesh"));
+    run.outputs(outputs);
     // 1. Parse the scene and read the fracture surfaces.
     const solid::SceneRequest req = solid::scene_request_from_options(opts);
     const double scale = opts.get_double("input-scale");
@@ -39,14 +43,9 @@ int main(int argc, char** argv) {
     for (const auto& [what, choice] : res.decisions) run.decide(what, choice);
     for (const auto& c : res.checks) run.log(solid::check_line(c, req.scene == "benchmark2d" ? 2 : 3));
     // 3. Write the solid (and fluid) meshes.
-    OutputFile out(opts.output_path());
-    solid::write_solid(out.h5(), res);
-    if (res.has_fluid) {
-      OutputFile fluid(opts.get("fluid-mesh"));
-      solid::write_fluid(fluid.h5(), res);
-      fluid.commit(run.prov);
-    }
-    out.commit(run.prov);
+    solid::write_solid(run.open(opts.output_path()).h5(), res);
+    if (res.has_fluid) solid::write_fluid(run.open(opts.get("fluid-mesh")).h5(), res);
+    run.commit();  // both files, or neither
     run.summary = "wrote " + opts.output_path() + (res.has_fluid ? " and " + opts.get("fluid-mesh") : std::string()) +
                   ": " + req.scene + ", " + res.summary;
   });

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
               "(surf2solid's rough3 scene uses such fractures for the branches).");
   opts.output(true);
   return run_tool(argc, argv, opts, [&](Run& run) {
+    run.output();  // checked before any work
     // 1. Parse the synthesis parameters.
     rough::SynthParams p = rough::synth_params_from_options(opts);
     // 2. Synthesize the pair and its clipped aperture.
@@ -38,9 +39,9 @@ int main(int argc, char** argv) {
     rough::PairStats st = rough::pair_stats(g);
     run.decide("aperture", rough::clipping_note(st));
     // 3. Write grid mesh, fields, results and the synthesis parameters.
-    OutputFile out(opts.output_path());
+    OutputFile& out = run.open(opts.output_path());
     rough::write_surface_pair(out.h5(), p, g, st);
-    out.commit(run.prov);
+    run.commit();
     run.summary = rough::pair_summary(opts.output_path(), g, st);
   });
 }

@@ -25,6 +25,9 @@ void declare_fsi_step_options(Options& o) {
   o.flag("dry", "no fluid solve (contact only, no fluid force)");
   o.flag("fluid-follows-solid", "map the fluid box, axis by axis, onto the deformed solid's bounding box (scenes\n"
             "      whose solid fills the box: no fluid layer opens between a loaded face and the box)");
+  o.flag("check", "with --scene-file: validate the scene file only (exit 0 or 2, no other work)");
+  o.flag("accept-unconverged", "restart from STATE_IN even if it is a step that did not converge (an .unconverged.h5\n"
+            "      file or /state converged = 0); refused otherwise");
   o.alias("scene", "scene-file");  // surf2solid's --scene names a scene, this one reads a file
   solid::declare_solid_options(o, "contact-");
   declare_solid_model_options(o);

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <stdexcept>
 
 #include "base/error.hpp"
 #include "base/parallel.hpp"
@@ -14,6 +15,23 @@ const std::string& Run::input(const std::string& path) {
     if (p == path) return path;
   prov.inputs.push_back(path);
   return path;
+}
+
+void Run::outputs(OutputPaths paths) {
+  if (outputs_) throw std::logic_error("Run::outputs called twice");
+  outputs_ = std::make_unique<OutputSet>(std::move(paths));
+}
+
+void Run::output() { outputs({{"--output", opts.output_path()}}); }
+
+OutputFile& Run::open(const std::string& path) {
+  if (!outputs_) throw std::logic_error("Run::open before Run::outputs");
+  return outputs_->open(path);
+}
+
+void Run::commit() {
+  if (!outputs_) throw std::logic_error("Run::commit before Run::outputs");
+  outputs_->commit(prov);
 }
 
 void Run::log(const std::string& line) const {

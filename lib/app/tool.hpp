@@ -5,10 +5,12 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "base/error.hpp"
 #include "app/options.hpp"
+#include "io/output_file.hpp"
 #include "io/provenance.hpp"
 
 namespace fracfsi {
@@ -27,8 +29,19 @@ class Run {
   void log(const std::string& line) const;
   // Records a modelling decision (printed and stored in provenance under model_decisions).
   void decide(const std::string& what, const std::string& choice);
+  // Declares every output of the run (option, path), checked at once before any work
+  // (io/output_file.hpp: distinct files and sidecars, existing writable directories). Call once,
+  // right after reading the options; open() a declared path to write it, commit() puts all in place.
+  void outputs(OutputPaths paths);
+  // The single -o output: outputs({{"--output", opts.output_path()}}).
+  void output();
+  OutputFile& open(const std::string& path);
+  void commit();
   // The one-line summary printed last: "TOOL: WHAT (1.23 s, 45.6 MiB peak)".
   std::string summary;
+
+ private:
+  std::unique_ptr<OutputSet> outputs_;
 };
 
 int run_tool(int argc, char** argv, Options& opts, const std::function<void(Run&)>& body);
