@@ -2,6 +2,7 @@
 
 #include "base/error.hpp"
 #include "la/petsc_solver.hpp"
+#include "mesh/lookup.hpp"
 
 namespace fracfsi::solid {
 
@@ -40,7 +41,10 @@ SolidSetup solid_setup_from_options(const Options& o, const Mesh& mesh, const st
   for (const auto& [region, nu] : poisson) s.materials.set_poisson(mesh, region, nu, source);
   s.materials.validate();
   for (const auto& v : o.get_all("displace")) s.loads.displace.push_back(parse_displacement("displace", v, mesh.dim));
-  for (const auto& v : o.get_all("traction")) s.loads.traction.push_back(parse_traction("traction", v, mesh.dim));
+  for (const auto& v : o.get_all("traction")) {
+    s.loads.traction.push_back(parse_traction("traction", v, mesh.dim));
+    boundary_facets(mesh, s.loads.traction.back().boundary, source + ": option '--traction'");  // names the mesh file
+  }
   for (const auto& v : o.get_all("contact")) s.pairs.push_back(parse_contact_pair(v));
   s.search_distance = o.get_double(prefix + "search-distance");
   s.newton.max_iterations = int(o.get_int(prefix + "max-iterations"));
