@@ -146,7 +146,7 @@ penalty = 1e-10
     check("bad_toml.toml: not valid TOML" in r.stderr and r.stderr.count("\n") == 1, "bad TOML: exit 2, one line")
     bad = write("bad_value.toml", '[scene]\nname = "x"\npipeline = "rough3"\n[fluid.pressure]\nleft = "high"\n')
     r = sh(fsi + ["--scene", bad, "-o", tmp("x.h5")], expect=2)
-    check("[fluid.pressure left]" in r.stderr and "expected a number" in r.stderr, "a string pressure: exit 2 naming the key")
+    check("[fluid.pressure] left" in r.stderr and "expected a number" in r.stderr, "a string pressure: exit 2 naming the key")
 
 
 def main():
