@@ -2,6 +2,7 @@
 // ParaView opens the whole series as one time series (docs/hdf5-layout.md).
 //   xdmf-series results/rough3/step_*.h5 -o results/rough3/solid_series.xdmf --time load
 //   xdmf-series results/rough3/step_*.h5 -o results/rough3/fluid_series.xdmf --root /fluid
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -9,9 +10,17 @@
 #include "app/tool.hpp"
 #include "io/h5file.hpp"
 #include "io/operator_io.hpp"
+#include "io/temp_files.hpp"
 #include "io/xdmf_writer.hpp"
 
 using namespace fracfsi;
+
+namespace {
+bool is_directory(const std::string& p) {
+  struct stat st {};
+  return stat(p.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   Options opts("xdmf-series", "STEP.h5... -o SERIES.xdmf [--root GROUP] [--time load|time|step|index]",
@@ -27,6 +36,12 @@ int main(int argc, char** argv) {
     // 1. Options.
     const std::string out = opts.get("output"), root = opts.get("root"), kind = opts.get("time");
     if (out.size() < 5 || out.substr(out.size() - 5) != ".xdmf") throw UsageError("option '-o': expected SERIES.xdmf");
+    // The output, checked before any work as every tool's outputs (io/output_file.hpp).
+    if (is_directory(out)) throw UsageError("option '--output': " + out + " is a directory; give a file name");
+    const auto slash = out.find_last_of('/');
+    const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : out.substr(0, slash));
+    if (!is_directory(dir)) throw InputError("option '--output': " + out + ": the directory " + dir + " does not exist");
+    if (access(dir.c_str(), W_OK) != 0) throw InputError("option '--output': " + out + ": the directory " + dir + " is not writable");
     if (kind != "load" && kind != "time" && kind != "step" && kind != "index")
       throw UsageError("option '--time': expected load, time, step or index, got '" + kind + "'");
     // 2. The time value of every step.
@@ -44,14 +59,19 @@ int main(int argc, char** argv) {
       steps.emplace_back(t, path);
     }
     // 3. Write under a temporary name and rename.
-    const std::string tmp = out + ".tmp" + std::to_string(getpid());
+    // (OUT.tmp.HOST.PID: removed on SIGINT/SIGTERM/SIGHUP, or by a later run once its PID is dead).
+    remove_stale_temps({out});
+    const std::string tmp = out + temp_suffix_for_this_process();
+    register_temp_file(tmp);
     try {
       write_xdmf_series(steps, tmp, root);
+      if (std::rename(tmp.c_str(), out.c_str()) != 0) throw InputError(out + ": cannot rename into place");
     } catch (...) {
       std::remove(tmp.c_str());
+      unregister_temp_file(tmp);
       throw;
     }
-    if (std::rename(tmp.c_str(), out.c_str()) != 0) throw InputError(out + ": cannot rename into place");
+    unregister_temp_file(tmp);
     run.summary = "wrote " + out + ": " + std::to_string(steps.size()) + " steps (" + kind + ")";
   });
 }

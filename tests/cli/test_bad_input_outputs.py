@@ -175,6 +175,10 @@ CASES = [
          words=("--output", "no/s2.h5", "does not exist")),
     Case("fsi-step output is the sidecar of its unconverged name", "fsi-step",
          ["{fx:state}", "-o", "s2.xdmf", *STEP], words=("--output", "s2.xdmf")),
+    Case("xdmf-series output in a missing directory", "xdmf-series", ["{fx:state}", "-o", "no/series.xdmf"],
+         words=("--output", "no/series.xdmf", "does not exist")),
+    Case("xdmf-series output is a directory", "xdmf-series", ["{fx:state}", "-o", "D.xdmf"],
+         words=("--output", "D.xdmf", "directory"), before=mkdirs("D.xdmf")),
     # -- fsi-step states (lib/fsi/fsi_state.hpp) --------------------------------------------------
     Case("fsi-step state without fluid velocity", "fsi-step", ["bad.h5", "-o", "s2.h5", *STEP],
          words=("bad.h5", "/fluid/fields/velocity"), before=crafted(lambda f: f.__delitem__("fluid/fields/velocity")),
