@@ -157,7 +157,7 @@ class ParallelOutput(unittest.TestCase):
         self.assertIn("nowhere", r.stderr)
         r = run(d, "solve-fluid", "../duct.h5", *DUCT, "--linear-solver", "petsc", "-o", "missing/bad.h5", ranks=2,
                 expect=2)
-        self.assertIn("missing/bad.h5: cannot create output file", r.stderr)
+        self.assertIn("missing/bad.h5: the directory missing does not exist", r.stderr)  # checked before any work
         self.assertEqual(os.listdir(d), [], "a failed run left files behind")
 
 
