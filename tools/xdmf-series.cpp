@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
     const std::string out = opts.get("output"), root = opts.get("root"), kind = opts.get("time");
     if (out.size() < 5 || out.substr(out.size() - 5) != ".xdmf") throw UsageError("option '-o': expected SERIES.xdmf");
     // The output, checked before any work as every tool's outputs (io/output_file.hpp).
-    if (is_directory(out)) throw UsageError("option '--output': " + out + " is a directory; give a file name");
+    if (is_directory(out)) throw UsageError("option '--output': " + out + ": is a directory; give a file name");
     const auto slash = out.find_last_of('/');
     const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : out.substr(0, slash));
     if (!is_directory(dir)) throw InputError("option '--output': " + out + ": the directory " + dir + " does not exist");

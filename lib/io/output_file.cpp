@@ -123,7 +123,7 @@ void validate_output_paths(const OutputPaths& outputs) {
     if (path.empty()) throw UsageError(what + ": empty output name");
     struct stat st {};
     if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-      throw UsageError(what + ": " + path + " is a directory; give a file name");
+      throw UsageError(what + ": " + path + ": is a directory; give a file name");
     const std::string dir = dir_of(path);
     char real[PATH_MAX];
     if (!realpath(dir.c_str(), real))
@@ -131,14 +131,14 @@ void validate_output_paths(const OutputPaths& outputs) {
     if (access(real, W_OK) != 0) throw InputError(what + ": " + path + ": the directory " + dir + " is not writable");
     const std::string x = xdmf_path_for(path);
     if (x == path || xdmf_boundaries_path_for(path) == path)
-      throw UsageError(what + ": " + path + " is also the name of its XDMF sidecar; give an .h5 name");
+      throw UsageError(what + ": " + path + ": output name is also the name of its XDMF sidecar; give an .h5 name");
     const std::string stem = x.substr(0, x.size() - 5);
     for (const char* suf : kSidecarSuffixes) {
       const std::string s = suf;
       if (stem.size() > s.size() && stem.compare(stem.size() - s.size(), s.size(), s) == 0) {
         const std::string sibling = stem.substr(0, stem.size() - s.size()) + ".h5";
         if (exists(sibling))
-          throw UsageError(what + ": " + path + " would overwrite " + x + ", the " + s.substr(1) + " sidecar of " +
+          throw UsageError(what + ": " + path + ": would overwrite " + x + ", the " + s.substr(1) + " sidecar of " +
                            sibling + "; choose another name");
       }
     }
