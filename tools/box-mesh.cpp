@@ -1,6 +1,7 @@
 // box-mesh: a structured quadrilateral/hexahedral (or simplicial) box mesh with named sides.
 //   box-mesh --dim 2 --size 0.01,0.005 --cells 80,40 -o fluid.h5
 #include "app/tool.hpp"
+#include "base/memory_limit.hpp"
 #include "io/mesh_io.hpp"
 #include "io/output_file.hpp"
 #include "mesh/box.hpp"
@@ -33,9 +34,18 @@ int main(int argc, char** argv) {
       if (cells[d] < 1 || cells[d] > 1e6 || cells[d] != double(long(cells[d]))) throw UsageError("option '--cells': integers from 1 to 1e6 expected");
       spec.lo[d] = origin[d], spec.hi[d] = origin[d] + size[d], spec.n[d] = int(cells[d]);
     }
-    // 2. Mesh it.
+    // 2. The memory, estimated before any allocation: points (3 doubles), cells (64-bit node ids),
+    //    boundary facets (ids and nodes), each held twice (the mesh and the HDF5 write's copy).
+    double n_points = 1, n_cells = 1, n_facets = 0;
+    for (int d = 0; d < spec.dim; ++d) n_points *= cells[d] + 1, n_cells *= cells[d];
+    for (int d = 0; d < spec.dim; ++d) n_facets += 2 * n_cells / cells[d];
+    if (spec.simplex) n_cells *= spec.dim == 2 ? 2 : 6, n_facets *= 2;
+    const double per_cell = spec.simplex ? spec.dim + 1 : (1 << spec.dim);
+    require_memory(2 * (n_points * 3 * 8 + n_cells * (per_cell + 1) * 8 + n_facets * (spec.dim + 2) * 8),
+                   "the box of " + opts.get("cells") + " cells", "give fewer --cells or raise --max-memory");
+    // 3. Mesh it.
     Mesh m = make_box(spec);
-    // 3. Write it.
+    // 4. Write it.
     OutputFile out(opts.output_path());
     write_mesh(out.h5(), m);
     out.commit(run.prov);

@@ -1,5 +1,6 @@
 #include "app/options.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -8,6 +9,7 @@
 
 #include "base/error.hpp"
 #include "base/format.hpp"
+#include "base/memory_limit.hpp"
 #include "base/parallel.hpp"
 
 namespace fracfsi {
@@ -17,6 +19,9 @@ Options::Options(std::string tool, std::string synopsis, std::string purpose)
   flag("help", "print this help and exit");
   flag("version", "print the fracfsi version and exit");
   flag("quiet", "no progress output on stderr (errors and the summary line still print)");
+  option("max-memory", "BYTES",
+         "memory the run may use (4G, 512M, ...); work whose estimate exceeds it, or MemAvailable or the\n"
+         "cgroup's limit if smaller, is refused with exit 2 before it starts (docs/cli.md, \"Memory\")");
 }
 
 void Options::flag(const std::string& name, const std::string& help) {
@@ -115,6 +120,7 @@ bool Options::parse(int argc, char** argv) {
   if (int(inputs_.size()) > pos_max_)
     throw UsageError("too many inputs: expected at most " + std::to_string(pos_max_) + " " + pos_metavar_);
   if (output_required_ && !has("output")) throw UsageError("missing output: give -o OUT.h5");
+  if (has("max-memory")) set_memory_limit(parse_bytes("max-memory", get("max-memory")), "--max-memory");
   return true;
 }
 
@@ -151,8 +157,11 @@ double Options::get_double(const std::string& name) const { return to_double(nam
 long Options::get_int(const std::string& name) const {
   const std::string t = get(name);
   char* end = nullptr;
+  errno = 0;
   const long v = std::strtol(t.c_str(), &end, 10);
   if (t.empty() || end != t.c_str() + t.size()) throw UsageError("option '--" + name + "': expected an integer, got '" + t + "'");
+  if (errno == ERANGE)  // no silent clamping to LONG_MAX
+    throw UsageError("option '--" + name + "': integer out of range, got '" + t + "'");
   return v;
 }
 

@@ -2,8 +2,10 @@
 
 #include <cstdio>
 #include <iostream>
+#include <new>
 
 #include "base/error.hpp"
+#include "base/memory_limit.hpp"
 #include "base/parallel.hpp"
 #include "base/resources.hpp"
 
@@ -17,6 +19,7 @@ const std::string& Run::input(const std::string& path) {
 }
 
 void Run::log(const std::string& line) const {
+  set_stage(line);
   if (!opts.quiet() && mpi_rank() == 0) std::cerr << opts.tool() << ": " << line << "\n";
 }
 
@@ -48,6 +51,11 @@ int run_body(Options& opts, const std::function<void(Run&)>& body, int argc, cha
     return 2;
   } catch (const SolverError& e) {
     std::cerr << tool << ": failed: " << e.what() << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    const std::string& stage = current_stage();
+    std::cerr << tool << ": failed: out of memory (std::bad_alloc)" << (stage.empty() ? "" : " after: " + stage)
+              << "; see --max-memory (docs/cli.md, \"Memory\")\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << tool << ": failed: " << e.what() << "\n";

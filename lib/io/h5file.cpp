@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "base/error.hpp"
+#include "base/memory_limit.hpp"
 #include "base/parallel.hpp"
 
 // Parallel HDF5 (the mpio driver) with the PETSc build, which links libhdf5-openmpi (docs/scale.md).
@@ -52,7 +53,19 @@ File File::open_read(const std::string& path) {
   if (!probe) throw InputError(path + ": cannot open file (missing or unreadable)");
   if (!is_hdf5(path)) throw InputError(path + ": not an HDF5 file");
   hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (id < 0) throw InputError(path + ": cannot open as HDF5 (truncated or corrupt file)");
+  if (id < 0) {
+    // HDF5 file locking: a file another process holds open for writing fails to open, and opens
+    // without the lock. Tell that apart from a damaged file.
+    Plist fapl(H5Pcreate(H5P_FILE_ACCESS));
+    H5Pset_file_locking(fapl.id, false, true);
+    const hid_t unlocked = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.id);
+    if (unlocked >= 0) {
+      H5Fclose(unlocked);
+      throw InputError(path + ": locked by another process that has it open for writing (HDF5 file locking); wait "
+                       "for the writer to finish, or set HDF5_USE_FILE_LOCKING=FALSE if no writer is running");
+    }
+    throw InputError(path + ": cannot open as HDF5 (truncated or corrupt file)");
+  }
   return File(id, path);
 }
 
@@ -256,6 +269,10 @@ static std::vector<T> read_any(const File& f, const std::string& ds, hid_t memty
   if (type_class(f, ds) != want) throw InputError(f.where(ds) + "wrong dtype, expected " + what);
   rows = sh[0];
   cols = sh.size() > 1 ? sh[1] : 1;
+  // The declared size, checked before the allocation (a small file may declare 1e10 x 3).
+  require_memory(double(rows) * double(cols) * double(sizeof(T)),
+                 f.where(ds) + "the declared " + std::to_string(rows) + " x " + std::to_string(cols) + " dataset",
+                 "is the file damaged? else raise --max-memory");
   std::vector<T> out(size_t(rows * cols));
   if (out.empty()) return out;
   Handle d(H5Dopen2(f.id(), ds.c_str(), H5P_DEFAULT));

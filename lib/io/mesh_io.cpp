@@ -5,6 +5,7 @@
 
 #include "base/error.hpp"
 #include "io/gmsh_reader.hpp"
+#include "io/temp_files.hpp"
 #include "mesh/validate.hpp"
 
 namespace fracfsi {
@@ -77,6 +78,11 @@ std::map<std::string, std::vector<Index>> read_sets(const h5::File& f, const std
 }  // namespace
 
 void write_mesh(h5::File& f, const Mesh& m, const std::string& root) {
+  // The writer applies the reader's checks (issue 16): no file that read_mesh would refuse. The
+  // message names the final output, not its temporary (OUT.h5.tmp.HOST.PID).
+  std::string out = f.path();
+  if (const auto at = out.rfind(temp_suffix_for_this_process()); at != std::string::npos) out.erase(at);
+  validate_mesh(m, out + " (not written)");
   const std::string g = root + "/mesh";
   f.make_groups(g);
   f.set_attr(g, "dim", std::int64_t(m.dim));

@@ -24,11 +24,19 @@ void validate_mesh(const Mesh& m, const std::string& src) {
           throw InputError(src + ": " + where + ": node index " + std::to_string(b.conn(r, a)) + " of cell " +
                            std::to_string(r) + " out of range [0, " + std::to_string(m.num_points()) + ")");
     if (!volume) return;
+    double total = 0;
     for (Index r = 0; r < b.size(); ++r) {
       const double q = cell_quality(m, b, r);
       if (!(q > 1e-12))
         throw InputError(src + ": " + where + ": cell " + std::to_string(r) + " is " +
                          (q < -1e-12 ? "inverted" : "degenerate") + " (scaled Jacobian " + std::to_string(q) + ")");
+      // The scaled Jacobian is scale-free: a box of 1e300 m has perfect cells of infinite measure.
+      const double v = cell_measure(m, b, r);
+      total += v;
+      if (!(v > 0) || !std::isfinite(v) || !std::isfinite(total))
+        throw InputError(src + ": " + where + ": cell " + std::to_string(r) + " has " +
+                         (std::isfinite(v) && std::isfinite(total) ? "a zero measure" : "a measure beyond double range") +
+                         " (coordinates too small or too large)");
     }
   };
   for (const auto& b : m.cells) {

@@ -260,8 +260,9 @@ class ReducedStep {
               FactorCache& fc, NewtonStep& step, int it)
       : s_(s), sub_(sub), active_(active), opt_(opt), fc_(fc), step_(step),
         singular_(std::string("semismooth Newton step ") + std::to_string(it) +
-                  ": the stiffness matrix on the free dofs is singular (zero pivot in the "
-                  "factorisation; a body not held against rigid motion?)"),
+                  ": the stiffness matrix on the free dofs is singular or numerically so (zero pivot in "
+                  "the factorisation): a body not held against rigid motion, or loads/displacements so "
+                  "large against E * area that the system is badly scaled"),
         ht_(sub.h), tfull_(Vector::Zero(s.n)), zt_(Vector::Zero(s.nf)) {}
 
   // u of the step and the residual f - K (u - t); t0 = start of the step.

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "base/error.hpp"
+#include "base/memory_limit.hpp"
 #include "base/resources.hpp"
 #include "mesh/refine.hpp"
 #include "transfer/transfer.hpp"
@@ -92,7 +93,20 @@ IndicatorRefineResult refine_by_indicator(const Mesh& fluid, const Mesh& solid, 
           "; stopping");
       break;
     }
-    // 3. Split, balance, rebuild the mesh.
+    // 3. The memory of the remaining passes, estimated before splitting: the flagged cells grow at
+    //    least like an interface, 2^(dim-1) per level (a flagged volume grows faster), at about
+    //    128 + 8 * 2^dim bytes per leaf (the forest, the mesh, the indicator) - a lower bound.
+    {
+      const int remaining = opt.levels - pass;
+      const double growth = std::max(std::pow(2.0, (fluid.dim - 1) * remaining), double((1 << fluid.dim) - 1));
+      const double leaves = double(forest.num_leaves()) + double(flagged) * growth;
+      require_memory(leaves * (128 + 8 * (1 << fluid.dim)),
+                     "refinement to --levels " + std::to_string(opt.levels) + " (pass " + std::to_string(pass + 1) +
+                         ": " + std::to_string(flagged) + " cells flagged, at least " + std::to_string(Index(leaves)) +
+                         " cells expected)",
+                     "give fewer --levels or raise --max-memory");
+    }
+    // 4. Split, balance, rebuild the mesh.
     forest.refine(flags);
     const Index balanced = forest.balance();
     current = forest.mesh();
@@ -105,7 +119,7 @@ IndicatorRefineResult refine_by_indicator(const Mesh& fluid, const Mesh& solid, 
         std::to_string(current.num_points()) + " nodes, " + std::to_string(current.constraints.size()) +
         " hanging");
   }
-  // 4. The indicator of the final mesh.
+  // 5. The indicator of the final mesh.
   auto t0 = Clock::now();
   res.indicator = refinement_indicator(solid, current, opt.indicator, opt.solid_region);
   res.seconds_indicator += seconds_since(t0);

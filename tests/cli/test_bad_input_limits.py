@@ -1,0 +1,131 @@
+"""Bad input against the limits of issue 16 (tests/cli/bad_input_table.py): memory estimates checked
+before any large allocation (--max-memory, docs/cli.md "Memory"), writers that refuse what the
+readers refuse, no silent clamping of numbers, the stiffness contrast and duplicate contact pairs
+of solve-contact, a locked HDF5 input."""
+
+import os
+import shutil
+import subprocess
+import sys
+import time
+import unittest
+
+import h5py
+
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import cli_common as cc  # noqa: E402
+from bad_input_table import Case, make_suite  # noqa: E402
+
+SRC = os.environ.get("FRACFSI_SOURCE", os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def box(name, *args):
+    def make(d):
+        out = os.path.join(d, name)
+        cc.run("box-mesh", *args, "-o", out, cwd=d)
+        return out
+    return make
+
+
+def huge_points(d):
+    """A small file whose /mesh/points declares 1e10 x 3 (chunked, nothing written)."""
+    good = os.path.join(d, "huge_src.h5")
+    cc.run("box-mesh", "--size", "1,1", "--cells", "2,2", "-o", good, cwd=d)
+    out = os.path.join(d, "huge.h5")
+    shutil.copy(good, out)
+    with h5py.File(out, "r+") as f:
+        del f["mesh/points"]
+        f.create_dataset("mesh/points", shape=(10**10, 3), dtype="f8", chunks=(1024, 3))
+    return out
+
+
+def patch2d(d):
+    out = os.path.join(d, "patch2d.msh")
+    subprocess.run(["gmsh", "-2", "-format", "msh41", "-v", "1", "-setnumber", "h_lower", "0.1", "-setnumber",
+                    "h_upper", "0.07", os.path.join(SRC, "data", "meshes", "contact", "patch2d.geo"), "-o", out],
+                   check=True, stdout=subprocess.DEVNULL)
+    return out
+
+
+FIXTURES = {
+    "fluid": box("fluid.h5", "--size", "1,1", "--cells", "8,8"),
+    "solid": box("solid.h5", "--size", "0.5,0.5", "--origin", "0.25,0.25", "--cells", "4,4", "--simplex"),
+    "huge": huge_points,
+    "patch": patch2d,
+}
+
+PATCH_BC = ["--displace", "bottom=free,0", "--displace", "left=0,free", "--displace", "top=free,-1e-4"]
+
+
+def under_a_second(test, work, r):
+    t0 = time.time()
+    subprocess.run(r.argv, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=work, timeout=60)
+    test.assertLess(time.time() - t0, 1.0, "the memory check must come before any work\n" + r.describe())
+
+
+def lock(work, fx):
+    """A copy of the fluid mesh held open for writing (HDF5 file locking) while the case runs."""
+    path = os.path.join(work, "locked.h5")
+    shutil.copy(fx["fluid"], path)
+    HeldOpen.handle = h5py.File(path, "r+")
+
+
+def unlock(test, work, r):
+    HeldOpen.handle.close()
+
+
+class HeldOpen:
+    handle = None
+
+
+CASES = [
+    # --- memory (point 1) ---
+    Case("box-mesh 30000 x 30000 cells", "box-mesh", ["--size", "1,1", "--cells", "30000,30000", "-o", "{work}/b.h5"],
+         words=("memory", "limit", "--cells", "--max-memory"), after=under_a_second),
+    Case("box-mesh over --max-memory", "box-mesh",
+         ["--size", "1,1", "--cells", "1000,1000", "--max-memory", "1M", "-o", "{work}/b.h5"],
+         words=("memory", "1.0 MiB", "(--max-memory)")),
+    Case("max-memory not a size", "box-mesh", ["--size", "1,1", "--cells", "2,2", "--max-memory", "lots", "-o",
+                                               "{work}/b.h5"], words=("--max-memory", "lots")),
+    Case("max-memory zero", "fracfsi-info", ["{fx:fluid}", "--max-memory", "0"], words=("--max-memory",)),
+    Case("refine-by-indicator 20 levels", "refine-by-indicator",
+         ["{fx:fluid}", "{fx:solid}", "--levels", "20", "--refine-threshold", "0.99", "--max-memory", "1G", "--quiet", "-o",
+          "{work}/r.h5"], words=("--levels 20", "memory", "--max-memory")),
+    Case("declared 1e10 x 3 points mesh-convert", "mesh-convert", ["{fx:huge}", "-o", "{work}/m.h5"],
+         words=("huge.h5", "/mesh/points", "10000000000 x 3", "memory"), after=under_a_second),
+    Case("declared 1e10 x 3 points fracfsi-info", "fracfsi-info", ["{fx:huge}"],
+         words=("huge.h5", "/mesh/points", "memory")),
+    # --- writers check what they write (point 8) ---
+    Case("box-mesh tiny size", "box-mesh", ["--size", "1e-300,1e-300", "--cells", "2,2", "-o", "{work}/b.h5"],
+         words=("b.h5", "not written", "degenerate")),
+    Case("box-mesh huge size", "box-mesh", ["--size", "1e300,1e300", "--cells", "2,2", "-o", "{work}/b.h5"],
+         words=("b.h5", "not written")),
+    Case("synth-fracture tiny size", "synth-fracture",
+         ["--size", "1e-300,1e-300", "--grid", "8,8", "--quiet", "-o", "{work}/f.h5"], words=("f.h5", "degenerate")),
+    # --- no silent clamping (point 9) ---
+    Case("synth-fracture seed 1e23", "synth-fracture", ["--size", "1,1", "--grid", "8,8", "--seed", "1e23", "-o",
+                                                        "{work}/f.h5"], words=("--seed",)),
+    Case("synth-fracture seed beyond long", "synth-fracture",
+         ["--size", "1,1", "--grid", "8,8", "--seed", "99999999999999999999999", "-o", "{work}/f.h5"],
+         words=("--seed", "out of range")),
+    # --- solve-contact (point 4) ---
+    Case("stiffness contrast 1e16", "solve-contact",
+         ["{fx:patch}", "-o", "{work}/c.h5", "--contact", "lower_top:upper_bottom", "--young", "lower=1e2",
+          "--young", "upper=1e18"] + PATCH_BC, words=("--young", "1e+16", "contrast")),
+    Case("contact pair twice", "solve-contact",
+         ["{fx:patch}", "-o", "{work}/c.h5", "--contact", "lower_top:upper_bottom", "--contact",
+          "lower_top:upper_bottom"] + PATCH_BC, words=("--contact", "lower_top:upper_bottom")),
+    Case("contact pair reversed", "solve-contact",
+         ["{fx:patch}", "-o", "{work}/c.h5", "--contact", "lower_top:upper_bottom", "--contact",
+          "upper_bottom:lower_top"] + PATCH_BC, words=("--contact", "upper_bottom:lower_top")),
+    # --- a locked input (point 9) ---
+    Case("locked HDF5 input", "fracfsi-info", ["{work}/locked.h5"], words=("locked.h5", "locked",
+                                                                          "HDF5_USE_FILE_LOCKING"),
+         before=lock, after=unlock),
+]
+
+BadLimits = make_suite("BadLimits", FIXTURES, CASES)
+
+if __name__ == "__main__":
+    unittest.main()
