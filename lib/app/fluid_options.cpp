@@ -1,6 +1,7 @@
 #include "app/fluid_options.hpp"
 
 #include "base/error.hpp"
+#include "fe/quadrature.hpp"
 #include "fluid/block_ilu_gmres.hpp"
 #include "io/mesh_io.hpp"
 #include "la/petsc_solver.hpp"
@@ -74,11 +75,11 @@ FluidSetup fluid_setup_from_options(const Options& o, const Mesh& fluid, const s
   prm.solid_reaction = solid_stab == "reaction";
   prm.solid_reaction_penalty = o.get_double("solid-reaction-penalty");
   prm.picard_iterations = int(o.get_int(prefix + "picard"));
-  prm.tolerance = o.get_double(prefix + "tolerance");
+  prm.tolerance = o.get_positive(prefix + "tolerance");
   prm.max_iterations = int(o.get_int(prefix + "max-iterations"));
   prm.linear_solver = o.get(prefix + "linear-solver");
-  prm.linear_tolerance = o.get_double(prefix + "linear-tolerance");
-  prm.quadrature_order = int(o.get_int(prefix + "quadrature-order"));
+  prm.linear_tolerance = o.get_positive(prefix + "linear-tolerance");
+  prm.quadrature_order = int(o.get_int(prefix + "quadrature-order", 0, kMaxQuadratureOrder));
   prm.check();
   if (prm.max_iterations < 1) throw UsageError("option '--" + prefix + "max-iterations': must be >= 1");
   make_fluid_linear_solver(prm.linear_solver, 2, 0, {});  // validates the kind (UsageError)

@@ -165,6 +165,30 @@ long Options::get_int(const std::string& name) const {
   return v;
 }
 
+double Options::get_positive(const std::string& name) const {
+  const double v = get_double(name);
+  if (!(v > 0)) throw UsageError("option '--" + name + "': must be > 0, got '" + get(name) + "'");
+  return v;
+}
+
+long Options::get_int(const std::string& name, long lo, long hi) const {
+  const long v = get_int(name);
+  if (v < lo || v > hi)
+    throw UsageError("option '--" + name + "': must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                     "], got " + std::to_string(v));
+  return v;
+}
+
+std::string Options::get_choice(const std::string& name, const std::vector<std::string>& choices) const {
+  const std::string v = get(name);
+  std::string known;
+  for (const auto& c : choices) {
+    if (c == v) return v;
+    known += (known.empty() ? "" : ", ") + c;
+  }
+  throw UsageError("option '--" + name + "': unknown value '" + v + "' (one of: " + known + ")");
+}
+
 std::vector<double> Options::get_numbers(const std::string& name, int expect) const {
   std::vector<double> out;
   for (const auto& p : split(get(name), ',')) out.push_back(to_double(name, p));

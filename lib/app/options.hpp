@@ -39,6 +39,11 @@ class Options {
   std::vector<std::string> get_all(const std::string& name) const;
   double get_double(const std::string& name) const;
   long get_int(const std::string& name) const;
+  // The same with a range, a UsageError naming the option otherwise (no silent clamping).
+  double get_positive(const std::string& name) const;                  // > 0
+  long get_int(const std::string& name, long lo, long hi) const;       // in [lo, hi]
+  // One of `choices`, or UsageError "option '--NAME': unknown value 'X' (one of: a, b)".
+  std::string get_choice(const std::string& name, const std::vector<std::string>& choices) const;
   bool get_bool(const std::string& name) const { return has(name); }
   // A comma-separated list of numbers: "0,0,-3e-4" (expect = 0: any length).
   std::vector<double> get_numbers(const std::string& name, int expect = 0) const;

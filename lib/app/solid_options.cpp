@@ -1,6 +1,7 @@
 #include "app/solid_options.hpp"
 
 #include "base/error.hpp"
+#include "la/linear_solver.hpp"
 #include "la/petsc_solver.hpp"
 
 namespace fracfsi::solid {
@@ -42,9 +43,10 @@ SolidSetup solid_setup_from_options(const Options& o, const Mesh& mesh, const st
   for (const auto& v : o.get_all("displace")) s.loads.displace.push_back(parse_displacement("displace", v, mesh.dim));
   for (const auto& v : o.get_all("traction")) s.loads.traction.push_back(parse_traction("traction", v, mesh.dim));
   for (const auto& v : o.get_all("contact")) s.pairs.push_back(parse_contact_pair(v));
+  check_load_boundaries(mesh, s.loads, source);
   s.search_distance = o.get_double(prefix + "search-distance");
   s.newton.max_iterations = int(o.get_int(prefix + "max-iterations"));
-  s.newton.linear_solver = o.get(prefix + "linear-solver");
+  s.newton.linear_solver = o.get_choice(prefix + "linear-solver", solver_kinds());
   if (s.newton.max_iterations < 1) throw UsageError("option '--" + prefix + "max-iterations': must be >= 1");
   return s;
 }

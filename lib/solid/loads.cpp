@@ -7,6 +7,7 @@
 #include "fe/assembly.hpp"
 #include "io/h5file.hpp"
 #include "io/mesh_io.hpp"
+#include "mesh/lookup.hpp"
 
 namespace fracfsi::solid {
 
@@ -42,6 +43,11 @@ TractionSpec parse_traction(const std::string& option, const std::string& text, 
   const auto parts = components(option, rest, dim, dim == 2 ? "TX,TY" : "TX,TY,TZ");
   for (int c = 0; c < dim; ++c) s.traction[c] = to_double(option, parts[c]);
   return s;
+}
+
+void check_load_boundaries(const Mesh& mesh, const LoadCase& loads, const std::string& source) {
+  for (const DisplacementSpec& s : loads.displace) boundary_facets(mesh, s.boundary, source + ": option '--displace'");
+  for (const TractionSpec& s : loads.traction) boundary_facets(mesh, s.boundary, source + ": option '--traction'");
 }
 
 DirichletBC dirichlet_conditions(const Mesh& mesh, const LoadCase& loads) {

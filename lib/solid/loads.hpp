@@ -38,6 +38,10 @@ struct LoadCase {
 };
 
 // Dirichlet dofs (dof = node * dim + component); InputError for unknown boundaries.
+// InputError "SOURCE: option '--traction': unknown boundary 'X' (known: ...)" for a load on a boundary
+// the mesh does not have (checked before any work).
+void check_load_boundaries(const Mesh& mesh, const LoadCase& loads, const std::string& source);
+
 DirichletBC dirichlet_conditions(const Mesh& mesh, const LoadCase& loads);
 // f = int_Gamma_N t . v + int_Omega b . v + nodal forces.
 Vector external_forces(const Mesh& mesh, const LoadCase& loads);

@@ -109,6 +109,23 @@ CASES = [
     Case("synth-fracture seed beyond long", "synth-fracture",
          ["--size", "1,1", "--grid", "8,8", "--seed", "99999999999999999999999", "-o", "{work}/f.h5"],
          words=("--seed", "out of range")),
+    # --- exit class and messages (point 9) ---
+    Case("solve-fluid quadrature order -5", "solve-fluid", ["{fx:fluid}", "-o", "{work}/o.h5", "--quadrature-order",
+                                                             "-5"], words=("--quadrature-order", "-5")),
+    Case("solve-fluid tolerance -1", "solve-fluid", ["{fx:fluid}", "-o", "{work}/o.h5", "--tolerance", "-1"],
+         words=("--tolerance", "> 0")),
+    Case("solve-fluid linear tolerance -1", "solve-fluid", ["{fx:fluid}", "-o", "{work}/o.h5", "--linear-tolerance",
+                                                             "-1"], words=("--linear-tolerance", "> 0")),
+    Case("fsi-step tolerance -1", "fsi-step", ["{fx:solid}", "--fluid-mesh", "{fx:fluid}", "-o", "{work}/s.h5",
+                                               "--tolerance", "-1"], words=("--tolerance",)),
+    Case("fsi-step fluid tolerance -1", "fsi-step", ["{fx:solid}", "--fluid-mesh", "{fx:fluid}", "-o", "{work}/s.h5",
+                                                     "--fluid-tolerance", "-1"], words=("--fluid-tolerance", "> 0")),
+    Case("solve-contact linear solver foo", "solve-contact",
+         ["{fx:patch}", "-o", "{work}/c.h5", "--contact", "lower_top:upper_bottom", "--linear-solver", "foo"] + PATCH_BC,
+         words=("--linear-solver", "foo", "cholmod")),
+    Case("solve-contact traction on a missing boundary", "solve-contact",
+         ["{fx:patch}", "-o", "{work}/c.h5", "--contact", "lower_top:upper_bottom", "--traction", "nosuch=1,0"]
+         + PATCH_BC, words=("patch2d.msh", "--traction", "nosuch")),
     # --- solve-contact (point 4) ---
     Case("stiffness contrast 1e16", "solve-contact",
          ["{fx:patch}", "-o", "{work}/c.h5", "--contact", "lower_top:upper_bottom", "--young", "lower=1e2",
