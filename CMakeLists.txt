@@ -303,7 +303,8 @@ foreach(dir ${FRACFSI_TEST_DIRS})
       set(cmd bash ${src})
     endif()
     add_test(NAME ${label}.${name} COMMAND ${cmd} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
-    set_tests_properties(${label}.${name} PROPERTIES LABELS ${label}
+    # exit 77: every test of the module was skipped (tests/fracfsi_test.py main()), reported as skipped
+    set_tests_properties(${label}.${name} PROPERTIES LABELS ${label} SKIP_RETURN_CODE 77
       ENVIRONMENT "FRACFSI_BIN=${PROJECT_BINARY_DIR}/bin;FRACFSI_SOURCE=${PROJECT_SOURCE_DIR};FRACFSI_TMP=${PROJECT_BINARY_DIR}/testtmp;FRACFSI_PETSC=${FRACFSI_HAVE_PETSC};FRACFSI_MPIEXEC=${FRACFSI_MPIEXEC}")
   endforeach()
 endforeach()

@@ -8,7 +8,9 @@ repository), FRACFSI_TMP (a scratch folder), FRACFSI_PETSC (ON in a PETSc build)
   * checks: check() records a named failure and goes on, finish() fails the test if any was recorded;
   * runs: sh() / run() (a tool, exit code checked), mpi_command() / mpi_run() (on N ranks), the
     contact patch mesh, and the benchmark pipelines (run_pipeline, report, check_outputs);
-  * reads: decisions() (the model_decisions attribute), datasets(), rel()."""
+  * reads: decisions() (the model_decisions attribute), datasets(), rel();
+  * main(): unittest.main() that exits SKIP_RETURN_CODE (77, CTest's SKIP_RETURN_CODE of the script
+    tests in CMakeLists.txt) when every test of the module was skipped, so CTest reports a skip."""
 import json
 import os
 import shutil
@@ -16,6 +18,7 @@ import subprocess
 import sys
 import tempfile
 import time
+import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SRC = os.environ.get("FRACFSI_SOURCE", os.path.dirname(HERE))
@@ -26,6 +29,8 @@ MPIEXEC = os.environ.get("FRACFSI_MPIEXEC") or "mpirun"
 # OpenMPI refuses root without these; one OpenMP thread per rank on the 2-core machine.
 MPI_ENV = dict(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMP_NUM_THREADS="1")
 ENV = dict(os.environ, **MPI_ENV)
+
+SKIP_RETURN_CODE = 77
 
 # --- paths ------------------------------------------------------------------------------------
 
@@ -174,3 +179,16 @@ def check_outputs(out, names):
         for suffix in (".h5", ".xdmf", "_boundaries.xdmf"):
             p = os.path.join(out, n + suffix)
             assert os.path.exists(p), f"missing {p}"
+
+
+# --- the entry point of a test module ------------------------------------------------------------
+
+
+def main():
+    """unittest.main(); exit 1 on a failure, SKIP_RETURN_CODE when every test was skipped, else 0."""
+    result = unittest.main(exit=False).result
+    if not result.wasSuccessful():
+        sys.exit(1)
+    if result.testsRun > 0 and len(result.skipped) == result.testsRun:
+        sys.exit(SKIP_RETURN_CODE)
+    sys.exit(0)

@@ -85,9 +85,8 @@ def test_rough3_include():
 def test_fsi_step_scene():
     print("--- fsi-step --scene")
     h = sh([os.path.join(BIN, "fsi-step"), "--help"]).stdout
-    if "not in this build" in h:
-        print("skip fsi-step --scene: built without libtoml11-dev")
-        return
+    if "not in this build" in h:  # CMake did not find toml11: the build has no --scene
+        raise unittest.SkipTest("fsi-step --scene: built without libtoml11-dev")
     sh([os.path.join(BIN, "box-mesh"), "--quiet", "--size", "0.01,0.005", "--cells", "40,20", "-o", tmp("fluid.h5")])
     sh([os.path.join(BIN, "box-mesh"), "--quiet", "--size", "0.004,0.0005", "--origin", "0.003,0.00225", "--cells", "24,4",
         "--simplex", "-o", tmp("plate.h5")])
@@ -149,17 +148,16 @@ penalty = 1e-10
     check("[fluid.pressure left]" in r.stderr and "expected a number" in r.stderr, "a string pressure: exit 2 naming the key")
 
 
-def main():
-    test_scene_to_make()
-    test_rough3_include()
-    test_fsi_step_scene()
-    finish()
-
-
 class SceneFile(unittest.TestCase):
     def test_scene_file(self):
-        main()
+        test_scene_to_make()
+        test_rough3_include()
+        finish()
+
+    def test_fsi_step_scene(self):  # reported as skipped without toml11
+        test_fsi_step_scene()
+        finish()
 
 
 if __name__ == "__main__":
-    unittest.main()
+    fracfsi_test.main()  # exit 77 (skipped) when every test was skipped

@@ -14,8 +14,9 @@ the serial result.
   ranks (petsc for the fluid and the solid steps) equals the serial one (default solvers) to the
   coupling tolerance (asserted 1e-6 relative; coupling at 1e-10).
 
-Skipped when built without PETSc. Env: FRACFSI_BIN, FRACFSI_TMP, FRACFSI_PETSC, FRACFSI_MPIEXEC."""
+Skipped (exit 77) when built without PETSc; with PETSc a missing mpirun fails. Env: FRACFSI_BIN, FRACFSI_TMP, FRACFSI_PETSC, FRACFSI_MPIEXEC."""
 import os
+import shutil
 import sys
 import unittest
 
@@ -24,6 +25,7 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path[:0] = [HERE, os.path.dirname(HERE)]
+import fracfsi_test  # noqa: E402
 from fracfsi_test import check, decisions, finish, run, scratch, sh  # noqa: E402
 from fracfsi_test import MPI_ENV, rel  # noqa: E402
 from fracfsi_test import mpi_command as command  # noqa: E402
@@ -41,9 +43,10 @@ def mpirun(tool, *args):
 
 
 def main():
-    if os.environ.get("FRACFSI_PETSC", "OFF") != "ON":
-        print("skipped: built without PETSc")
-        return
+    # Built with PETSc (CMake found it): a missing mpirun is a failure, not a skip.
+    check(shutil.which(fracfsi_test.MPIEXEC) is not None, "%s is on the PATH (a PETSc build runs under MPI)"
+          % fracfsi_test.MPIEXEC)
+    finish()
     # 1. Meshes: the channel (quadrilaterals), a plate and a bed (triangles), the channel refined
     #    twice above the bed (hanging nodes along it), the bed's transfer operator.
     run("box-mesh", "--size", "%g,%g" % (L, H), "--cells", "20,10", "-o", tmp("coarse.h5"))
@@ -120,10 +123,11 @@ def main():
     finish()
 
 
+@unittest.skipUnless(fracfsi_test.PETSC, "built without PETSc")
 class FsiMpi(unittest.TestCase):
     def test_fsi_mpi(self):
         main()
 
 
 if __name__ == "__main__":
-    unittest.main()
+    fracfsi_test.main()  # exit 77 (skipped) when every test was skipped

@@ -8,6 +8,7 @@ import sys
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import fracfsi_test  # noqa: E402
 from fracfsi_test import PETSC, datasets, patch_mesh, rel  # noqa: E402
 from fracfsi_test import mpi_run as run, tmp_path as scratch  # noqa: E402
 
@@ -122,4 +123,4 @@ class WithoutPetsc(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    unittest.main()
+    fracfsi_test.main()  # exit 77 (skipped) when every test was skipped

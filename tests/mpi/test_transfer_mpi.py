@@ -111,4 +111,4 @@ class TransferMpi(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    unittest.main()
+    fracfsi_test.main()  # exit 77 (skipped) when every test was skipped

@@ -2,7 +2,7 @@
 """refine-by-indicator on the 2D benchmark scene (von Planta et al., Sec. "Benchmark problems"):
 a 10 mm x 5 mm fluid box, a solid of upper plate, wedge and lower plate leaving two short branch
 channels on the left that merge into one main channel on the right (built here as a triangle mesh;
-also with `surf2solid --scene benchmark2d` when that tool is in FRACFSI_BIN).
+also with `surf2solid --scene benchmark2d` a failure when that tool is missing or fails).
 
 Checks: the finest width covers the channels and their walls, >= 5x fewer nodes than the uniform
 mesh of that width, 2:1 balance (rasterised on the finest grid), hanging-node constraints exact for
@@ -21,6 +21,7 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+import fracfsi_test  # noqa: E402
 from fracfsi_test import check, finish  # noqa: E402
 
 BIN = os.environ.get("FRACFSI_BIN", "build/bin")
@@ -293,7 +294,9 @@ def main():
           % ((mw["level"] == 0).sum(), NX * NY))
 
     # The geometry engineer's scene, when available.
+    # surf2solid is part of every build: missing or failing, it is a failure (never a skip).
     s2s = os.path.join(BIN, "surf2solid")
+    check(os.path.exists(s2s), "surf2solid is in " + BIN)
     if os.path.exists(s2s):
         solid2 = os.path.join(TMP, "solid_s2s.h5")
         r = subprocess.run([s2s, "--scene", "benchmark2d", "--quiet", "-o", solid2], capture_output=True, text=True)
@@ -304,9 +307,7 @@ def main():
             print("surf2solid: " + r.stdout.strip().splitlines()[-1])
             check_mesh("surf2solid benchmark2d", load(out2), centre, normals)
         else:
-            print("note: surf2solid --scene benchmark2d failed (exit %d), skipped: %s" % (r.returncode, r.stderr.strip()))
-    else:
-        print("note: no surf2solid in %s, skipped the scene from surf2solid" % BIN)
+            check(False, "surf2solid --scene benchmark2d: exit %d: %s" % (r.returncode, r.stderr.strip()))
 
     # Exit codes and --help.
     r, _ = run("refine-by-indicator", "--help")
@@ -332,4 +333,4 @@ class RefineByIndicator(unittest.TestCase):
 
 
 if __name__ == "__main__":
-    unittest.main()
+    fracfsi_test.main()  # exit 77 (skipped) when every test was skipped
