@@ -4,6 +4,7 @@
 //   xdmf-series results/rough3/step_*.h5 -o results/rough3/fluid_series.xdmf --root /fluid
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 
 #include "app/tool.hpp"
@@ -40,6 +41,8 @@ int main(int argc, char** argv) {
         if (!f.has_attr("/state", kind))
           throw InputError(f.where("/state") + "missing attribute '" + kind + "' (use --time index)");
         t = f.attr_double("/state", kind);
+        if (!std::isfinite(t))  // ParaView cannot order Time Value="nan"
+          throw InputError(f.where("/state") + "attribute '" + kind + "' is not a finite number (use --time index)");
       }
       steps.emplace_back(t, path);
     }

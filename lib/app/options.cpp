@@ -20,7 +20,7 @@ Options::Options(std::string tool, std::string synopsis, std::string purpose)
   flag("version", "print the fracfsi version and exit");
   flag("quiet", "no progress output on stderr (errors and the summary line still print)");
   option("max-memory", "BYTES",
-         "memory the run may use (4G, 512M, ...); work whose estimate exceeds it, or MemAvailable or the\n"
+         "memory the run may use (4G, 512M, ...); work whose estimate exceeds it, or MemAvailable or the\n      "
          "cgroup's limit if smaller, is refused with exit 2 before it starts (docs/cli.md, \"Memory\")");
 }
 

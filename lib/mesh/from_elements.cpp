@@ -1,6 +1,7 @@
 #include "mesh/from_elements.hpp"
 
 #include <algorithm>
+#include <iostream>
 #include <map>
 #include <sstream>
 
@@ -45,8 +46,42 @@ void flatten_2d(Mesh& mesh, const std::string& name) {
 
 // The elements of dimension bdim as blocks in CellType order, and their named sets (sorted).
 // Returns whether any element is in a set.
+// Cells of one type, before orient_cells_positive. Inverted cells that overlap a neighbour (a node
+// moved across a face: a tangled mesh) are an InputError naming the file and the element; a group
+// (a physical group of the file) whose cells are all inverted is a mirrored mesh, renumbered with a
+// note on stderr; other meshes of mixed orientation without overlaps (other tools need not orient
+// their cells) are renumbered silently, as before.
+void check_inversions(const ElementList& list, const std::vector<const ElementList::Element*>& members,
+                      const CellBlock& blk, const Points& points, const std::string& name) {
+  std::map<int, std::pair<Index, Index>> count;  // group -> (inverted, all)
+  Index inverted = 0;
+  for (std::size_t r = 0; r < members.size(); ++r) {
+    const bool inv = signed_measure(points, blk.type, blk.conn.row(Index(r)).data()) < 0;
+    auto& c = count[members[r]->group];
+    c.first += inv, c.second += 1, inverted += inv;
+  }
+  if (inverted == 0) return;
+  auto group_name = [&](int g) {
+    const auto& n = list.cell_sets[std::size_t(g)];
+    return n.empty() ? std::string("(no physical group)") : "'" + n.front() + "'";
+  };
+  const Index bad = first_overlapping_cell(points, blk);
+  if (bad >= 0) {
+    const auto* e = members[std::size_t(bad)];
+    throw InputError(name + ": element " + std::to_string(e - list.elements.data() + 1) + " (a " +
+                     cell_type_name(blk.type) + " of group " + group_name(e->group) +
+                     ") overlaps a neighbour: a tangled mesh (" + std::to_string(inverted) + " of " +
+                     std::to_string(blk.size()) + " cells inverted; a misplaced node?)");
+  }
+  for (const auto& [g, c] : count)
+    if (c.first > 0 && c.first == c.second)
+      std::cerr << name << ": note: all " << c.second << " " << cell_type_name(blk.type) << " cells of group "
+                << group_name(g) << " are inverted (a mirrored mesh): renumbered to positive orientation\n";
+}
+
 bool build_blocks(const ElementList& list, const std::vector<Index>& new_id, int bdim, const Points& points,
-                  std::vector<CellBlock>& blocks, std::map<std::string, std::vector<Index>>& sets) {
+                  std::vector<CellBlock>& blocks, std::map<std::string, std::vector<Index>>& sets,
+                  const std::string& name) {
   const std::vector<std::vector<std::string>>& names = bdim == list.dim ? list.cell_sets : list.facet_sets;
   bool any = false;
   Index offset = 0;
@@ -68,7 +103,10 @@ bool build_blocks(const ElementList& list, const std::vector<Index>& new_id, int
         any = true;
       }
     }
-    if (bdim == list.dim) orient_cells_positive(points, blk);
+    if (bdim == list.dim) {
+      check_inversions(list, members, blk, points, name);
+      orient_cells_positive(points, blk);
+    }
     offset += blk.size();
     blocks.push_back(std::move(blk));
   }
@@ -92,8 +130,8 @@ Mesh mesh_from_elements(const ElementList& list, const std::string& name) {
       for (int k = 0; k < 3; ++k) mesh.points(new_id[i], k) = list.xyz[3 * i + std::size_t(k)];
   flatten_2d(mesh, name);
 
-  const bool cells_grouped = build_blocks(list, new_id, list.dim, mesh.points, mesh.cells, mesh.regions);
-  build_blocks(list, new_id, list.dim - 1, mesh.points, mesh.facets, mesh.boundaries);
+  const bool cells_grouped = build_blocks(list, new_id, list.dim, mesh.points, mesh.cells, mesh.regions, name);
+  build_blocks(list, new_id, list.dim - 1, mesh.points, mesh.facets, mesh.boundaries, name);
   orient_facets_outward(mesh);
   if (!cells_grouped) {
     std::vector<Index> all(std::size_t(mesh.num_cells()));

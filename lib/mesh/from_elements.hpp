@@ -6,7 +6,9 @@
 //    type, blocks in CellType order; within a block the input order is kept.
 //  * Groups -> named sets: an element of group g is in every region (cells) or boundary (facets)
 //    named in cell_sets[g] / facet_sets[g]. If no cell is in any set, all cells form "domain".
-//  * Cells are oriented positively and boundary facets outward (mesh/orientation.hpp).
+//  * Cells are oriented positively and boundary facets outward (mesh/orientation.hpp). Inverted cells
+//    that overlap a neighbour (a tangled mesh) are an InputError naming the element; a group whose cells
+//    are all inverted (a mirrored mesh) is renumbered with a note on stderr.
 #pragma once
 
 #include <cstdint>

@@ -1,6 +1,9 @@
 #include "mesh/orientation.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <map>
 #include <utility>
 
 #include "base/error.hpp"
@@ -71,6 +74,59 @@ void orient_cells_positive(const Points& p, CellBlock& b) {
       default: break;
     }
   }
+}
+
+Index first_overlapping_cell(const Points& p, const CellBlock& b) {
+  static const std::vector<std::vector<int>> tri = {{0, 1}, {1, 2}, {2, 0}}, quad = {{0, 1}, {1, 2}, {2, 3}, {3, 0}},
+                                             tet = {{0, 1, 2}, {0, 1, 3}, {0, 2, 3}, {1, 2, 3}},
+                                             hex = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                                    {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  const std::vector<std::vector<int>>* faces = nullptr;
+  switch (b.type) {
+    case CellType::Triangle: faces = &tri; break;
+    case CellType::Quadrilateral: faces = &quad; break;
+    case CellType::Tetrahedron: faces = &tet; break;
+    case CellType::Hexahedron: faces = &hex; break;
+    default: return -1;
+  }
+  auto P = [&](Index n) { return Eigen::Vector3d(p.row(n).transpose()); };
+  struct Seen {
+    Eigen::Vector3d point, normal;
+    double side;
+    Index row;
+    int count;
+  };
+  std::map<std::array<Index, 4>, Seen> seen;
+  const Index nn = b.conn.cols();
+  for (Index r = 0; r < b.size(); ++r) {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (Index a = 0; a < nn; ++a) centre += P(b.conn(r, a));
+    centre /= double(nn);
+    for (const auto& f : *faces) {
+      std::array<Index, 4> key{-1, -1, -1, -1};
+      for (std::size_t k = 0; k < f.size(); ++k) key[k] = b.conn(r, f[k]);
+      std::sort(key.begin(), key.begin() + long(f.size()));
+      auto it = seen.find(key);
+      if (it == seen.end()) {
+        Eigen::Vector3d q = P(b.conn(r, f[0])), n;
+        if (f.size() == 2) {
+          const Eigen::Vector3d d = P(b.conn(r, f[1])) - q;
+          n = {d.y(), -d.x(), 0};
+        } else if (f.size() == 3) {
+          n = (P(b.conn(r, f[1])) - q).cross(P(b.conn(r, f[2])) - q);
+        } else {
+          n = (P(b.conn(r, f[2])) - q).cross(P(b.conn(r, f[3])) - P(b.conn(r, f[1])));
+        }
+        seen.emplace(key, Seen{q, n, n.dot(centre - q), r, 1});
+        continue;
+      }
+      Seen& s = it->second;
+      if (++s.count > 2) continue;
+      const double side = s.normal.dot(centre - s.point);
+      if ((side > 0 && s.side > 0) || (side < 0 && s.side < 0)) return std::max(r, s.row);
+    }
+  }
+  return -1;
 }
 
 double outward_sign(const Mesh& m, const CellBlock& fb, Index row, Index cell) {

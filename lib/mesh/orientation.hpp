@@ -19,6 +19,11 @@ double signed_measure(const Points& p, CellType t, const Index* c);
 // quadrilaterals, the two layers for hexahedra).
 void orient_cells_positive(const Points& p, CellBlock& b);
 
+// A tangled block: the first cell (row) that lies on the same side of a face it shares with another
+// cell of the block as that cell (the two overlap: a node moved across a face), -1 if none. Purely
+// geometric, independent of the node order; faces on more than two cells are skipped.
+Index first_overlapping_cell(const Points& p, const CellBlock& b);
+
 // +1 if the right-hand-rule normal of the facet's node order points away from the vertex
 // centroid of `cell`, -1 if it points toward it (the sign that makes the normal outward).
 double outward_sign(const Mesh& m, const CellBlock& facets, Index row, Index cell);

@@ -48,7 +48,45 @@ def patch2d(d):
     return out
 
 
+def square_msh(name, move=None, mirror=False):
+    """A gmsh 2.2 file of the unit square, 3 x 3 nodes, 8 triangles of group 'domain': the centre
+    node moved to `move` (move=(1.2, 0.6): two triangles inverted), or the whole mesh mirrored in x
+    (every triangle clockwise)."""
+    def make(d):
+        nodes = {1 + i + 3 * j: [0.5 * i, 0.5 * j] for j in range(3) for i in range(3)}
+        if move:
+            nodes[5] = list(move)
+        if mirror:
+            for v in nodes.values():
+                v[0] = -v[0]
+        tris = []
+        for j in range(2):
+            for i in range(2):
+                a = 1 + i + 3 * j
+                tris += [(a, a + 1, a + 4), (a, a + 4, a + 3)]
+        out = os.path.join(d, name)
+        with open(out, "w") as f:
+            f.write("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n1\n2 1 \"domain\"\n$EndPhysicalNames\n")
+            f.write("$Nodes\n%d\n" % len(nodes) + "".join("%d %r %r 0\n" % (n, x, y) for n, (x, y) in nodes.items()))
+            f.write("$EndNodes\n$Elements\n%d\n" % len(tris))
+            f.write("".join("%d 2 2 1 1 %d %d %d\n" % (e + 1, *t) for e, t in enumerate(tris)) + "$EndElements\n")
+        return out
+    return make
+
+
+def nan_load(d):
+    """A box mesh with /state load = NaN (a step file whose time value is not a number)."""
+    out = os.path.join(d, "nan_load.h5")
+    cc.run("box-mesh", "--size", "1,1", "--cells", "2,2", "-o", out, cwd=d)
+    with h5py.File(out, "r+") as f:
+        f.require_group("state").attrs["load"] = float("nan")
+    return out
+
+
 FIXTURES = {
+    "nan_load": nan_load,
+    "tangled": square_msh("tangled.msh", move=(1.2, 0.6)),
+    "mirrored": square_msh("mirrored.msh", mirror=True),
     "fluid": box("fluid.h5", "--size", "1,1", "--cells", "8,8"),
     "solid": box("solid.h5", "--size", "0.5,0.5", "--origin", "0.25,0.25", "--cells", "4,4", "--simplex"),
     "huge": huge_points,
@@ -96,6 +134,12 @@ CASES = [
          words=("huge.h5", "/mesh/points", "10000000000 x 3", "memory"), after=under_a_second),
     Case("declared 1e10 x 3 points fracfsi-info", "fracfsi-info", ["{fx:huge}"],
          words=("huge.h5", "/mesh/points", "memory")),
+    # --- the gmsh reader: inverted cells (point 5) ---
+    Case("tangled msh mesh-convert", "mesh-convert", ["{fx:tangled}", "-o", "{work}/m.h5"],
+         words=("tangled.msh", "element", "overlaps", "tangled mesh (2 of 8 cells inverted")),
+    Case("tangled msh fracfsi-info", "fracfsi-info", ["{fx:tangled}"], words=("tangled.msh", "tangled")),
+    Case("mirrored msh accepted with a note", "fracfsi-info", ["{fx:mirrored}"], exit=0,
+         words=("mirrored.msh: note:", "mirrored mesh")),
     # --- writers check what they write (point 8) ---
     Case("box-mesh tiny size", "box-mesh", ["--size", "1e-300,1e-300", "--cells", "2,2", "-o", "{work}/b.h5"],
          words=("b.h5", "not written", "degenerate")),
@@ -103,6 +147,8 @@ CASES = [
          words=("b.h5", "not written")),
     Case("synth-fracture tiny size", "synth-fracture",
          ["--size", "1e-300,1e-300", "--grid", "8,8", "--quiet", "-o", "{work}/f.h5"], words=("f.h5", "degenerate")),
+    Case("xdmf-series NaN time", "xdmf-series", ["{fx:nan_load}", "-o", "{work}/s.xdmf", "--time", "load"],
+         words=("nan_load.h5", "/state", "'load'", "finite")),
     # --- no silent clamping (point 9) ---
     Case("synth-fracture seed 1e23", "synth-fracture", ["--size", "1,1", "--grid", "8,8", "--seed", "1e23", "-o",
                                                         "{work}/f.h5"], words=("--seed",)),

@@ -215,6 +215,11 @@ class Extremes(unittest.TestCase):
         o = patch(2, 1e-4, ["--young", "lower=1e16"], h_lower=0.1, h_upper=0.07)
         PatchTest.check_uniform(self, o, closed_form(2, 1e-4, E1=1e16), 0.07, "E_lower / E_upper = 1e6")
 
+    def test_stiffness_ratio_1e12(self):
+        # the largest contrast lib/solid/material.cpp accepts (1e16 is refused, tests/cli/test_bad_input_limits.py)
+        o = patch(2, 1e-4, ["--young", "lower=1e14", "--young", "upper=1e2"], h_lower=0.1, h_upper=0.07)
+        PatchTest.check_uniform(self, o, closed_form(2, 1e-4, E1=1e14, E2=1e2), 0.07, "E_lower / E_upper = 1e12")
+
     def test_gaps_1e9_to_1e1(self):
         for g in (1e-9, 1e-7, 1e-5, 1e-3, 1e-1):
             o = patch(2, 2 * g, gap=g, h_lower=0.1, h_upper=0.07)
