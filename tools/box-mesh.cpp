@@ -44,8 +44,10 @@ int main(int argc, char** argv) {
     require_memory(2 * (n_points * 3 * 8 + n_cells * (per_cell + 1) * 8 + n_facets * (spec.dim + 2) * 8),
                    "the box of " + opts.get("cells") + " cells", "give fewer --cells or raise --max-memory");
     // 3. Mesh it.
+    set_stage("meshing the box of " + opts.get("cells") + " cells");  // named by a std::bad_alloc
     Mesh m = make_box(spec);
     // 4. Write it.
+    set_stage("writing " + opts.output_path());
     OutputFile out(opts.output_path());
     write_mesh(out.h5(), m);
     out.commit(run.prov);

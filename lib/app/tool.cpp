@@ -54,7 +54,7 @@ int run_body(Options& opts, const std::function<void(Run&)>& body, int argc, cha
     return 1;
   } catch (const std::bad_alloc&) {
     const std::string& stage = current_stage();
-    std::cerr << tool << ": failed: out of memory (std::bad_alloc)" << (stage.empty() ? "" : " after: " + stage)
+    std::cerr << tool << ": failed: out of memory (std::bad_alloc)" << (stage.empty() ? "" : " (last step: " + stage + ")")
               << "; see --max-memory (docs/cli.md, \"Memory\")\n";
     return 1;
   } catch (const std::exception& e) {

@@ -126,7 +126,7 @@ CASES = [
          words=("memory", "1.0 MiB", "(--max-memory)")),
     Case("max-memory not a size", "box-mesh", ["--size", "1,1", "--cells", "2,2", "--max-memory", "lots", "-o",
                                                "{work}/b.h5"], words=("--max-memory", "lots")),
-    Case("max-memory zero", "fracfsi-info", ["{fx:fluid}", "--max-memory", "0"], words=("--max-memory",)),
+    Case("max-memory zero", "fracfsi-info", ["{fx:fluid}", "--max-memory", "0"], words=("--max-memory", "bytes")),
     Case("refine-by-indicator 20 levels", "refine-by-indicator",
          ["{fx:fluid}", "{fx:solid}", "--levels", "20", "--refine-threshold", "0.99", "--max-memory", "1G", "--quiet", "-o",
           "{work}/r.h5"], words=("--levels 20", "memory", "--max-memory")),
@@ -189,6 +189,24 @@ CASES = [
 ]
 
 BadLimits = make_suite("BadLimits", FIXTURES, CASES)
+
+
+class BadAlloc(cc.ToolTestCase):
+    """A std::bad_alloc the estimate did not foresee (here: a virtual-memory ulimit below what the
+    estimate against MemAvailable allows) is one line, exit 1, naming the stage."""
+    PREFIX = "bad_alloc"
+
+    def test_bad_alloc_names_the_stage(self):
+        work = self.subdir("box")
+        cmd = "ulimit -v 600000; exec %s --size 1,1 --cells 4000,4000 --quiet -o %s/b.h5" % (
+            cc.tool_path("box-mesh"), work)
+        r = subprocess.run(["bash", "-c", cmd], capture_output=True, text=True, timeout=120)
+        self.assertEqual(r.returncode, 1, r.stderr)
+        lines = r.stderr.strip().splitlines()
+        self.assertEqual(len(lines), 1, r.stderr)
+        for w in ("box-mesh: failed: out of memory", "last step: meshing the box of 4000,4000 cells", "--max-memory"):
+            self.assertIn(w, lines[0])
+        self.assertEqual(os.listdir(work), [])
 
 if __name__ == "__main__":
     unittest.main()
