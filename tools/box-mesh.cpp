@@ -1,6 +1,7 @@
 // box-mesh: a structured quadrilateral/hexahedral (or simplicial) box mesh with named sides.
 //   box-mesh --dim 2 --size 0.01,0.005 --cells 80,40 -o fluid.h5
 #include "app/tool.hpp"
+#include "base/memory_limit.hpp"
 #include "io/mesh_io.hpp"
 #include "io/output_file.hpp"
 #include "mesh/box.hpp"
@@ -34,9 +35,14 @@ int main(int argc, char** argv) {
       if (cells[d] < 1 || cells[d] > 1e6 || cells[d] != double(long(cells[d]))) throw UsageError("option '--cells': integers from 1 to 1e6 expected");
       spec.lo[d] = origin[d], spec.hi[d] = origin[d] + size[d], spec.n[d] = int(cells[d]);
     }
-    // 2. Mesh it.
+    // 2. The memory, estimated before any allocation.
+    require_memory(box_memory_bytes(spec), "the box of " + opts.get("cells") + " cells",
+                   "give fewer --cells or raise --max-memory");
+    // 3. Mesh it.
+    set_stage("meshing the box of " + opts.get("cells") + " cells");  // named by a std::bad_alloc
     Mesh m = make_box(spec);
-    // 3. Write it.
+    // 4. Write it.
+    set_stage("writing " + opts.output_path());
     OutputFile& out = run.open(opts.output_path());
     write_mesh(out.h5(), m);
     run.commit();

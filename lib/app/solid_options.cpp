@@ -1,6 +1,7 @@
 #include "app/solid_options.hpp"
 
 #include "base/error.hpp"
+#include "la/linear_solver.hpp"
 #include "la/petsc_solver.hpp"
 #include "mesh/lookup.hpp"
 
@@ -46,9 +47,10 @@ SolidSetup solid_setup_from_options(const Options& o, const Mesh& mesh, const st
     boundary_facets(mesh, s.loads.traction.back().boundary, source + ": option '--traction'");  // names the mesh file
   }
   for (const auto& v : o.get_all("contact")) s.pairs.push_back(parse_contact_pair(v));
+  check_load_boundaries(mesh, s.loads, source);
   s.search_distance = o.get_double(prefix + "search-distance");
   s.newton.max_iterations = int(o.get_int(prefix + "max-iterations"));
-  s.newton.linear_solver = o.get(prefix + "linear-solver");
+  s.newton.linear_solver = o.get_choice(prefix + "linear-solver", solver_kinds());
   if (s.newton.max_iterations < 1) throw UsageError("option '--" + prefix + "max-iterations': must be >= 1");
   return s;
 }

@@ -143,4 +143,13 @@ Mesh make_box(const BoxSpec& s) {
   return m;
 }
 
+double box_memory_bytes(const BoxSpec& spec) {
+  double n_points = 1, n_cells = 1, n_facets = 0;
+  for (int d = 0; d < spec.dim; ++d) n_points *= spec.n[d] + 1.0, n_cells *= spec.n[d];
+  for (int d = 0; d < spec.dim; ++d) n_facets += 2 * n_cells / spec.n[d];
+  if (spec.simplex) n_cells *= spec.dim == 2 ? 2 : 6, n_facets *= 2;
+  const double per_cell = spec.simplex ? spec.dim + 1 : (1 << spec.dim);
+  return 2 * (n_points * 3 * 8 + n_cells * (per_cell + 1) * 8 + n_facets * (spec.dim + 2) * 8);
+}
+
 }  // namespace fracfsi

@@ -18,4 +18,9 @@ struct BoxSpec {
 
 Mesh make_box(const BoxSpec& spec);
 
+// The memory make_box and writing its mesh take (bytes, a double: it may exceed 2^63): points
+// (3 doubles), cells (64-bit node ids and a cell id), boundary facets (ids and nodes), each held
+// twice (the mesh and the HDF5 write's copy).
+double box_memory_bytes(const BoxSpec& spec);
+
 }  // namespace fracfsi
