@@ -141,8 +141,10 @@ penalty = 1e-10
     # Bad scene files: exit 2, one line naming the file.
     r = sh(fsi + ["--scene", tmp("nope.toml"), "-o", tmp("x.h5")], expect=2)
     check("nope.toml" in r.stderr and r.stderr.count("\n") == 1, "missing scene file: exit 2 naming it")
-    r = sh(fsi + ["--scene", tmp("bad_toml.toml"), "-o", tmp("x.h5")], expect=2)
-    check("bad_toml.toml: not valid TOML" in r.stderr and r.stderr.count("\n") == 1, "bad TOML: exit 2, one line")
+    # its own copy: unittest runs this before test_scene_to_make, which writes the other bad files
+    bad_toml = write("bad_toml_fsi.toml", '[scene\nname = "x"\n')
+    r = sh(fsi + ["--scene", bad_toml, "-o", tmp("x.h5")], expect=2)
+    check("bad_toml_fsi.toml: not valid TOML" in r.stderr and r.stderr.count("\n") == 1, "bad TOML: exit 2, one line")
     bad = write("bad_value.toml", '[scene]\nname = "x"\npipeline = "rough3"\n[fluid.pressure]\nleft = "high"\n')
     r = sh(fsi + ["--scene", bad, "-o", tmp("x.h5")], expect=2)
     check("[fluid.pressure] left" in r.stderr and "expected a number" in r.stderr, "a string pressure: exit 2 naming the key")
