@@ -7,7 +7,6 @@ import os
 import shutil
 import subprocess
 import sys
-import time
 import unittest
 
 import h5py
@@ -96,10 +95,17 @@ FIXTURES = {
 PATCH_BC = ["--displace", "bottom=free,0", "--displace", "left=0,free", "--displace", "top=free,-1e-4"]
 
 
-def under_a_second(test, work, r):
-    t0 = time.time()
-    subprocess.run(r.argv, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=work, timeout=60)
-    test.assertLess(time.time() - t0, 1.0, "the memory check must come before any work\n" + r.describe())
+def before_any_allocation(test, work, r):
+    """Again with 1 GiB of address space: had the tool begun to build the 107 GiB mesh it would stop
+    on bad_alloc (exit 1); exit 2 with the estimate shows the check comes before any work (no timing)."""
+    import resource
+
+    def limit():
+        resource.setrlimit(resource.RLIMIT_AS, (1 << 30, 1 << 30))
+
+    p = subprocess.run(r.argv, capture_output=True, text=True, cwd=work, timeout=60, preexec_fn=limit)
+    test.assertEqual(p.returncode, 2, "the memory check must come before any allocation\n" + p.stderr)
+    test.assertIn("memory", p.stderr)
 
 
 def lock(work, fx):
@@ -120,7 +126,7 @@ class HeldOpen:
 CASES = [
     # --- memory (point 1) ---
     Case("box-mesh 30000 x 30000 cells", "box-mesh", ["--size", "1,1", "--cells", "30000,30000", "-o", "{work}/b.h5"],
-         words=("memory", "limit", "--cells", "--max-memory"), after=under_a_second),
+         words=("memory", "limit", "--cells", "--max-memory"), after=before_any_allocation),
     Case("box-mesh over --max-memory", "box-mesh",
          ["--size", "1,1", "--cells", "1000,1000", "--max-memory", "1M", "-o", "{work}/b.h5"],
          words=("memory", "1.0 MiB", "(--max-memory)")),
@@ -131,7 +137,7 @@ CASES = [
          ["{fx:fluid}", "{fx:solid}", "--levels", "20", "--refine-threshold", "0.99", "--max-memory", "1G", "--quiet", "-o",
           "{work}/r.h5"], words=("--levels 20", "memory", "--max-memory")),
     Case("declared 1e10 x 3 points mesh-convert", "mesh-convert", ["{fx:huge}", "-o", "{work}/m.h5"],
-         words=("huge.h5", "/mesh/points", "10000000000 x 3", "memory"), after=under_a_second),
+         words=("huge.h5", "/mesh/points", "10000000000 x 3", "memory"), after=before_any_allocation),
     Case("declared 1e10 x 3 points fracfsi-info", "fracfsi-info", ["{fx:huge}"],
          words=("huge.h5", "/mesh/points", "memory")),
     # --- the gmsh reader: inverted cells (point 5) ---

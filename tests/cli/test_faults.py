@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Fault injection through a tool (issue 16, point 3; docs/cli.md "Inputs and output").
 
-* SIGINT and SIGTERM sent to solve-fluid (a steady Stokes solve of a few seconds) early, in the
-  middle of the solve and as soon as its output temporary OUT.h5.tmp.HOST.PID appears: the tool
+* SIGINT and SIGTERM sent to solve-fluid (a steady Stokes solve of a few seconds) early (at 5 % of
+  a whole run timed first), in the middle of the solve (50 %) and as soon as its output temporary
+  OUT.h5.tmp.HOST.PID appears: the tool
   dies by the signal and leaves neither OUT.h5 (nor its sidecars) nor any temporary.
 * A stale temporary of a dead PID on this host is removed by a later successful run of the same
   output; one of a live PID (this test's own) or of another host is left alone.
@@ -45,6 +46,16 @@ class Signals(cc.ToolTestCase):
         if r.rc != 0:
             cls._failed = True
             raise RuntimeError(r.describe())
+        # the moments are fractions of one whole run on this machine now (its load varies)
+        d = os.path.join(cls.work, "timing")
+        os.makedirs(d)
+        os.symlink(os.path.join(cls.work, "big.h5"), os.path.join(d, "big.h5"))
+        t0 = time.perf_counter()
+        r = subprocess.run([cc.tool_path("solve-fluid")] + SOLVE, cwd=d, capture_output=True, text=True)
+        cls.run_seconds = time.perf_counter() - t0
+        if r.returncode != 0:
+            cls._failed = True
+            raise RuntimeError("solve-fluid failed: " + r.stderr)
 
     def start(self, d):
         os.symlink(os.path.join(self.work, "big.h5"), os.path.join(d, "big.h5"))
@@ -58,13 +69,19 @@ class Signals(cc.ToolTestCase):
         left = sorted(set(os.listdir(d)) - {"big.h5"})
         self.assertEqual(left, [], "%s at %s left files behind" % (signal.Signals(sig).name, when))
 
-    def at_time(self, sig, seconds):
-        d = self.subdir("%s_%gs" % (signal.Signals(sig).name, seconds))
-        p = self.start(d)
-        time.sleep(seconds)
-        self.assertIsNone(p.poll(), "solve-fluid ended before %g s: make the box bigger" % seconds)
-        p.send_signal(sig)
-        self.check_killed(p, sig, d, "%g s" % seconds)
+    def at_time(self, sig, fraction):
+        """The signal at `fraction` of a whole run's time (retried if the run was faster this time)."""
+        for attempt in range(4):
+            seconds = fraction * self.run_seconds / (1 + attempt)
+            d = self.subdir("%s_%g_%d" % (signal.Signals(sig).name, fraction, attempt))
+            p = self.start(d)
+            time.sleep(seconds)
+            if p.poll() is None:
+                p.send_signal(sig)
+                self.check_killed(p, sig, d, "%.2f s (%g of a run)" % (seconds, fraction))
+                return
+            p.communicate()
+        self.fail("solve-fluid ended before %g of its run time in 4 runs: make the box bigger" % fraction)
 
     def at_temporary(self, sig):
         """Polls for OUT.h5.tmp.* and sends the signal as soon as it exists (retried if missed)."""
@@ -85,16 +102,16 @@ class Signals(cc.ToolTestCase):
         self.fail("never saw solve-fluid's temporary output in 4 runs")
 
     def test_sigint_early(self):
-        self.at_time(signal.SIGINT, 0.2)
+        self.at_time(signal.SIGINT, 0.05)
 
     def test_sigterm_early(self):
-        self.at_time(signal.SIGTERM, 0.2)
+        self.at_time(signal.SIGTERM, 0.05)
 
     def test_sigint_mid_solve(self):
-        self.at_time(signal.SIGINT, 1.5)
+        self.at_time(signal.SIGINT, 0.5)
 
     def test_sigterm_mid_solve(self):
-        self.at_time(signal.SIGTERM, 1.5)
+        self.at_time(signal.SIGTERM, 0.5)
 
     def test_sigint_during_write(self):
         self.at_temporary(signal.SIGINT)
