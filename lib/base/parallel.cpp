@@ -185,7 +185,7 @@ std::vector<long long> mpi_alltoall(const std::vector<std::vector<long long>>& s
 std::vector<double> mpi_allgather(const std::vector<double>& local) { return allgather(local, 0); }
 std::vector<long long> mpi_allgather(const std::vector<long long>& local) { return allgather(local, 1); }
 
-void mpi_broadcast(std::string& s, [[maybe_unused]] int root) {
+void mpi_broadcast([[maybe_unused]] std::string& s, [[maybe_unused]] int root) {
 #ifdef FRACFSI_HAVE_PETSC
   if (mpi_size() > 1) {
     unsigned long long n = s.size();

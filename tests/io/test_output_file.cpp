@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <stdexcept>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <csignal>
@@ -138,7 +139,8 @@ TEST(OutputFile, RefusesNaNField) {
 namespace {
 std::string fresh_dir(const std::string& name) {
   const std::string d = dir() + "/" + name;
-  std::system(("rm -rf '" + d + "' && mkdir -p '" + d + "'").c_str());
+  if (std::system(("rm -rf '" + d + "' && mkdir -p '" + d + "'").c_str()) != 0)
+    throw std::runtime_error("cannot make the scratch directory " + d);
   return d;
 }
 void touch(const std::string& p) { std::ofstream(p) << "x"; }

@@ -87,7 +87,9 @@ TEST(Topology, BoundaryFacetsHaveOneCellHoldingTheirNodes) {
         EXPECT_TRUE(holds(m, adj[id].first(), fb, r)) << c.name << " facet " << id;
         // no other cell holds it
         for (Index cell = 0; cell < m.num_cells(); ++cell)
-          if (cell != adj[id].first()) EXPECT_FALSE(holds(m, cell, fb, r)) << c.name << " facet " << id;
+          if (cell != adj[id].first()) {
+            EXPECT_FALSE(holds(m, cell, fb, r)) << c.name << " facet " << id;
+          }
       }
   }
 }
