@@ -80,9 +80,7 @@ std::map<std::string, std::vector<Index>> read_sets(const h5::File& f, const std
 void write_mesh(h5::File& f, const Mesh& m, const std::string& root) {
   // The writer applies the reader's checks (issue 16): no file that read_mesh would refuse. The
   // message names the final output, not its temporary (OUT.h5.tmp.HOST.PID).
-  std::string out = f.path();
-  if (const auto at = out.rfind(temp_suffix_for_this_process()); at != std::string::npos) out.erase(at);
-  validate_mesh(m, out + " (not written)");
+  validate_mesh(m, final_output_name(f.path()) + " (not written)");
   const std::string g = root + "/mesh";
   f.make_groups(g);
   f.set_attr(g, "dim", std::int64_t(m.dim));

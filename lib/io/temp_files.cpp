@@ -61,6 +61,16 @@ std::string temp_suffix_for_this_process() {
   return s;
 }
 
+std::string final_output_name(const std::string& path) {
+  const auto at = path.rfind(".tmp.");
+  if (at == std::string::npos) return path;
+  const auto dot = path.rfind('.');
+  if (dot <= at + 4 || dot + 1 == path.size()) return path;  // no ".HOST." between .tmp and the pid
+  for (size_t i = dot + 1; i < path.size(); ++i)
+    if (path[i] < '0' || path[i] > '9') return path;
+  return path.substr(0, at);
+}
+
 void register_temp_file(const std::string& path) {
   std::lock_guard<std::mutex> lock(g_mutex);
   install_handlers();

@@ -10,7 +10,10 @@
 
 namespace fracfsi {
 
-std::string temp_suffix_for_this_process();  // ".tmp.HOST.PID" (rank 0's, broadcast under MPI)
+std::string temp_suffix_for_this_process();  // ".tmp.HOST.PID" (rank 0's, broadcast under MPI: collective)
+// `path` without a trailing ".tmp.HOST.PID" (any host and pid): the final name of a temporary, for
+// messages. Local (no communication), so a single rank may call it.
+std::string final_output_name(const std::string& path);
 
 // Register / unregister a temporary file for removal on SIGINT, SIGTERM, SIGHUP (installs the
 // handlers on first use; the signal then ends the process as it would have).

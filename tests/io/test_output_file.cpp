@@ -15,6 +15,7 @@
 #include "io/operator_io.hpp"
 #include "io/h5file.hpp"
 #include "io/output_file.hpp"
+#include "io/temp_files.hpp"
 #include "mesh/box.hpp"
 
 using namespace fracfsi;
@@ -253,4 +254,13 @@ TEST(OutputFile, RemovesItsTemporaryWhenEndedBySignal) {
     close(ready[0]);
     close(ready[1]);
   }
+}
+
+TEST(TempFiles, FinalOutputNameStripsAnyHostAndPid) {
+  EXPECT_EQ(final_output_name("out/a.h5.tmp.node7.12345"), "out/a.h5");
+  EXPECT_EQ(final_output_name("a.h5" + temp_suffix_for_this_process()), "a.h5");
+  EXPECT_EQ(final_output_name("a.h5"), "a.h5");
+  EXPECT_EQ(final_output_name("a.tmp.h5"), "a.tmp.h5");          // no pid
+  EXPECT_EQ(final_output_name("a.h5.tmp.123"), "a.h5.tmp.123");  // no host
+  EXPECT_EQ(final_output_name("a.h5.tmp.host.12x"), "a.h5.tmp.host.12x");
 }
