@@ -339,7 +339,7 @@ CellResult cut_cell(const Eigen::Vector3d* x, const Affine& a, const std::vector
   for (int i = 0; i < nv; ++i) box.add(v3(x[i]));
   const double h = box.diameter(), mag = std::max(box.magnitude(), h);
   const double tol = kTolFactor * mag;
-  const double min_vol = tol * std::pow(h, dim - 1), min_wall = tol * std::pow(h, dim - 2);
+  const double min_vol = kRoundTol * mag * std::pow(h, dim - 1), min_wall = kRoundTol * mag * std::pow(h, dim - 2);
   const double cell_vol = std::abs(a.J.determinant());
 
   w.cand.clear();
