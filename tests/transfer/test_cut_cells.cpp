@@ -297,3 +297,19 @@ TEST(CutCells2D, Errors) {
   EXPECT_THROW(compute_cut_cells(box(2, {0, 0, 0}, {1, 1, 0}, {1, 1, 1}), box(2, {0, 0, 0}, {1, 1, 0}, {1, 1, 1})),
                InputError);
 }
+
+TEST(CutCells2D, WallOnGridLineBelongsToTheFluidSide) {
+  // the slab's top face lies on the grid line y (3D: z) = 3/8 and its side x = 4.5/8 halves a
+  // column: the wall on the grid line goes to the cells above it only (also above the half-solid
+  // column, whose cells are active too), once
+  for (int dim : {2, 3}) {
+    const double top = 0.375, side = 0.5625;
+    const Mesh solid = box(dim, {-0.1, -0.1, -0.1}, {side, dim == 2 ? top : 1.1, dim == 3 ? top : 0}, {3, 2, 2}, true);
+    const Mesh fluid = box(dim, {0, 0, 0}, {1, 1, dim == 3 ? 1 : 0}, {8, 8, dim == 3 ? 8 : 1});
+    const CutCells cc = compute_cut_cells(fluid, solid);
+    EXPECT_NEAR(cc.fluid_volume, 1 - side * top, 1e-13);
+    EXPECT_NEAR(cc.wall_measure, side + top, 1e-13);
+    EXPECT_EQ(cc.count(CutState::Solid), dim == 2 ? 4 * 3 : 4 * 8 * 3);
+    for (const WallPoint& p : cc.wall) EXPECT_GT(p.normal(dim - 1) + p.normal(0), 0.5);
+  }
+}
