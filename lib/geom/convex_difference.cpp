@@ -97,7 +97,54 @@ int clip_polygon(V* v, int n, const H& l, double tol) {
   return k;
 }
 
+template <class P, class H>
+bool split_any(const P& p, const H& pl, double tol, double min_measure, std::vector<P>& out) {
+  double a = 1e300, b = -1e300;
+  for (int i = 0; i < nverts(p); ++i) {
+    const double s = signed_distance(pl, vert(p, i));
+    a = std::min(a, s), b = std::max(b, s);
+  }
+  if (a >= -tol || b <= tol) {
+    out.push_back(p);
+    return false;
+  }
+  P q = p;
+  if (clip_piece(q, pl, tol) && measure(q) > min_measure) out.push_back(q);
+  q = p;
+  if (clip_piece(q, flipped(pl), tol) && measure(q) > min_measure) out.push_back(q);
+  return true;
+}
+
+Vec3 to3(Vec2 v) { return {v.x, v.y, 0.0}; }
+Vec3 to3(Vec3 v) { return v; }
+
+template <class P>
+Aabb box_any(const P& p) {
+  Aabb b;
+  for (int i = 0; i < nverts(p); ++i) b.add(to3(vert(p, i)));
+  return b;
+}
+
+template <class P>
+Vec3 mean_any(const P& p) {
+  Vec3 c{0, 0, 0};
+  const int n = nverts(p);
+  for (int i = 0; i < n; ++i) c = c + to3(vert(p, i));
+  return n > 0 ? (1.0 / n) * c : c;
+}
+
 }  // namespace
+
+bool split(const Polygon2& p, const Line2& l, double tol, double min_measure, std::vector<Polygon2>& out) {
+  return split_any(p, l, tol, min_measure, out);
+}
+bool split(const Polyhedron& p, const Plane& pl, double tol, double min_measure, std::vector<Polyhedron>& out) {
+  return split_any(p, pl, tol, min_measure, out);
+}
+Aabb bounding_box(const Polygon2& p) { return box_any(p); }
+Aabb bounding_box(const Polyhedron& p) { return box_any(p); }
+Vec3 vertex_mean(const Polygon2& p) { return mean_any(p); }
+Vec3 vertex_mean(const Polyhedron& p) { return mean_any(p); }
 
 Line2 line_left_of(Vec2 a, Vec2 b) {
   const Vec2 t = b - a;

@@ -66,6 +66,17 @@ Overlap subtract(const Segment2& p, const Line2* planes, int n, double tol, doub
 Overlap subtract(const Polygon3& p, const Plane* planes, int n, double tol, double min_measure,
                  std::vector<Polygon3>& out);
 
+// Split p by a plane: if its vertices lie on both sides by more than tol, append both parts (of
+// measure > min_measure) and return true; otherwise append p itself and return false.
+bool split(const Polygon2& p, const Line2& l, double tol, double min_measure, std::vector<Polygon2>& out);
+bool split(const Polyhedron& p, const Plane& pl, double tol, double min_measure, std::vector<Polyhedron>& out);
+
+// Bounding box and vertex average (an interior point of a non-degenerate convex piece).
+Aabb bounding_box(const Polygon2& p);
+Aabb bounding_box(const Polyhedron& p);
+Vec3 vertex_mean(const Polygon2& p);
+Vec3 vertex_mean(const Polyhedron& p);
+
 // Pieces with more than max_vertices vertices are replaced by their fan simplices (triangles /
 // tetrahedra of measure > min_measure), so that further clipping stays within the fixed capacity.
 void split_large(std::vector<Polygon2>& pieces, int max_vertices, double min_measure);

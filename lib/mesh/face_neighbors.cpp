@@ -121,9 +121,15 @@ const int* q1_face_nodes(CellType type, int face) {
   return type == CellType::Hexahedron ? kHexFaces[face] : kQuadFaces[face];
 }
 
-std::vector<FaceNeighbor> face_neighbors(const Mesh& mesh, const std::string& source) {
+std::vector<FaceNeighbor> face_neighbors(const Mesh& mesh, const std::string& source,
+                                         const std::vector<char>& flagged) {
   const CellType want = mesh.dim == 3 ? CellType::Hexahedron : CellType::Quadrilateral;
-  std::unordered_map<Key, std::vector<FaceRef>, KeyHash> by_nodes;
+  struct Entry {
+    Key key;
+    FaceRef ref;
+  };
+  std::vector<Entry> faces;
+  faces.reserve(std::size_t(mesh.num_cells()) * std::size_t(q1_num_faces(want)));
   double mag = 0;
   for (Index p = 0; p < mesh.num_points(); ++p) mag = std::max(mag, mesh.points.row(p).cwiseAbs().maxCoeff());
   Index offset = 0;
@@ -137,25 +143,37 @@ std::vector<FaceNeighbor> face_neighbors(const Mesh& mesh, const std::string& so
         Key k{-1, -1, -1, -1};
         for (int i = 0; i < fs; ++i) k[std::size_t(i)] = b.conn(r, q1_face_nodes(b.type, f)[i]);
         std::sort(k.begin(), k.begin() + fs);
-        by_nodes[k].push_back({offset + r, f});
+        faces.push_back({k, {offset + r, f}});
       }
     offset += b.size();
   }
+  std::sort(faces.begin(), faces.end(), [](const Entry& x, const Entry& y) { return x.key < y.key; });
 
   auto geom = [&](const FaceRef& fr) {
     const auto [blk, row] = mesh.locate_cell(fr.cell);
     return face_geometry(mesh, mesh.cells[std::size_t(blk)], row, fr.cell, fr.face, mesh.dim);
   };
+  auto wanted = [&](Index a, Index b) {
+    return flagged.empty() || flagged[std::size_t(a)] || flagged[std::size_t(b)];
+  };
   std::vector<FaceNeighbor> out;
   std::vector<FaceGeom> loose;
-  for (const auto& [key, refs] : by_nodes) {
-    if (refs.size() > 2) throw InputError(source + ": a face is shared by more than two cells");
-    if (refs.size() == 2) {
-      const FaceGeom a = geom(refs[0]), b = geom(refs[1]);
-      out.push_back(make_pair(a, b, false, a));
+  for (std::size_t i = 0; i < faces.size();) {
+    std::size_t j = i + 1;
+    while (j < faces.size() && faces[j].key == faces[i].key) ++j;
+    if (j - i > 2) throw InputError(source + ": a face is shared by more than two cells");
+    if (j - i == 2) {
+      if (wanted(faces[i].ref.cell, faces[i + 1].ref.cell)) {
+        const FaceGeom a = geom(faces[i].ref);
+        FaceGeom b = a;  // the same face seen from the other cell
+        b.ref = faces[i + 1].ref;
+        b.n = -a.n;
+        out.push_back(make_pair(a, b, false, a));
+      }
     } else {
-      loose.push_back(geom(refs[0]));
+      loose.push_back(geom(faces[i].ref));
     }
+    i = j;
   }
 
   // Geometric matching of the loose faces: bucket grid (hash map) of the median face size; each face
@@ -189,7 +207,7 @@ std::vector<FaceNeighbor> face_neighbors(const Mesh& mesh, const std::string& so
         const bool equal = !larger && b.measure >= g.measure * (1 - 1e-9);
         if (!larger && !(equal && std::size_t(bi) > s)) continue;
         if (!contains(b, g, tol)) continue;
-        out.push_back(make_pair(g, b, larger, g));
+        if (wanted(g.ref.cell, b.ref.cell)) out.push_back(make_pair(g, b, larger, g));
         break;
       }
     }

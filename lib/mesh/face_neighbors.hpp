@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <string>
 #include <vector>
 
 #include "mesh/mesh.hpp"
@@ -35,8 +36,10 @@ int q1_num_faces(CellType type);
 int q1_face_size(CellType type);
 const int* q1_face_nodes(CellType type, int face);
 
-// All face pairs of `mesh`, sorted by (cell[0], cell[1], face[0]). InputError naming `source` for
-// cells that are not quadrilaterals / hexahedra or a face shared by more than two cells.
-std::vector<FaceNeighbor> face_neighbors(const Mesh& mesh, const std::string& source = "fluid mesh");
+// All face pairs of `mesh`, sorted by (cell[0], cell[1], face[0]); with `flagged` (one entry per
+// global cell) only the pairs with at least one flagged cell. InputError naming `source` for cells
+// that are not quadrilaterals / hexahedra or a face shared by more than two cells.
+std::vector<FaceNeighbor> face_neighbors(const Mesh& mesh, const std::string& source = "fluid mesh",
+                                         const std::vector<char>& flagged = {});
 
 }  // namespace fracfsi

@@ -349,15 +349,55 @@ CellResult cut_cell(const Eigen::Vector3d* x, const Affine& a, const std::vector
   CellResult res;
   if (w.cand.empty()) return res;
 
-  // fluid part: K minus every candidate solid cell
-  for (Index s : w.cand) {
-    const SolidCell& S = solid[std::size_t(s)];
-    if (S.degenerate) continue;
+  if (opt.volume_method == CutVolumeMethod::Subtract) {
+    // fluid part: K minus every candidate solid cell
+    for (Index s : w.cand) {
+      const SolidCell& S = solid[std::size_t(s)];
+      if (S.degenerate) continue;
+      w.q.clear();
+      for (const auto& P : w.p) subtract(P, G::planes(S), G::kSolidFaces, tol, min_vol, w.q);
+      std::swap(w.p, w.q);
+      G::split(w.p, min_vol);
+      if (w.p.empty()) break;
+    }
+  } else {
+    // fluid part: K split by the planes of the boundary facets crossing it (a piece only where the
+    // facet's box meets the piece's), then the pieces inside the union dropped. No boundary facet
+    // crosses a final piece, so each lies inside or outside the union as a whole.
+    for (Index s : w.cand) {
+      const SolidCell& S = solid[std::size_t(s)];
+      if (S.degenerate || !S.boundary) continue;
+      for (int i = 0; i < G::kSolidFaces; ++i) {
+        if (!(S.boundary & (1u << i))) continue;
+        Aabb fb;
+        for (int j = 1; j <= dim; ++j) fb.add(S.v[(i + j) % (dim + 1)]);
+        fb = fb.padded(0.0, tol);
+        if (!overlaps(fb, box)) continue;
+        w.q.clear();
+        for (const auto& P : w.p) {
+          if (overlaps(fb, bounding_box(P)))
+            split(P, G::planes(S)[i], tol, min_vol, w.q);
+          else
+            w.q.push_back(P);
+        }
+        std::swap(w.p, w.q);
+        G::split(w.p, min_vol);
+      }
+    }
     w.q.clear();
-    for (const auto& P : w.p) subtract(P, G::planes(S), G::kSolidFaces, tol, min_vol, w.q);
+    for (const auto& P : w.p) {
+      const Vec3 c = vertex_mean(P);
+      bool inside = false;
+      for (std::size_t k = 0; k < w.cand.size() && !inside; ++k) {
+        const SolidCell& S = solid[std::size_t(w.cand[k])];
+        if (S.degenerate) continue;
+        inside = true;
+        for (int j = 0; j < G::kSolidFaces && inside; ++j)
+          inside = signed_distance(G::planes(S)[j], G::pt(c)) >= -tol;
+      }
+      if (!inside) w.q.push_back(P);
+    }
     std::swap(w.p, w.q);
-    G::split(w.p, min_vol);
-    if (w.p.empty()) break;
   }
   double fluid_vol = 0;
   for (const auto& P : w.p) fluid_vol += measure(P);
@@ -495,7 +535,9 @@ void compute_all(const Mesh& fluid, const std::vector<SolidCell>& solid, const C
   }
   for (const WallPoint& p : out.wall) out.wall_measure += p.w;
   if (!opt.ghost_faces) return;
-  for (const FaceNeighbor& f : face_neighbors(fluid, "fluid mesh")) {
+  std::vector<char> cut(std::size_t(n), 0);
+  for (Index c = 0; c < n; ++c) cut[std::size_t(c)] = out.state[std::size_t(c)] == CutState::Cut;
+  for (const FaceNeighbor& f : face_neighbors(fluid, "fluid mesh", cut)) {
     const CutState s0 = out.state[std::size_t(f.cell[0])], s1 = out.state[std::size_t(f.cell[1])];
     if (s0 == CutState::Solid || s1 == CutState::Solid) continue;
     if (s0 != CutState::Cut && s1 != CutState::Cut) continue;

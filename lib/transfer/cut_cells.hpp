@@ -57,6 +57,13 @@ struct GhostFace {
   std::vector<double> w;
 };
 
+// How the fluid part of a cell is decomposed (both exact; added after the first version of this
+// contract). FacetSplit: the cell is split by the planes of the solid's boundary facets that cross
+// it and every convex piece is classified inside / outside the union by an interior point: few
+// pieces (the boundary's planes only). Subtract: every solid cell is subtracted from every piece
+// (geom/convex_difference): the pieces multiply with the number of solid cells in the cell.
+enum class CutVolumeMethod : std::uint8_t { FacetSplit = 0, Subtract = 1 };
+
 struct CutOptions {
   int volume_order = 3;  // simplex rule degree on the fluid sub-simplices (geom/simplex_quadrature)
   int wall_order = 3;    // rule degree on the wall polygons' triangles / segments
@@ -64,6 +71,7 @@ struct CutOptions {
   // round-off slivers; the ghost penalty handles small cuts): relative to the cell volume.
   double solid_fraction_tol = 1e-12;
   bool ghost_faces = true;
+  CutVolumeMethod volume_method = CutVolumeMethod::FacetSplit;  // added (see above)
 };
 
 struct CutCells {

@@ -3,6 +3,7 @@
 // divergence theorem tying the volume and wall rules together, agreement with the exact
 // cell-simplex intersection kernel (one body; two overlapping bodies by inclusion-exclusion),
 // touching and overlapping bodies, mesh-level totals on conforming and hanging-node meshes, errors.
+// Every case runs both volume decompositions and compares them (cuttest::cut).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -55,7 +56,7 @@ TEST(CutCells2D, HalfPlaneAtManyOffsets) {
   const Mesh fluid = box(2, {0.25, -0.5, 0}, {1.25, 0.5, 0}, {1, 1, 1});
   for (int k = 0; k <= 40; ++k) {
     const double c = -0.5 + k / 40.0;
-    const CutCells cc = compute_cut_cells(fluid, half_plane(c, 0.0));
+    const CutCells cc = cut(fluid, half_plane(c, 0.0));
     const double frac = 0.5 - c;
     if (k == 40) {
       EXPECT_EQ(cc.state[0], CutState::Solid);
@@ -88,7 +89,7 @@ TEST(CutCells2D, TiltedPlaneClosedForms) {
     for (double c : {0.2, 0.45, 0.6}) {
       CutOptions o;
       o.volume_order = 6, o.wall_order = 6;
-      const CutCells cc = compute_cut_cells(fluid, half_plane(c, t), o);
+      const CutCells cc = cut(fluid, half_plane(c, t), o);
       // the line crosses the left and right sides: solid area c + t / 2
       EXPECT_NEAR(cc.fluid_fraction[0], 1 - c - t / 2, 1e-14);
       EXPECT_NEAR(wall_sum(cc, 0), std::sqrt(1 + t * t), 1e-14);
@@ -109,7 +110,7 @@ TEST(CutCells2D, DivergenceTheoremPolygonalDisc) {
   o.volume_order = 6, o.wall_order = 6;
   for (double phase : {0.0, 0.37, 1.1}) {
     const Mesh disc = polygon_disc({0.3, 0.6, 0}, 0.45, 7, phase);
-    const CutCells cc = compute_cut_cells(fluid, disc, o);
+    const CutCells cc = cut(fluid, disc, o);
     ASSERT_EQ(cc.state[0], CutState::Cut);
     EXPECT_LT(divergence_mismatch(cc, 0, {0, 0, 0}, {1, 1, 0}), 1e-14) << phase;
     // wrong normals or missing wall pieces break the identity
@@ -152,7 +153,7 @@ TEST(CutCells2D, AgreesWithIntersectionKernelOneAndTwoBodies) {
   const Mesh A = body({-0.3, 0.1, 0}, {0.8, 0.7, 0}, 0.2), B = body({0.4, -0.2, 0}, {1.5, 0.5, 0}, -0.15);
   const double kA = overlap(A), kB = overlap(B);
   ASSERT_GT(kA, 0.1);
-  EXPECT_NEAR(compute_cut_cells(fluid, A).fluid_fraction[0] * K.area + kA, K.area, 1e-14);
+  EXPECT_NEAR(cut(fluid, A).fluid_fraction[0] * K.area + kA, K.area, 1e-14);
   // |K ∩ A ∩ B| by clipping K with every pair of triangles
   double kAB = 0;
   for (Index a = 0; a < A.num_cells(); ++a)
@@ -165,7 +166,7 @@ TEST(CutCells2D, AgreesWithIntersectionKernelOneAndTwoBodies) {
     }
   ASSERT_GT(kAB, 0.01);
   const Mesh AB = merge({A, B}, {"a", "b"});
-  const CutCells cc = compute_cut_cells(fluid, AB);
+  const CutCells cc = cut(fluid, AB);
   EXPECT_NEAR(cc.fluid_fraction[0] * K.area, K.area - kA - kB + kAB, 1e-14);
   EXPECT_NEAR(volume_sum(cc, 0), K.area - kA - kB + kAB, 1e-14);
   EXPECT_EQ(cc.region_names, (std::vector<std::string>{"a", "b"}));
@@ -186,7 +187,7 @@ TEST(CutCells2D, TouchingAndOverlappingBodiesCarryOneWall) {
   for (const Case& k : cases) {
     const Mesh A = box(2, {-1, k.a0, 0}, {3, k.a1, 0}, {3, 2, 1}, true);
     const Mesh B = box(2, {-0.5, k.b0, 0}, {2, k.b1, 0}, {5, 1, 1}, true);
-    const CutCells cc = compute_cut_cells(fluid, merge({A, B}, {"A", "B"}));
+    const CutCells cc = cut(fluid, merge({A, B}, {"A", "B"}));
     EXPECT_NEAR(cc.fluid_fraction[0], k.fluid, 1e-14) << k.b0;
     EXPECT_NEAR(wall_sum(cc, 0), k.wall, 1e-14) << k.b0;
     double n_down = 0;
@@ -198,7 +199,7 @@ TEST(CutCells2D, TouchingAndOverlappingBodiesCarryOneWall) {
 TEST(CutCells2D, MeshTotalsConformingAndHanging) {
   const Mesh solid = box(2, {-0.1, -0.1, 0}, {1.1, 0.37, 0}, {5, 3, 1}, true);
   const Mesh uniform = box(2, {0, 0, 0}, {1, 1, 0}, {8, 8, 1});
-  const CutCells cu = compute_cut_cells(uniform, solid);
+  const CutCells cu = cut(uniform, solid);
   EXPECT_NEAR(cu.fluid_volume, 0.63, 1e-12 * 0.63);
   EXPECT_NEAR(cu.wall_measure, 1.0, 1e-12);
   EXPECT_EQ(cu.count(CutState::Solid), 16);
@@ -218,7 +219,7 @@ TEST(CutCells2D, MeshTotalsConformingAndHanging) {
   }
   const Mesh fine = f.mesh();
   ASSERT_FALSE(fine.constraints.empty());
-  const CutCells ch = compute_cut_cells(fine, solid);
+  const CutCells ch = cut(fine, solid);
   EXPECT_NEAR(ch.fluid_volume, 0.63, 1e-12 * 0.63);
   EXPECT_NEAR(ch.wall_measure, 1.0, 1e-12);
   double gsum = 0;
@@ -264,7 +265,7 @@ TEST(CutCells2D, PolygonalDiscInBox) {
   const int n = 9;
   const double r = 0.31;
   const Mesh disc = polygon_disc({0.47, 0.52, 0}, r, n, 0.2);
-  const CutCells cc = compute_cut_cells(fluid, disc);
+  const CutCells cc = cut(fluid, disc);
   const double area = 0.5 * n * r * r * std::sin(2 * M_PI / n), perimeter = 2 * n * r * std::sin(M_PI / n);
   EXPECT_NEAR(cc.fluid_volume, 1 - area, 1e-12);
   EXPECT_NEAR(cc.wall_measure, perimeter, 1e-12);
@@ -305,8 +306,8 @@ TEST(CutCells2D, WallOnGridLineBelongsToTheFluidSide) {
   for (int dim : {2, 3}) {
     const double top = 0.375, side = 0.5625;
     const Mesh solid = box(dim, {-0.1, -0.1, -0.1}, {side, dim == 2 ? top : 1.1, dim == 3 ? top : 0}, {3, 2, 2}, true);
-    const Mesh fluid = box(dim, {0, 0, 0}, {1, 1, dim == 3 ? 1 : 0}, {8, 8, dim == 3 ? 8 : 1});
-    const CutCells cc = compute_cut_cells(fluid, solid);
+    const Mesh fluid = box(dim, {0, 0, 0}, {1, 1, dim == 3 ? 1.0 : 0.0}, {8, 8, dim == 3 ? 8 : 1});
+    const CutCells cc = cut(fluid, solid);
     EXPECT_NEAR(cc.fluid_volume, 1 - side * top, 1e-13);
     EXPECT_NEAR(cc.wall_measure, side + top, 1e-13);
     EXPECT_EQ(cc.count(CutState::Solid), dim == 2 ? 4 * 3 : 4 * 8 * 3);

@@ -3,6 +3,7 @@
 // theorem tying the volume and wall rules together for planar and faceted solids, agreement with
 // the exact cell-tet intersection kernel (one body; two overlapping bodies by inclusion-exclusion),
 // touching and overlapping bodies, mesh-level totals on conforming and hanging-node meshes.
+// Every case runs both volume decompositions and compares them (cuttest::cut).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -64,7 +65,7 @@ TEST(CutCells3D, HalfSpaceAtManyOffsets) {
   o.volume_order = 4;
   for (int k = 0; k <= 24; ++k) {
     const double c = 0.1 + k / 24.0;
-    const CutCells cc = compute_cut_cells(fluid, half_space(c, 0, 0), o);
+    const CutCells cc = cut(fluid, half_space(c, 0, 0), o);
     if (k == 24) {
       EXPECT_EQ(cc.state[0], CutState::Solid);
       continue;
@@ -97,7 +98,7 @@ TEST(CutCells3D, TiltedPlane) {
   for (double tx : {0.05, -0.2})
     for (double ty : {0.1, 0.03})
       for (double c : {0.3, 0.55}) {
-        const CutCells cc = compute_cut_cells(fluid, half_space(c, tx, ty), o);
+        const CutCells cc = cut(fluid, half_space(c, tx, ty), o);
         EXPECT_NEAR(cc.fluid_fraction[0], 1 - c - tx / 2 - ty / 2, 1e-14);
         EXPECT_NEAR(wall_sum(cc, 0), std::sqrt(1 + tx * tx + ty * ty), 1e-14);
         const Eigen::Vector3d n = Eigen::Vector3d(-tx, -ty, 1).normalized();
@@ -113,7 +114,7 @@ TEST(CutCells3D, DivergenceTheoremFacetedSolids) {
   const Mesh tet = simplices(3, {{Eigen::Vector3d(0.2, 0.1, -0.3), Eigen::Vector3d(1.4, 0.3, 0.4),
                                   Eigen::Vector3d(0.5, 1.2, 0.6), Eigen::Vector3d(0.4, 0.5, 1.3)}});
   for (const Mesh* m : {&tet}) {
-    const CutCells cc = compute_cut_cells(fluid, *m, o);
+    const CutCells cc = cut(fluid, *m, o);
     ASSERT_EQ(cc.state[0], CutState::Cut);
     EXPECT_LT(divergence_mismatch(cc, 0, {0, 0, 0}, {1, 1, 1}), 1e-14);
     CutCells bad = cc;
@@ -121,7 +122,7 @@ TEST(CutCells3D, DivergenceTheoremFacetedSolids) {
     EXPECT_GT(divergence_mismatch(bad, 0, {0, 0, 0}, {1, 1, 1}), 1e-4);
   }
   for (double r : {0.4, 0.7}) {
-    const CutCells cc = compute_cut_cells(fluid, octahedron({0.3, 0.6, 0.45}, r), o);
+    const CutCells cc = cut(fluid, octahedron({0.3, 0.6, 0.45}, r), o);
     EXPECT_LT(divergence_mismatch(cc, 0, {0, 0, 0}, {1, 1, 1}), 1e-14) << r;
   }
 }
@@ -158,7 +159,7 @@ TEST(CutCells3D, AgreesWithIntersectionKernelOneAndTwoBodies) {
   ASSERT_GT(kA, 0.1);
   // round-off of sums over ~4000 fluid sub-tets and ~100 intersection polyhedra: ~100 eps
   const double tol = 3e-14;
-  EXPECT_NEAR(compute_cut_cells(fluid, A).fluid_fraction[0] * K.volume + kA, K.volume, tol);
+  EXPECT_NEAR(cut(fluid, A).fluid_fraction[0] * K.volume + kA, K.volume, tol);
   double kAB = 0;
   for (Index a = 0; a < A.num_cells(); ++a)
     for (Index b = 0; b < B.num_cells(); ++b) {
@@ -169,7 +170,7 @@ TEST(CutCells3D, AgreesWithIntersectionKernelOneAndTwoBodies) {
       if (p.clip(S.p[0].pl, 4) && p.clip(T.p[0].pl, 4)) kAB += p.volume();
     }
   ASSERT_GT(kAB, 0.01);
-  const CutCells cc = compute_cut_cells(fluid, merge({A, B}, {"a", "b"}));
+  const CutCells cc = cut(fluid, merge({A, B}, {"a", "b"}));
   EXPECT_NEAR(cc.fluid_fraction[0] * K.volume, K.volume - kA - kB + kAB, tol);
   EXPECT_NEAR(volume_sum(cc, 0), K.volume - kA - kB + kAB, tol);
 }
@@ -188,7 +189,7 @@ TEST(CutCells3D, TouchingAndOverlappingBodiesCarryOneWall) {
   for (const Case& k : cases) {
     const Mesh A = box(3, {-1, -1, -1}, {3, 2, k.a1}, {2, 3, 2}, true);
     const Mesh B = box(3, {-0.5, -0.7, k.b0}, {2, 2.5, k.b1}, {3, 2, 1}, true);
-    const CutCells cc = compute_cut_cells(fluid, merge({A, B}, {"A", "B"}));
+    const CutCells cc = cut(fluid, merge({A, B}, {"A", "B"}));
     EXPECT_NEAR(cc.fluid_fraction[0], k.fluid, 1e-14) << k.b0;
     EXPECT_NEAR(wall_sum(cc, 0), k.wall, 1e-14) << k.b0;
     double down = 0;
@@ -199,7 +200,7 @@ TEST(CutCells3D, TouchingAndOverlappingBodiesCarryOneWall) {
 
 TEST(CutCells3D, MeshTotalsConformingAndHanging) {
   const Mesh solid = box(3, {-0.1, -0.1, -0.1}, {1.1, 1.1, 0.37}, {3, 2, 2}, true);
-  const CutCells cu = compute_cut_cells(box(3, {0, 0, 0}, {1, 1, 1}, {4, 4, 4}), solid);
+  const CutCells cu = cut(box(3, {0, 0, 0}, {1, 1, 1}, {4, 4, 4}), solid);
   EXPECT_NEAR(cu.fluid_volume, 0.63, 1e-12 * 0.63);
   EXPECT_NEAR(cu.wall_measure, 1.0, 1e-12);
   EXPECT_EQ(cu.count(CutState::Solid), 16);
@@ -213,7 +214,7 @@ TEST(CutCells3D, MeshTotalsConformingAndHanging) {
   f.refine(flag);
   f.balance();
   const Mesh fine = f.mesh();
-  const CutCells ch = compute_cut_cells(fine, solid);
+  const CutCells ch = cut(fine, solid);
   EXPECT_NEAR(ch.fluid_volume, 0.63, 1e-12 * 0.63);
   EXPECT_NEAR(ch.wall_measure, 1.0, 1e-12);
   int hanging = 0;

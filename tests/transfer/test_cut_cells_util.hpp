@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "mesh/box.hpp"
 #include "transfer/cut_cells.hpp"
 
@@ -75,6 +77,21 @@ inline Mesh polygon_disc(Eigen::Vector3d c, double r, int n, double phase) {
     tris.push_back({c, c + r * Eigen::Vector3d(std::cos(a), std::sin(a), 0), c + r * Eigen::Vector3d(std::cos(b), std::sin(b), 0)});
   }
   return simplices(2, tris, "disc");
+}
+
+// compute_cut_cells with both volume decompositions (both exact): same states, fractions and walls
+// up to round-off; returns the default (FacetSplit) result.
+inline CutCells cut(const Mesh& fluid, const Mesh& solid, CutOptions o = {}) {
+  o.volume_method = CutVolumeMethod::Subtract;
+  const CutCells a = compute_cut_cells(fluid, solid, o);
+  o.volume_method = CutVolumeMethod::FacetSplit;
+  CutCells b = compute_cut_cells(fluid, solid, o);
+  EXPECT_TRUE(a.state == b.state);
+  for (std::size_t c = 0; c < a.state.size(); ++c) EXPECT_NEAR(a.fluid_fraction[c], b.fluid_fraction[c], 3e-14);
+  EXPECT_EQ(a.wall.size(), b.wall.size());
+  EXPECT_EQ(a.ghost_faces.size(), b.ghost_faces.size());
+  EXPECT_NEAR(a.fluid_volume, b.fluid_volume, 1e-13);
+  return b;
 }
 
 inline double volume_sum(const CutCells& cc, Index c) {
