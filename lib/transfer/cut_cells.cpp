@@ -321,6 +321,18 @@ struct Work : CellWork {
   std::vector<typename G::Wall> wp, wq;
 };
 
+// Compensated (Neumaier) sum: the totals add up to 10^6 equal cell volumes, where naive summation
+// loses ~n eps relative.
+struct Sum {
+  double s = 0, c = 0;
+  void add(double x) {
+    const double t = s + x;
+    c += std::abs(s) >= std::abs(x) ? (s - t) + x : (x - t) + s;
+    s = t;
+  }
+  double value() const { return s + c; }
+};
+
 struct CellResult {
   CutState state = CutState::Fluid;
   double fraction = 1.0;
@@ -522,6 +534,7 @@ void compute_all(const Mesh& fluid, const std::vector<SolidCell>& solid, const C
   out.fluid_fraction.assign(std::size_t(n), 1.0);
   out.volume_offset.assign(std::size_t(n) + 1, 0);
   out.wall_offset.assign(std::size_t(n) + 1, 0);
+  Sum volume, measure;
   for (Index c = 0; c < n; ++c) {
     maps[std::size_t(c)] = fluid_affine(fluid, c, x);
     const CellResult r = cut_cell<G>(x, maps[std::size_t(c)], solid, tree, opt, w, out.volume, out.wall, fluid.dim);
@@ -531,9 +544,11 @@ void compute_all(const Mesh& fluid, const std::vector<SolidCell>& solid, const C
     out.volume_offset[std::size_t(c) + 1] = Index(out.volume.size());
     out.wall_offset[std::size_t(c) + 1] = Index(out.wall.size());
     const double cell_vol = std::abs(maps[std::size_t(c)].J.determinant());
-    out.fluid_volume += r.fraction * cell_vol;
+    volume.add(r.fraction * cell_vol);
   }
-  for (const WallPoint& p : out.wall) out.wall_measure += p.w;
+  for (const WallPoint& p : out.wall) measure.add(p.w);
+  out.fluid_volume = volume.value();
+  out.wall_measure = measure.value();
   if (!opt.ghost_faces) return;
   std::vector<char> cut(std::size_t(n), 0);
   for (Index c = 0; c < n; ++c) cut[std::size_t(c)] = out.state[std::size_t(c)] == CutState::Cut;

@@ -29,7 +29,8 @@ namespace fracfsi {
 
 enum class CutState : std::uint8_t {
   Fluid = 0,  // no solid in the cell (up to round-off): the standard Gauss rule applies
-  Cut = 1,    // partly solid: use the cut quadrature below
+  Cut = 1,    // partly solid: use the cut quadrature below (also a cell of fraction 1 whose face carries
+              // wall: the solid fills the neighbour and the wall is this cell's, see cut_cells.cpp)
   Solid = 2,  // entirely inside the union of the solid cells: inactive, no unknowns from it
 };
 

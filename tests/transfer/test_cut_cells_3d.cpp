@@ -91,6 +91,21 @@ TEST(CutCells3D, HalfSpaceAtManyOffsets) {
   }
 }
 
+TEST(CutCells3D, SmallCutsDownTo1e9) {
+  // slivers of fluid (and of solid) keep their exact fractions and a full wall
+  const Mesh fluid = box(3, {0, 0, 0}, {1, 1, 1}, {1, 1, 1});
+  for (double eps : {1e-3, 1e-6, 1e-9}) {
+    for (double c : {1 - eps, eps}) {
+      const CutCells cc = cut(fluid, half_space(c, 0, 0));
+      ASSERT_EQ(cc.state[0], CutState::Cut);
+      EXPECT_NEAR(cc.fluid_fraction[0], 1 - c, 1e-15 + 1e-15 * (1 - c));
+      EXPECT_NEAR(volume_sum(cc, 0), 1 - c, 1e-15 + 1e-15 * (1 - c));
+      EXPECT_NEAR(wall_sum(cc, 0), 1.0, 1e-14);
+      for (const CutPoint& p : cc.volume) EXPECT_GE(p.x.z(), c - 1e-15);
+    }
+  }
+}
+
 TEST(CutCells3D, TiltedPlane) {
   const Mesh fluid = box(3, {0, 0, 0}, {1, 1, 1}, {1, 1, 1});
   CutOptions o;
