@@ -259,3 +259,53 @@ TEST(CutCells3D, MeshTotalsConformingAndHanging) {
   // each) and the fluid coarse cell above (4 sub-faces); its lower children are solid
   EXPECT_EQ(hanging, 2 + 2 + 4);
 }
+
+TEST(CutCells3D, RoughSurfaceVolumeWallAndDivergencePerCell) {
+  // a rock block whose top is a random height field (many non-coplanar facets per fluid cell),
+  // in 2D and 3D: per cell, the fluid volume matches |K| - sum |K ∩ S| of the intersection kernel
+  // and (3D) the divergence theorem holds; the wall area exceeds the flat cross-section
+  for (int dim : {2, 3}) {
+    Mesh rock = box(dim, {-0.05, -0.05, -0.05}, {1.05, dim == 2 ? 0.5 : 1.05, dim == 3 ? 0.5 : 0.0}, {7, dim == 2 ? 2 : 6, 2}, true);
+    std::mt19937 gen(17);
+    std::uniform_real_distribution<double> U(-0.06, 0.06);
+    const int up = dim - 1;
+    for (Index p = 0; p < rock.num_points(); ++p)
+      if (rock.points(p, up) > 0.49) rock.points(p, up) += U(gen);
+    const Mesh fluid = box(dim, {0, 0, 0}, {1, 1, dim == 3 ? 1.0 : 0.0}, {3, 3, dim == 3 ? 3 : 1});
+    CutOptions o;
+    o.volume_order = 6, o.wall_order = 6;
+    const CutCells cc = cut(fluid, rock, o);
+    using namespace fracfsi::geom;
+    const auto& conn = fluid.cells[0].conn;
+    double kernel_fluid = 0;
+    for (Index c = 0; c < fluid.num_cells(); ++c) {
+      double inter = 0, vol = 0;
+      if (dim == 3) {
+        CellPieces3 K, S;
+        cell_pieces(fluid, c, K);
+        for (Index s = 0; s < rock.num_cells(); ++s) {
+          cell_pieces(rock, s, S);
+          inter += intersect(K, S, nullptr);
+        }
+        vol = K.volume;
+      } else {
+        CellPieces2 K, S;
+        cell_pieces(fluid, c, K);
+        for (Index s = 0; s < rock.num_cells(); ++s) {
+          cell_pieces(rock, s, S);
+          inter += intersect(K, S, nullptr);
+        }
+        vol = K.area;
+      }
+      kernel_fluid += vol - inter;
+      EXPECT_NEAR(cc.fluid_fraction[std::size_t(c)] * vol, vol - inter, 1e-15) << dim << " " << c;
+      if (cc.state[std::size_t(c)] != CutState::Cut) continue;
+      if (dim == 2) continue;  // (2D: the divergence theorem in test_cut_cells.cpp)
+      const Eigen::Vector3d lo = fluid.points.row(conn(c, 0)).transpose(), hi = fluid.points.row(conn(c, 6)).transpose();
+      EXPECT_LT(divergence_mismatch(cc, c, lo, hi), 1e-15) << c;
+    }
+    EXPECT_NEAR(cc.fluid_volume, kernel_fluid, 1e-14);
+    EXPECT_GT(cc.wall_measure, 1.0);
+    EXPECT_GT(cc.count(CutState::Cut), 0);
+  }
+}
