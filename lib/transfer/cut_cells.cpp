@@ -21,7 +21,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <unordered_map>
 
 #include "base/error.hpp"
 #include "geom/convex_difference.hpp"
@@ -73,28 +72,25 @@ struct SolidCell {
 };
 
 using FacetKey = std::array<Index, 3>;
-struct FacetHash {
-  std::size_t operator()(const FacetKey& k) const {
-    std::uint64_t h = 1469598103934665603ull;
-    for (Index v : k) h = (h ^ std::uint64_t(v)) * 1099511628211ull;
-    return std::size_t(h);
-  }
-};
 
 std::vector<SolidCell> solid_cells(const Mesh& solid, int dim, std::vector<std::string>& region_names) {
   const CellType want = dim == 3 ? CellType::Tetrahedron : CellType::Triangle;
   const int nv = dim + 1;
   std::vector<SolidCell> out;
   out.reserve(std::size_t(solid.num_cells()));
-  std::unordered_map<FacetKey, int, FacetHash> facets;
-  std::vector<std::array<FacetKey, 4>> keys;
+  struct Facet {
+    FacetKey key;
+    std::int64_t cell;
+    int face;
+  };
+  std::vector<Facet> facets;
+  facets.reserve(std::size_t(solid.num_cells()) * std::size_t(nv));
   for (const CellBlock& b : solid.cells) {
     if (b.type != want)
       throw InputError(std::string("solid mesh: cut cells need ") + cell_type_name(want) + " cells, found " +
                        cell_type_name(b.type));
     for (Index r = 0; r < b.size(); ++r) {
       SolidCell s;
-      std::array<FacetKey, 4> k{};
       for (int i = 0; i < nv; ++i) {
         s.v[i] = v3(solid.points.row(b.conn(r, i)).transpose());
         s.box.add(s.v[i]);
@@ -103,8 +99,7 @@ std::vector<SolidCell> solid_cells(const Mesh& solid, int dim, std::vector<std::
         FacetKey f{-1, -1, -1};
         for (int j = 1, m = 0; j < nv; ++j) f[std::size_t(m++)] = b.conn(r, (i + j) % nv);
         std::sort(f.begin(), f.begin() + dim);
-        k[std::size_t(i)] = f;
-        ++facets[f];
+        facets.push_back({f, std::int64_t(out.size()), i});
       }
       Eigen::Matrix3d M = Eigen::Matrix3d::Identity();
       for (int i = 1; i < nv; ++i) M.col(i - 1) = e3(s.v[i] - s.v[0]);
@@ -126,12 +121,16 @@ std::vector<SolidCell> solid_cells(const Mesh& solid, int dim, std::vector<std::
         }
       }
       out.push_back(s);
-      keys.push_back(k);
     }
   }
-  for (std::size_t c = 0; c < out.size(); ++c)
-    for (int i = 0; i < nv; ++i)
-      if (facets[keys[c][std::size_t(i)]] == 1) out[c].boundary |= std::uint8_t(1u << i);
+  // boundary facets: keys that occur once
+  std::sort(facets.begin(), facets.end(), [](const Facet& a, const Facet& b) { return a.key < b.key; });
+  for (std::size_t i = 0; i < facets.size();) {
+    std::size_t j = i + 1;
+    while (j < facets.size() && facets[j].key == facets[i].key) ++j;
+    if (j == i + 1) out[std::size_t(facets[i].cell)].boundary |= std::uint8_t(1u << facets[i].face);
+    i = j;
+  }
   for (const auto& [name, cells] : solid.regions) {
     const int id = int(region_names.size());
     region_names.push_back(name);
