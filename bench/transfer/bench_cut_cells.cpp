@@ -9,15 +9,13 @@
 // Measured per repetition (median of --reps): process CPU time of each call. Output: one CSV row
 // on stdout (--header first prints the header row), a summary on stderr.
 // Usage: bench_cut_cells [--dim 2|3] [--n N] [--coarsen C] [--reps R] [--geometry cross|inside] [--header]
-#include <time.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
-#include "bench_geometry.hpp"
+#include "bench_mesh.hpp"
 #include "geom/simplex_quadrature.hpp"
 #include "mesh/box.hpp"
 #include "transfer/cut_cells.hpp"
@@ -25,35 +23,11 @@
 
 using namespace fracfsi;
 namespace fb = fracfsi_bench;
+using fb::cpu_now;
+using fb::median;
+using fb::to_mesh;
 
 namespace {
-
-double cpu_now() {
-  timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
-
-Mesh to_mesh(const fb::SimplexMesh& s) {
-  Mesh m;
-  m.dim = s.dim;
-  m.points.resize(Index(s.points.size()), 3);
-  for (size_t p = 0; p < s.points.size(); ++p)
-    for (int a = 0; a < 3; ++a) m.points(Index(p), a) = s.points[p][a];
-  CellBlock b;
-  b.type = s.dim == 2 ? CellType::Triangle : CellType::Tetrahedron;
-  const int k = s.nodes_per_cell();
-  b.conn.resize(s.num_cells(), k);
-  for (Index c = 0; c < s.num_cells(); ++c)
-    for (int a = 0; a < k; ++a) b.conn(c, a) = s.cells[size_t(c * k + a)];
-  m.cells.push_back(std::move(b));
-  return m;
-}
 
 const char* kHeader =
     "dim,geometry,n,coarsen,fluid_cells,solid_cells,reps,cut_cpu_s,transfer_cpu_s,ratio,cut_cells,solid_cells_inactive,"

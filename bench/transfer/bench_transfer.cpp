@@ -29,27 +29,20 @@
 #include <string>
 #include <vector>
 
-#include "bench_geometry.hpp"
+#include "bench_mesh.hpp"
 #include "mesh/box.hpp"
 #include "transfer/transfer.hpp"
 
 using namespace fracfsi;
 namespace fb = fracfsi_bench;
+using fb::cpu_now;
+using fb::median;
+using fb::to_mesh;
 
 namespace {
 
-double cpu_now() {
-  timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
 double wall_now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 double rss_mib() {  // current resident set
   std::ifstream f("/proc/self/status");
@@ -62,25 +55,6 @@ double peak_rss_mib() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return double(u.ru_maxrss) / 1024.0;
-}
-
-Mesh to_mesh(const fb::SimplexMesh& s) {
-  Mesh m;
-  m.dim = s.dim;
-  m.points.resize(Index(s.points.size()), 3);
-  for (size_t p = 0; p < s.points.size(); ++p)
-    for (int a = 0; a < 3; ++a) m.points(Index(p), a) = s.points[p][a];
-  CellBlock b;
-  b.type = s.dim == 2 ? CellType::Triangle : CellType::Tetrahedron;
-  const int k = s.nodes_per_cell();
-  b.conn.resize(s.num_cells(), k);
-  for (Index c = 0; c < s.num_cells(); ++c)
-    for (int a = 0; a < k; ++a) b.conn(c, a) = s.cells[size_t(c * k + a)];
-  m.cells.push_back(std::move(b));
-  std::vector<Index> all(m.num_cells());
-  for (Index c = 0; c < m.num_cells(); ++c) all[size_t(c)] = c;
-  m.regions["domain"] = std::move(all);
-  return m;
 }
 
 const char* kHeader =

@@ -142,14 +142,8 @@ TEST(CutCells2D, AgreesWithIntersectionKernelOneAndTwoBodies) {
   using namespace fracfsi::geom;
   CellPieces2 K, S, T;
   cell_pieces(fluid, 0, K);
-  auto overlap = [&](const Mesh& m) {
-    double a = 0;
-    for (Index s = 0; s < m.num_cells(); ++s) {
-      cell_pieces(m, s, S);
-      a += intersect(K, S, nullptr);
-    }
-    return a;
-  };
+  double measure = 0;
+  auto overlap = [&](const Mesh& m) { return kernel_overlap(fluid, 0, m, &measure); };
   const Mesh A = body({-0.3, 0.1, 0}, {0.8, 0.7, 0}, 0.2), B = body({0.4, -0.2, 0}, {1.5, 0.5, 0}, -0.15);
   const double kA = overlap(A), kB = overlap(B);
   ASSERT_GT(kA, 0.1);

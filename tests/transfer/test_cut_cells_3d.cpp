@@ -161,14 +161,8 @@ TEST(CutCells3D, AgreesWithIntersectionKernelOneAndTwoBodies) {
   using namespace fracfsi::geom;
   CellPieces3 K, S, T;
   cell_pieces(fluid, 0, K);
-  auto overlap = [&](const Mesh& m) {
-    double a = 0;
-    for (Index s = 0; s < m.num_cells(); ++s) {
-      cell_pieces(m, s, S);
-      a += intersect(K, S, nullptr);
-    }
-    return a;
-  };
+  double measure = 0;
+  auto overlap = [&](const Mesh& m) { return kernel_overlap(fluid, 0, m, &measure); };
   const Mesh A = body({-0.3, 0.1, 0.2}, {0.8, 0.7, 0.9}), B = body({0.4, -0.2, -0.1}, {1.5, 0.5, 0.6});
   const double kA = overlap(A), kB = overlap(B);
   ASSERT_GT(kA, 0.1);
@@ -275,28 +269,11 @@ TEST(CutCells3D, RoughSurfaceVolumeWallAndDivergencePerCell) {
     CutOptions o;
     o.volume_order = 6, o.wall_order = 6;
     const CutCells cc = cut(fluid, rock, o);
-    using namespace fracfsi::geom;
     const auto& conn = fluid.cells[0].conn;
     double kernel_fluid = 0;
     for (Index c = 0; c < fluid.num_cells(); ++c) {
-      double inter = 0, vol = 0;
-      if (dim == 3) {
-        CellPieces3 K, S;
-        cell_pieces(fluid, c, K);
-        for (Index s = 0; s < rock.num_cells(); ++s) {
-          cell_pieces(rock, s, S);
-          inter += intersect(K, S, nullptr);
-        }
-        vol = K.volume;
-      } else {
-        CellPieces2 K, S;
-        cell_pieces(fluid, c, K);
-        for (Index s = 0; s < rock.num_cells(); ++s) {
-          cell_pieces(rock, s, S);
-          inter += intersect(K, S, nullptr);
-        }
-        vol = K.area;
-      }
+      double vol = 0;
+      const double inter = kernel_overlap(fluid, c, rock, &vol);
       kernel_fluid += vol - inter;
       EXPECT_NEAR(cc.fluid_fraction[std::size_t(c)] * vol, vol - inter, 1e-15) << dim << " " << c;
       if (cc.state[std::size_t(c)] != CutState::Cut) continue;

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "geom/cell_intersect.hpp"
 #include "mesh/box.hpp"
 #include "transfer/cut_cells.hpp"
 
@@ -92,6 +93,30 @@ inline CutCells cut(const Mesh& fluid, const Mesh& solid, CutOptions o = {}) {
   EXPECT_EQ(a.ghost_faces.size(), b.ghost_faces.size());
   EXPECT_NEAR(a.fluid_volume, b.fluid_volume, 1e-13);
   return b;
+}
+
+// The exact-intersection kernel (geom/cell_intersect): sum over the cells of `solid` of
+// |cell `c` of fluid ∩ S|; the fluid cell's measure in *measure.
+inline double kernel_overlap(const Mesh& fluid, Index c, const Mesh& solid, double* measure) {
+  double a = 0;
+  if (fluid.dim == 3) {
+    geom::CellPieces3 K, S;
+    geom::cell_pieces(fluid, c, K);
+    for (Index s = 0; s < solid.num_cells(); ++s) {
+      geom::cell_pieces(solid, s, S);
+      a += geom::intersect(K, S, nullptr);
+    }
+    *measure = K.volume;
+  } else {
+    geom::CellPieces2 K, S;
+    geom::cell_pieces(fluid, c, K);
+    for (Index s = 0; s < solid.num_cells(); ++s) {
+      geom::cell_pieces(solid, s, S);
+      a += geom::intersect(K, S, nullptr);
+    }
+    *measure = K.area;
+  }
+  return a;
 }
 
 inline double volume_sum(const CutCells& cc, Index c) {
