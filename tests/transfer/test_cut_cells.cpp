@@ -11,6 +11,7 @@
 #include "base/error.hpp"
 #include "geom/cell_intersect.hpp"
 #include "mesh/refine.hpp"
+#include "transfer/refine_indicator.hpp"
 #include "test_cut_cells_util.hpp"
 
 using namespace fracfsi;
@@ -307,4 +308,22 @@ TEST(CutCells2D, WallOnGridLineBelongsToTheFluidSide) {
     EXPECT_EQ(cc.count(CutState::Solid), dim == 2 ? 4 * 3 : 4 * 8 * 3);
     for (const WallPoint& p : cc.wall) EXPECT_GT(p.normal(dim - 1) + p.normal(0), 0.5);
   }
+}
+
+TEST(CutCells2D, RefineByIndicatorMesh) {
+  // the fluid mesh the solver uses: refined towards the solid by its indicator (hanging nodes)
+  const Mesh solid = polygon_disc({0.5, 0.45, 0}, 0.3, 11, 0.1);
+  IndicatorRefineOptions ro;
+  ro.levels = 2;
+  const Mesh fluid = refine_by_indicator(box(2, {0, 0, 0}, {1, 1, 0}, {6, 6, 1}), solid, ro).mesh;
+  ASSERT_FALSE(fluid.constraints.empty());
+  const CutCells cc = cut(fluid, solid);
+  const double area = 0.5 * 11 * 0.09 * std::sin(2 * M_PI / 11), perimeter = 2 * 11 * 0.3 * std::sin(M_PI / 11);
+  EXPECT_NEAR(cc.fluid_volume, 1 - area, 1e-12);
+  EXPECT_NEAR(cc.wall_measure, perimeter, 1e-12);
+  // every cut cell has a ghost face to each active face neighbour
+  std::vector<int> ghost(std::size_t(fluid.num_cells()), 0);
+  for (const GhostFace& g : cc.ghost_faces) ++ghost[std::size_t(g.cell[0])], ++ghost[std::size_t(g.cell[1])];
+  for (Index c = 0; c < fluid.num_cells(); ++c)
+    if (cc.state[std::size_t(c)] == CutState::Cut) EXPECT_GE(ghost[std::size_t(c)], 2) << c;
 }
