@@ -327,3 +327,19 @@ TEST(CutCells2D, RefineByIndicatorMesh) {
   for (Index c = 0; c < fluid.num_cells(); ++c)
     if (cc.state[std::size_t(c)] == CutState::Cut) EXPECT_GE(ghost[std::size_t(c)], 2) << c;
 }
+
+TEST(CutCells2D, SolidAlignedWithTheGrid) {
+  // solid nodes on fluid nodes, facets on grid lines and on the domain boundary: the only wall is
+  // the face x = 1/2 (the solid's faces on the box boundary face out of every fluid cell)
+  for (int dim : {2, 3}) {
+    const Mesh solid = box(dim, {0, 0, 0}, {0.5, 1, dim == 3 ? 1.0 : 0.0}, {2, 4, 2}, true);
+    const Mesh fluid = box(dim, {0, 0, 0}, {1, 1, dim == 3 ? 1.0 : 0.0}, {4, 4, dim == 3 ? 4 : 1});
+    const CutCells cc = cut(fluid, solid);
+    const Index layer = dim == 2 ? 4 : 16;
+    EXPECT_NEAR(cc.fluid_volume, 0.5, 1e-14);
+    EXPECT_NEAR(cc.wall_measure, 1.0, 1e-14);
+    EXPECT_EQ(cc.count(CutState::Solid), 2 * layer);
+    EXPECT_EQ(cc.count(CutState::Cut), layer);
+    for (const WallPoint& p : cc.wall) EXPECT_NEAR(p.normal.x(), 1.0, 1e-15);
+  }
+}
