@@ -324,8 +324,11 @@ TEST(CutCells2D, RefineByIndicatorMesh) {
   // every cut cell has a ghost face to each active face neighbour
   std::vector<int> ghost(std::size_t(fluid.num_cells()), 0);
   for (const GhostFace& g : cc.ghost_faces) ++ghost[std::size_t(g.cell[0])], ++ghost[std::size_t(g.cell[1])];
-  for (Index c = 0; c < fluid.num_cells(); ++c)
-    if (cc.state[std::size_t(c)] == CutState::Cut) EXPECT_GE(ghost[std::size_t(c)], 2) << c;
+  for (Index c = 0; c < fluid.num_cells(); ++c) {
+    if (cc.state[std::size_t(c)] == CutState::Cut) {
+      EXPECT_GE(ghost[std::size_t(c)], 2) << c;
+    }
+  }
 }
 
 TEST(CutCells2D, SolidAlignedWithTheGrid) {
