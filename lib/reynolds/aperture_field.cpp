@@ -1,0 +1,24 @@
+#include "reynolds/aperture_field.hpp"
+
+#include "base/error.hpp"
+#include "io/h5file.hpp"
+#include "io/mesh_io.hpp"
+
+namespace fracfsi {
+
+FractureSurface read_aperture_grid(const std::string& path) {
+  const Mesh grid = read_mesh(path);
+  const h5::File f = h5::File::open_read(path);
+  if (!has_field(f, "aperture"))
+    throw InputError(path + ": no point field /fields/aperture (a synth-fracture output has one)");
+  const Field a = read_field(f, "aperture", grid);
+  if (a.location != Location::Point || a.components() != 1)
+    throw InputError(path + ": /fields/aperture must be a scalar point field");
+  FractureSurface s;
+  s.mesh = triangulate_surface(grid, path);
+  s.aperture = a.values.col(0);
+  s.plane.assign(size_t(s.mesh.num_cells()), 0);
+  return s;
+}
+
+}  // namespace fracfsi

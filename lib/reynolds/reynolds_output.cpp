@@ -1,0 +1,47 @@
+#include "reynolds/reynolds_output.hpp"
+
+#include "io/mesh_io.hpp"
+#include "io/operator_io.hpp"
+
+namespace fracfsi {
+
+namespace {
+
+Field make_field(const std::string& name, Location loc, const Eigen::MatrixXd& v, const std::string& units) {
+  Field f = point_field(name, v, units);
+  f.location = loc;
+  return f;
+}
+
+Eigen::VectorXd as_vector(const std::vector<char>& v) {
+  Eigen::VectorXd out(Index(v.size()));
+  for (size_t i = 0; i < v.size(); ++i) out[Index(i)] = v[i];
+  return out;
+}
+
+}  // namespace
+
+void write_reynolds_output(h5::File& f, const FractureSurface& s, const ReynoldsSolution& sol,
+                           const HydraulicAperture& h) {
+  write_mesh(f, s.mesh);
+  write_field(f, make_field("pressure", Location::Point, sol.pressure, "Pa"));
+  write_field(f, make_field("aperture", Location::Point, s.aperture, "m"));
+  write_field(f, make_field("active", Location::Point, as_vector(sol.active), "1"));
+  write_field(f, make_field("flux", Location::Cell, sol.flux, "m^2/s"));
+  write_field(f, make_field("transmissivity", Location::Cell, sol.transmissivity, "m^3/(Pa s)"));
+  write_field(f, make_field("open", Location::Cell, as_vector(sol.open), "1"));
+  for (const auto& [name, q] : sol.flow_rate) write_result(f, "flow_rate/" + name, {q}, "m^3/s");
+  write_result(f, "contact_fraction", {sol.contact_fraction}, "1");
+  write_result(f, "unknowns", {double(sol.unknowns)}, "1");
+  write_result(f, "islands", {double(sol.islands)}, "1");
+  write_result(f, "island_nodes", {double(sol.island_nodes)}, "1");
+  write_result(f, "flow_imbalance", {sol.imbalance}, "1");
+  write_result(f, "residual", {sol.solve.residual}, "1");
+  if (h.defined) {
+    write_result(f, "hydraulic_aperture", {h.aperture}, "m");
+    write_result(f, "transmissivity", {h.transmissivity}, "m^3/(Pa s)");
+    write_result(f, "flow", {h.flow}, "m^3/s");
+  }
+}
+
+}  // namespace fracfsi

@@ -1,0 +1,14 @@
+// A Reynolds solution in the HDF5 layout (docs/hdf5-layout.md, docs/reynolds.md): the surface
+// mesh; point fields pressure, aperture, active; cell fields flux, transmissivity, open;
+// /results/flow_rate/<boundary>, hydraulic_aperture, contact_fraction, the system's size.
+#pragma once
+
+#include "io/h5file.hpp"
+#include "reynolds/hydraulic_aperture.hpp"
+
+namespace fracfsi {
+
+void write_reynolds_output(h5::File& f, const FractureSurface& s, const ReynoldsSolution& sol,
+                           const HydraulicAperture& h);
+
+}  // namespace fracfsi
