@@ -1,0 +1,71 @@
+// solve-reynolds: the Reynolds equation (local cubic law) div(a^3/(12 mu) grad p) = 0 on a fracture's
+// aperture field, P1 on its triangles; contact (a <= A_MIN) impermeable, enclosed islands dropped.
+// The reduced flow model of issue 20 (docs/reynolds.md).
+//   synth-fracture --size 0.1,0.1 --grid 256,256 -o fracture.h5
+//   solve-reynolds fracture.h5 -o flow.h5 --pressure xmin=1 --pressure xmax=0 --no-slip ymin,ymax
+#include "app/reynolds_options.hpp"
+#include "app/side_names.hpp"
+#include "app/tool.hpp"
+#include "io/output_file.hpp"
+#include "reynolds/aperture_field.hpp"
+#include "reynolds/hydraulic_aperture.hpp"
+#include "reynolds/reynolds_output.hpp"
+#include "reynolds/reynolds_solver.hpp"
+
+#include <cstdio>
+
+using namespace fracfsi;
+
+int main(int argc, char** argv) {
+  Options opts("solve-reynolds", "APERTURE.h5 -o OUT.h5 --pressure NAME=P ... [options]",
+               "Steady flow in a fracture by the Reynolds equation (local cubic law), div(a^3/(12 mu) grad p) = 0,\n"
+               "P1 finite elements on the triangles of the aperture grid (quadrilaterals split). Nodes with\n"
+               "a <= A_MIN are contact: their triangles are impermeable; open islands enclosed by contact carry no\n"
+               "flow and leave the system. Boundaries without --pressure are no-flow. OUT holds the triangle mesh,\n"
+               "the point fields pressure, aperture, active and the cell fields flux (q = -a^3/(12 mu) grad p,\n"
+               "m^2/s), transmissivity, open.");
+  opts.positionals("APERTURE.h5", "a synth-fracture output (2D grid with the point field aperture, m)", 1, 1);
+  opts.output(true);
+  declare_reynolds_options(opts);
+  opts.epilog("Results: /results/flow_rate/<boundary> (outward positive, m^3/s), and with two pressure boundaries\n"
+              "/results/hydraulic_aperture (a_h^3 = 12 mu Q L / (dp W)), transmissivity, flow; contact_fraction,\n"
+              "unknowns, islands, island_nodes, flow_imbalance, residual. Axis sides xmin, xmax, ymin, ymax name\n"
+              "the grid's edges (docs/cli.md).");
+  return run_tool(argc, argv, opts, [&](Run& run) {
+    // 0. The output, checked before any work.
+    run.output();
+    // 1. The aperture field on its surface triangles (route (a): synth-fracture's grid).
+    const std::string path = run.input(opts.inputs()[0]);
+    FractureSurface surface = read_aperture_grid(path);
+    add_axis_sides(surface.mesh, opts);
+    // 2. Viscosity, boundary conditions, contact aperture, linear solver.
+    const ReynoldsSetup setup = reynolds_setup_from_options(opts, surface.mesh, path);
+    run.decide("flow model", "Reynolds equation (local cubic law), P1 on the surface triangles");
+    // 3. Solve.
+    const ReynoldsSolution sol = solve_reynolds(surface, setup.prm, setup.bc, path);
+    char note[256];
+    std::snprintf(note, sizeof note, "%.3g%% of the nodes with a <= %g m impermeable; %lld open node(s) cut off by contact dropped "
+                  "(%lld enclosed island(s))",
+                  100 * sol.contact_fraction, setup.prm.contact_aperture, (long long)sol.island_nodes,
+                  (long long)sol.islands);
+    run.decide("contact", note);
+    const HydraulicAperture h = hydraulic_aperture(surface, setup.prm, setup.bc, sol);
+    // 4. Output.
+    OutputFile& out = run.open(opts.output_path());
+    write_reynolds_output(out.h5(), surface, sol, h);
+    run.commit();
+    char buf[512];
+    if (h.defined)
+      std::snprintf(buf, sizeof buf, "wrote %s: %lld unknowns, Q %.4g m^3/s %s->%s, a_h %.4g m, contact %.3g%%, "
+                    "imbalance %.1e, residual %.1e (solve %.3g s)", opts.output_path().c_str(),
+                    (long long)sol.unknowns, h.flow, h.inlet.c_str(), h.outlet.c_str(), h.aperture,
+                    100 * sol.contact_fraction, sol.imbalance, sol.solve.residual,
+                    sol.solve.setup_seconds + sol.solve.seconds);
+    else
+      std::snprintf(buf, sizeof buf, "wrote %s: %lld unknowns, contact %.3g%%, imbalance %.1e, residual %.1e "
+                    "(solve %.3g s)", opts.output_path().c_str(), (long long)sol.unknowns,
+                    100 * sol.contact_fraction, sol.imbalance, sol.solve.residual,
+                    sol.solve.setup_seconds + sol.solve.seconds);
+    run.summary = buf;
+  });
+}
