@@ -1,5 +1,7 @@
 #include "reynolds/aperture_field.hpp"
 
+#include <cmath>
+
 #include "base/error.hpp"
 #include "io/h5file.hpp"
 #include "io/mesh_io.hpp"
@@ -8,15 +10,19 @@ namespace fracfsi {
 
 FractureSurface read_aperture_grid(const std::string& path) {
   const Mesh grid = read_mesh(path);
+  FractureSurface s;
+  s.mesh = triangulate_surface(grid, path);  // a surface of triangles or quadrilaterals
   const h5::File f = h5::File::open_read(path);
   if (!has_field(f, "aperture"))
     throw InputError(path + ": no point field /fields/aperture (a synth-fracture output has one)");
   const Field a = read_field(f, "aperture", grid);
   if (a.location != Location::Point || a.components() != 1)
     throw InputError(path + ": /fields/aperture must be a scalar point field");
-  FractureSurface s;
-  s.mesh = triangulate_surface(grid, path);
   s.aperture = a.values.col(0);
+  for (Index i = 0; i < s.aperture.size(); ++i)
+    if (!std::isfinite(s.aperture[i]) || s.aperture[i] < 0)
+      throw InputError(path + ": /fields/aperture must be finite and >= 0 (node " + std::to_string(i) + ": " +
+                       std::to_string(s.aperture[i]) + ")");
   s.plane.assign(size_t(s.mesh.num_cells()), 0);
   return s;
 }

@@ -1,0 +1,88 @@
+#!/usr/bin/python3
+"""solve-reynolds end to end (docs/reynolds.md): --help, the cubic law through the tool on a grid of
+constant aperture, a synth-fracture grid (layout, conservation, contact fraction, hydraulic aperture
+against the flow rate), with the provenance and the summary line.
+
+Env: FRACFSI_BIN, FRACFSI_SOURCE, FRACFSI_TMP."""
+
+import os
+import sys
+import unittest
+
+import h5py
+import numpy as np
+
+sys.dont_write_bytecode = True
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "cli"))
+import cli_common as cc  # noqa: E402
+
+BC = ["--pressure", "xmin=1000", "--pressure", "xmax=0", "--no-slip", "ymin,ymax"]
+
+
+def scalar(f, name):
+    return float(np.ravel(f[name][()])[0])
+
+
+class SolveReynolds(cc.ToolTestCase):
+    PREFIX = "reynolds"
+
+    @classmethod
+    def setUpClass(cls):
+        super().setUpClass()
+        cls.grid = os.path.join(cls.work, "fracture.h5")
+        r = cc.run("synth-fracture", "--size", "0.05,0.04", "--grid", "65,53", "--mean-aperture", "4e-4",
+                   "--roughness-std", "2e-4", "--seed", "3", "-o", cls.grid, "--quiet")
+        if r.rc != 0:
+            cls._failed = True
+            raise RuntimeError(r.describe())
+
+    def test_help(self):
+        r = cc.run("solve-reynolds", "--help")
+        self.assert_exit(r, 0)
+        for opt in ["--pressure", "--no-slip", "--viscosity", "--min-aperture", "--linear-solver", "--output"]:
+            self.assertIn(opt, r.out)
+
+    def test_cubic_law_through_the_tool(self):
+        plates = os.path.join(self.work, "plates.h5")
+        with h5py.File(self.grid) as f, h5py.File(plates, "w") as g:
+            for k in f:
+                f.copy(k, g)
+            g["fields/aperture"][...] = 3e-4
+        out = os.path.join(self.work, "plates_flow.h5")
+        r = cc.run("solve-reynolds", plates, "-o", out, "--viscosity", "2e-3", *BC)
+        self.assert_summary(r, "solve-reynolds", only_line=False)
+        with h5py.File(out) as f:
+            q = 3e-4 ** 3 * 1000 * 0.04 / (12 * 2e-3 * 0.05)
+            self.assertAlmostEqual(scalar(f, "results/flow_rate/xmax") / q, 1.0, delta=1e-10)
+            self.assertAlmostEqual(scalar(f, "results/hydraulic_aperture") / 3e-4, 1.0, delta=1e-10)
+            self.assertEqual(scalar(f, "results/contact_fraction"), 0.0)
+
+    def test_rough_grid_layout_and_conservation(self):
+        out = os.path.join(self.work, "flow.h5")
+        r = cc.run("solve-reynolds", self.grid, "-o", out, *BC)
+        self.assert_summary(r, "solve-reynolds", only_line=False)
+        self.assertIn("a_h", r.out)
+        self.assertTrue(os.path.exists(os.path.join(self.work, "flow.xdmf")))
+        with h5py.File(self.grid) as g, h5py.File(out) as f:
+            n = 65 * 53
+            self.assertEqual(f["fields/pressure"].shape, (n,))
+            self.assertEqual(f["fields/flux"].shape, (2 * 64 * 52, 3))
+            self.assertEqual(f["fields/pressure"].attrs["units"], "Pa")
+            a = g["fields/aperture"][:]
+            np.testing.assert_array_equal(f["fields/aperture"][:], a)
+            self.assertAlmostEqual(scalar(f, "results/contact_fraction"), np.mean(a <= 0), delta=1e-15)
+            qin, qout = scalar(f, "results/flow_rate/xmin"), scalar(f, "results/flow_rate/xmax")
+            self.assertGreater(qout, 0)
+            self.assertLess(abs(qin + qout), 1e-12 * qout)
+            self.assertEqual(scalar(f, "results/flow_rate/ymin"), 0.0)
+            ah = scalar(f, "results/hydraulic_aperture")
+            self.assertAlmostEqual(ah ** 3, 12 * 1e-3 * qout * 0.05 / (1000 * 0.04), delta=1e-12 * ah ** 3)
+            p = f["fields/pressure"][:]
+            active = f["fields/active"][:] > 0
+            self.assertTrue(np.all(p[active] >= -1e-9) and np.all(p[active] <= 1000 + 1e-9))  # maximum principle
+            self.assertLess(scalar(f, "results/residual"), 1e-10)
+            self.assertIn("model_decisions", f.attrs)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
