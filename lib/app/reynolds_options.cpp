@@ -12,7 +12,7 @@ void declare_reynolds_options(Options& o) {
   o.option("pressure", "NAME=P", "pressure on the boundary NAME (Pa); e.g. --pressure xmin=1 --pressure xmax=0", "",
            true);
   o.option("no-slip", "NAME[,NAME...]", "no flow through these boundaries (also every boundary not named)", "", true);
-  o.option("min-aperture", "A_MIN", "nodes with aperture <= A_MIN (m) are in contact: their triangles are "
+  o.option("closed-aperture", "A_MIN", "nodes with aperture <= A_MIN (m) are in contact: their triangles are "
            "impermeable", default_text(d.contact_aperture));
   o.option("linear-solver", "KIND", "cholmod (sparse Cholesky; the matrix is SPD), umfpack, cg, auto",
            d.linear_solver);
@@ -21,8 +21,8 @@ void declare_reynolds_options(Options& o) {
 ReynoldsSetup reynolds_setup_from_options(const Options& o, const Mesh& surface, const std::string& source) {
   ReynoldsSetup s;
   s.prm.viscosity = o.get_positive("viscosity");
-  s.prm.contact_aperture = o.get_double("min-aperture");
-  if (!(s.prm.contact_aperture >= 0)) throw UsageError("option '--min-aperture': must be >= 0");
+  s.prm.contact_aperture = o.get_double("closed-aperture");
+  if (!(s.prm.contact_aperture >= 0)) throw UsageError("option '--closed-aperture': must be >= 0");
   s.prm.linear_solver = o.get_choice("linear-solver", {"cholmod", "umfpack", "cg", "auto"});
   for (const auto& v : o.get_all("pressure")) {
     auto [n, p] = name_numbers("pressure", v);

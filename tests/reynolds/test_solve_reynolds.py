@@ -39,7 +39,7 @@ class SolveReynolds(cc.ToolTestCase):
     def test_help(self):
         r = cc.run("solve-reynolds", "--help")
         self.assert_exit(r, 0)
-        for opt in ["--pressure", "--no-slip", "--viscosity", "--min-aperture", "--linear-solver", "--output"]:
+        for opt in ["--pressure", "--no-slip", "--viscosity", "--closed-aperture", "--linear-solver", "--output"]:
             self.assertIn(opt, r.out)
 
     def test_cubic_law_through_the_tool(self):
