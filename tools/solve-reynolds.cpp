@@ -24,22 +24,28 @@ int main(int argc, char** argv) {
                "flow and leave the system. Boundaries without --pressure are no-flow. OUT holds the triangle mesh,\n"
                "the point fields pressure, aperture, active and the cell fields flux (q = -a^3/(12 mu) grad p,\n"
                "m^2/s), transmissivity, open.");
-  opts.positionals("APERTURE.h5", "a synth-fracture output (2D grid with the point field aperture, m)", 1, 1);
+  opts.positionals("APERTURE.h5", "a synth-fracture output (2D grid with the point field aperture, m), or a\n"
+                   "      solve-contact output / fsi-step state (3D: the point field gap on each --contact pair's non-mortar\n"
+                   "      boundary, in the deformed configuration)", 1, 1);
   opts.output(true);
   declare_reynolds_options(opts);
   opts.epilog("Results: /results/flow_rate/<boundary> (outward positive, m^3/s), and with two pressure boundaries\n"
               "/results/hydraulic_aperture (a_h^3 = 12 mu Q L / (dp W)), transmissivity, flow; contact_fraction,\n"
-              "unknowns, islands, island_nodes, flow_imbalance, residual. Axis sides xmin, xmax, ymin, ymax name\n"
-              "the grid's edges (docs/cli.md).");
+              "unknowns, islands, island_nodes, flow_imbalance, residual. Axis sides xmin, xmax, ymin, ymax (zmin,\n"
+              "zmax) name the surface's edges on its bounding box (docs/cli.md); a contact surface's whole edge is\n"
+              "<NONMORTAR>_rim.");
   return run_tool(argc, argv, opts, [&](Run& run) {
     // 0. The output, checked before any work.
     run.output();
-    // 1. The aperture field on its surface triangles (route (a): synth-fracture's grid).
+    // 1. The aperture field on its surface triangles: synth-fracture's grid (route a) or the deformed
+    //    gap of a contact state's non-mortar surfaces (route b).
     const std::string path = run.input(opts.inputs()[0]);
-    FractureSurface surface = read_aperture_grid(path);
+    std::string route;
+    FractureSurface surface = read_fracture_surface(path, opts.get_all("contact"), &route);
     add_axis_sides(surface.mesh, opts);
     // 2. Viscosity, boundary conditions, contact aperture, linear solver.
     const ReynoldsSetup setup = reynolds_setup_from_options(opts, surface.mesh, path);
+    run.decide("aperture", route);
     run.decide("flow model", "Reynolds equation (local cubic law), P1 on the surface triangles");
     // 3. Solve.
     const ReynoldsSolution sol = solve_reynolds(surface, setup.prm, setup.bc, path);

@@ -14,6 +14,8 @@ void declare_reynolds_options(Options& o) {
   o.option("no-slip", "NAME[,NAME...]", "no flow through these boundaries (also every boundary not named)", "", true);
   o.option("closed-aperture", "A_MIN", "nodes with aperture <= A_MIN (m) are in contact: their triangles are "
            "impermeable", default_text(d.contact_aperture));
+  o.option("contact", "MORTAR:NONMORTAR", "with a solve-contact/fsi-step input: the pair whose non-mortar surface "
+           "is a fracture (default: every pair of the file)", "", true);
   o.option("linear-solver", "KIND", "cholmod (sparse Cholesky; the matrix is SPD), umfpack, cg, auto",
            d.linear_solver);
 }

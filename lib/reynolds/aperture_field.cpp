@@ -5,6 +5,7 @@
 #include "base/error.hpp"
 #include "io/h5file.hpp"
 #include "io/mesh_io.hpp"
+#include "reynolds/contact_gap_field.hpp"
 
 namespace fracfsi {
 
@@ -25,6 +26,28 @@ FractureSurface read_aperture_grid(const std::string& path) {
                        std::to_string(s.aperture[i]) + ")");
   s.plane.assign(size_t(s.mesh.num_cells()), 0);
   return s;
+}
+
+FractureSurface read_fracture_surface(const std::string& path, const std::vector<std::string>& pairs,
+                                      std::string* route) {
+  bool aperture = false, gap = false;
+  {
+    const h5::File f = h5::File::open_read(path);
+    aperture = has_field(f, "aperture");
+    gap = has_field(f, "gap");
+  }
+  if (aperture) {
+    if (route) *route = "aperture grid (/fields/aperture)";
+    return read_aperture_grid(path);
+  }
+  if (!gap)
+    throw InputError(path + ": neither /fields/aperture (synth-fracture) nor /fields/gap (solve-contact, fsi-step)");
+  const std::vector<std::string> p = pairs.empty() ? contact_pairs_of(path) : pairs;
+  if (route) {
+    *route = "deformed normal gap (/fields/gap) on the non-mortar surface of";
+    for (const auto& q : p) *route += " " + q;
+  }
+  return read_contact_gap(path, p);
 }
 
 }  // namespace fracfsi

@@ -1,8 +1,11 @@
-// Aperture fields for the Reynolds model, route (a) of docs/reynolds.md: synth-fracture's grid
-// (a 2D quadrilateral mesh with the point field `aperture`, m) as a triangulated FractureSurface.
+// Aperture fields for the Reynolds model (docs/reynolds.md, "Input routes"): route (a),
+// synth-fracture's grid (a 2D quadrilateral mesh with the point field `aperture`, m) as a
+// triangulated FractureSurface, and the choice between it and route (b) (contact_gap_field.hpp) by
+// the file's content.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "reynolds/fracture_surface.hpp"
 
@@ -10,5 +13,11 @@ namespace fracfsi {
 
 // InputError naming the file (and dataset) when it is not a surface mesh with an aperture field.
 FractureSurface read_aperture_grid(const std::string& path);
+
+// /fields/aperture: route (a); /fields/gap: route (b) with `pairs` ("MORTAR:NONMORTAR"; empty: the
+// file's /results/contact_force pairs). `route` (if given) says which. InputError naming the file
+// when it has neither field.
+FractureSurface read_fracture_surface(const std::string& path, const std::vector<std::string>& pairs,
+                                      std::string* route = nullptr);
 
 }  // namespace fracfsi

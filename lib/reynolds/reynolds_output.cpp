@@ -2,6 +2,7 @@
 
 #include "io/mesh_io.hpp"
 #include "io/operator_io.hpp"
+#include "reynolds/surface_chart.hpp"
 
 namespace fracfsi {
 
@@ -23,7 +24,13 @@ Eigen::VectorXd as_vector(const std::vector<char>& v) {
 
 void write_reynolds_output(h5::File& f, const FractureSurface& s, const ReynoldsSolution& sol,
                            const HydraulicAperture& h) {
-  write_mesh(f, s.mesh);
+  if (s.mesh.dim == 2) {
+    write_mesh(f, s.mesh);
+  } else {  // a surface in space: its best-fit plane's chart, positions in space as a field
+    Eigen::MatrixXd position;
+    write_mesh(f, planar_chart(s.mesh, position, f.path()));
+    write_field(f, make_field("position", Location::Point, position, "m"));
+  }
   write_field(f, make_field("pressure", Location::Point, sol.pressure, "Pa"));
   write_field(f, make_field("aperture", Location::Point, s.aperture, "m"));
   write_field(f, make_field("active", Location::Point, as_vector(sol.active), "1"));

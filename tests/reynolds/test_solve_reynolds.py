@@ -1,11 +1,15 @@
 #!/usr/bin/python3
 """solve-reynolds end to end (docs/reynolds.md): --help, the cubic law through the tool on a grid of
 constant aperture, a synth-fracture grid (layout, conservation, contact fraction, hydraulic aperture
-against the flow rate), with the provenance and the summary line.
+against the flow rate), with the provenance and the summary line; route (b): a solve-contact output
+of two blocks 1 mm apart, the upper one pushed down 0.5 mm (open: the gap is 0.5 mm everywhere, so
+the cubic law holds), and pushed into contact (closed everywhere: exit 1).
 
 Env: FRACFSI_BIN, FRACFSI_SOURCE, FRACFSI_TMP."""
 
 import os
+import shutil
+import subprocess
 import sys
 import unittest
 
@@ -82,6 +86,42 @@ class SolveReynolds(cc.ToolTestCase):
             self.assertTrue(np.all(p[active] >= -1e-9) and np.all(p[active] <= 1000 + 1e-9))  # maximum principle
             self.assertLess(scalar(f, "results/residual"), 1e-10)
             self.assertIn("model_decisions", f.attrs)
+
+    def contact_state(self, name, push):
+        geo = os.path.join(cc.SOURCE, "data", "meshes", "contact", "patch3d.geo")
+        msh = os.path.join(self.work, "patch.msh")
+        if not os.path.exists(msh):
+            subprocess.run(["gmsh", "-3", "-format", "msh41", "-v", "1", "-setnumber", "h_lower", "0.25", "-setnumber",
+                            "h_upper", "0.2", "-setnumber", "gap", "1e-3", geo, "-o", msh], check=True,
+                           stdout=subprocess.DEVNULL)
+        out = os.path.join(self.work, name)
+        r = cc.run("solve-contact", msh, "-o", out, "--displace", "bottom=free,0,free", "--displace",
+                   "left=0,free,free", "--displace", "front=free,free,0", "--displace", "top=free,%r,free" % -push,
+                   "--contact", "lower_top:upper_bottom", "--quiet")
+        self.assert_exit(r, 0)
+        return out
+
+    @unittest.skipIf(shutil.which("gmsh") is None, "gmsh CLI not installed")
+    def test_contact_state_route(self):
+        state = self.contact_state("open.h5", 5e-4)
+        out = os.path.join(self.work, "open_flow.h5")
+        r = cc.run("solve-reynolds", state, "-o", out, "--pressure", "xmin=1", "--pressure", "xmax=0")
+        self.assert_summary(r, "solve-reynolds", only_line=False)
+        self.assertIn("upper_bottom", r.err)  # the aperture decision names the pair
+        with h5py.File(out) as f:
+            self.assertAlmostEqual(scalar(f, "results/hydraulic_aperture") / 5e-4, 1.0, delta=1e-10)
+            self.assertAlmostEqual(scalar(f, "results/flow_rate/xmax") / (5e-4 ** 3 / 12e-3), 1.0, delta=1e-10)
+            pos = f["fields/position"][:]
+            self.assertLess(np.abs(pos[:, 1] - (0.5 + 1e-3 - 5e-4)).max(), 1e-12)  # the deformed surface
+        same = os.path.join(self.work, "open_flow_pair.h5")
+        r = cc.run("solve-reynolds", state, "-o", same, "--pressure", "zmin=1", "--pressure", "zmax=0", "--contact",
+                   "lower_top:upper_bottom")
+        self.assert_exit(r, 0)
+        closed = self.contact_state("closed.h5", 2e-3)
+        r = cc.run("solve-reynolds", closed, "-o", os.path.join(self.work, "closed_flow.h5"), "--pressure", "xmin=1",
+                   "--pressure", "xmax=0")
+        self.assert_exit(r, 1)
+        self.assertIn("contact", r.err)
 
 
 if __name__ == "__main__":

@@ -55,12 +55,34 @@ def _no_aperture(f):
     del f["fields/aperture"]
 
 
+def _with_aperture(path):
+    """A volume mesh carrying an aperture field (not a surface)."""
+    with h5py.File(path, "r+") as f:
+        ds = f.create_dataset("fields/aperture", data=[1e-4] * f["mesh/points"].shape[0])
+        ds.attrs["location"] = "point"
+        ds.attrs["units"] = "m"
+    return path
+
+
+def _state(d):
+    """A 3D contact state without /results/contact_force: a box-mesh with the fields gap, displacement."""
+    path = _box(d, "--size", "1,1,1", "--cells", "2,2,2", "--simplex")
+    with h5py.File(path, "r+") as f:
+        n = f["mesh/points"].shape[0]
+        for name, cols in (("gap", 0), ("displacement", 3)):
+            ds = f.create_dataset("fields/" + name, data=[[0.0] * cols] * n if cols else [1e-4] * n)
+            ds.attrs["location"] = "point"
+            ds.attrs["units"] = "m"
+    return path
+
+
 FIXTURES = {
     "grid": _grid,
     "negative": _edited("negative.h5", _negative),
     "closed": _edited("closed.h5", _closed),
     "noaperture": _edited("noaperture.h5", _no_aperture),
-    "box3d": lambda d: _box(d, "--size", "1,1,1", "--cells", "2,2,2"),
+    "box3d": lambda d: _with_aperture(_box(d, "--size", "1,1,1", "--cells", "2,2,2")),
+    "state": _state,
 }
 
 ABSENT = ("out.h5", "out.xdmf", "out_boundaries.xdmf")
@@ -86,6 +108,12 @@ CASES = [
          words=("--linear-solver", "magic"), absent=ABSENT),
     Case("viscosity not positive", "solve-reynolds", ["{fx:grid}", *OUT, *BC, "--viscosity", "0"],
          words=("--viscosity",), absent=ABSENT),
+    Case("contact state without pairs", "solve-reynolds", ["{fx:state}", *OUT, *BC], words=("box5.h5", "--contact"),
+         absent=ABSENT),
+    Case("contact pair unknown", "solve-reynolds", ["{fx:state}", *OUT, *BC, "--contact", "a:nowhere"],
+         words=("box5.h5", "nowhere"), absent=ABSENT),
+    Case("contact pair malformed", "solve-reynolds", ["{fx:state}", *OUT, *BC, "--contact", "top"],
+         words=("box5.h5", "MORTAR:NONMORTAR"), absent=ABSENT),
     Case("closed everywhere", "solve-reynolds", ["{fx:closed}", *OUT, *BC], exit=1, words=("contact",),
          absent=ABSENT),
 ]
