@@ -11,6 +11,7 @@
 #include "reynolds/hydraulic_aperture.hpp"
 #include "reynolds/reynolds_output.hpp"
 #include "reynolds/reynolds_solver.hpp"
+#include "reynolds/rough3_network.hpp"
 
 #include <cstdio>
 
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
                "m^2/s), transmissivity, open.");
   opts.positionals("APERTURE.h5", "a synth-fracture output (2D grid with the point field aperture, m), or a\n"
                    "      solve-contact output / fsi-step state (3D: the point field gap on each --contact pair's non-mortar\n"
-                   "      boundary, in the deformed configuration)", 1, 1);
+                   "      boundary, in the deformed configuration); with --scene rough3: main [upper [lower]] grids", 1, 3);
   opts.output(true);
   declare_reynolds_options(opts);
   opts.epilog("Results: /results/flow_rate/<boundary> (outward positive, m^3/s), and with two pressure boundaries\n"
@@ -41,7 +42,18 @@ int main(int argc, char** argv) {
     //    gap of a contact state's non-mortar surfaces (route b).
     const std::string path = run.input(opts.inputs()[0]);
     std::string route;
-    FractureSurface surface = read_fracture_surface(path, opts.get_all("contact"), &route);
+    Rough3NetworkParams scene;
+    FractureSurface surface;
+    if (rough3_network_from_options(opts, scene)) {  // the three planes of the rough3 scene
+      std::vector<rough::Heightfield> grids;
+      for (const auto& in : opts.inputs()) grids.push_back(read_aperture_heightfield(run.input(in)));
+      while (grids.size() < 3) grids.push_back(grids.front());
+      surface = rough3_network(scene, grids);
+      route = "rough3 network: main, upper and lower branch planes from the aperture grids, joined at x = XI";
+    } else {
+      if (opts.inputs().size() != 1) throw UsageError("several inputs need --scene rough3");
+      surface = read_fracture_surface(path, opts.get_all("contact"), &route);
+    }
     add_axis_sides(surface.mesh, opts);
     // 2. Viscosity, boundary conditions, contact aperture, linear solver.
     const ReynoldsSetup setup = reynolds_setup_from_options(opts, surface.mesh, path);

@@ -16,6 +16,12 @@ void declare_reynolds_options(Options& o) {
            "impermeable", default_text(d.contact_aperture));
   o.option("contact", "MORTAR:NONMORTAR", "with a solve-contact/fsi-step input: the pair whose non-mortar surface "
            "is a fracture (default: every pair of the file)", "", true);
+  o.option("scene", "rough3", "the input grids are the rough3 scene's fractures main [upper [lower]] (missing branches\n"
+           "      reuse the main one), placed as surf2solid --scene rough3 places them (docs/reynolds.md)");
+  o.option("size", "LX,LY,LZ", "rough3: the scene's box in m", "0.096,0.044,0.044");
+  o.option("intersection-x", "X", "rough3: x in m where the branches meet the main fracture (default 0.4 LX)");
+  o.option("branch-angles", "UP,LOW", "rough3: degrees between the main fracture and the upper / lower branch", "15,15");
+  o.option("surface-origin", "X0,Y0", "rough3: surface coordinates of the box corner (0,0) (default: the main grid's corner)");
   o.option("linear-solver", "KIND", "cholmod (sparse Cholesky; the matrix is SPD), umfpack, cg, auto",
            d.linear_solver);
 }
@@ -39,6 +45,29 @@ ReynoldsSetup reynolds_setup_from_options(const Options& o, const Mesh& surface,
     if (s.bc.pressure.count(n)) throw UsageError("option '--no-slip': boundary '" + n + "' also has a --pressure");
   }
   return s;
+}
+
+bool rough3_network_from_options(const Options& o, Rough3NetworkParams& p) {
+  if (!o.has("scene")) {
+    for (const char* n : {"size", "intersection-x", "branch-angles", "surface-origin"})
+      if (o.has(n)) throw UsageError(std::string("option '--") + n + "' needs --scene rough3");
+    return false;
+  }
+  if (o.get("scene") != "rough3") throw UsageError("option '--scene': unknown scene '" + o.get("scene") + "' (rough3)");
+  const auto size = o.get_numbers("size", 3);
+  for (double v : size)
+    if (!(v > 0) || !std::isfinite(v)) throw UsageError("option '--size': lengths must be positive");
+  p.lx = size[0], p.ly = size[1], p.lz = size[2];
+  p.x_intersection = o.has("intersection-x") ? o.get_positive("intersection-x") : -1;
+  const auto ang = o.get_numbers("branch-angles", 2);
+  p.angle_upper = ang[0], p.angle_lower = ang[1];
+  for (double a : ang)
+    if (!(a > 0 && a < 90)) throw UsageError("option '--branch-angles': angles must lie in (0, 90) degrees");
+  if (o.has("surface-origin")) {
+    const auto v = o.get_numbers("surface-origin", 2);
+    p.origin = {v[0], v[1]}, p.origin_given = true;
+  }
+  return true;
 }
 
 }  // namespace fracfsi

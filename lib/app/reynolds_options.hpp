@@ -8,6 +8,7 @@
 
 #include "app/options.hpp"
 #include "reynolds/reynolds_problem.hpp"
+#include "reynolds/rough3_network.hpp"
 
 namespace fracfsi {
 
@@ -20,5 +21,9 @@ struct ReynoldsSetup {
 
 // UsageError naming the option; InputError naming an unknown boundary of `surface` (read from `source`).
 ReynoldsSetup reynolds_setup_from_options(const Options& o, const Mesh& surface, const std::string& source);
+
+// --scene rough3 and its layout (--size LX,LY,LZ, --intersection-x, --branch-angles,
+// --surface-origin; surf2solid's names and defaults); false without --scene.
+bool rough3_network_from_options(const Options& o, Rough3NetworkParams& p);
 
 }  // namespace fracfsi
