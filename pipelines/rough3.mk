@@ -6,6 +6,8 @@
 #   make -f pipelines/rough3.mk SIZE=study -j2       # the CI cut at twice the resolution, 4 load steps
 #   make -f pipelines/rough3.mk SIZE=paper -j2       # the paper's sizes (not runnable on 2 cores: docs/fsi.md)
 #   make -f pipelines/rough3.mk OUT=/tmp/r STEPS=5 CLOSURE=4e-4 DP=1
+#   make -f pipelines/rough3.mk MODEL=reynolds       # the Reynolds (local cubic law) network of the three
+#                                                    # fractures, unloaded scene only (docs/reynolds.md)
 #
 # Each step's state depends on the previous one (pattern rule, secondary expansion), so any step
 # can be re-run or restarted. Outputs in $(OUT): step_NNN.h5 (+ .xdmf, _fluid.xdmf), the series
@@ -118,7 +120,17 @@ prev_step = $(call pad,$(shell expr $(1) - 1))
 # closure per side of step N (m)
 load_of   = $(shell awk 'BEGIN { printf "%.6g", $(CLOSURE) * $(1) / $(STEPS) }')
 
+# MODEL=reynolds: solve-reynolds on the three fractures' aperture grids placed as the scene places them
+# (docs/reynolds.md, "rough3"); the load steps (the contact closure) are not in this model yet.
+MODEL ?= fsi
+ifeq ($(MODEL),reynolds)
+all: $(OUT)/reynolds.h5
+else
 all: $(OUT)/summary.json
+endif
+$(OUT)/reynolds.h5: $(OUT)/fracture_main.h5 $(OUT)/fracture_upper.h5 $(OUT)/fracture_lower.h5
+	$(BIN)/solve-reynolds --scene rough3 --size $(BOX) $^ --viscosity $(VISCOSITY) \
+	  --pressure left=$(DP) --pressure right=0 --no-slip front,back -o $@ > $(@:.h5=.log) 2>&1
 
 # 1. Three synthetic fractures sharing their upper surface (matched at long wavelengths).
 $(OUT)/fracture_%.h5: | $(OUT)
