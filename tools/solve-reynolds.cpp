@@ -8,11 +8,13 @@
 #include "app/tool.hpp"
 #include "io/output_file.hpp"
 #include "reynolds/aperture_field.hpp"
+#include "reynolds/closure_field.hpp"
 #include "reynolds/hydraulic_aperture.hpp"
 #include "reynolds/reynolds_output.hpp"
 #include "reynolds/reynolds_solver.hpp"
 #include "reynolds/rough3_network.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 using namespace fracfsi;
@@ -52,7 +54,20 @@ int main(int argc, char** argv) {
       route = "rough3 network: main, upper and lower branch planes from the aperture grids, joined at x = XI";
     } else {
       if (opts.inputs().size() != 1) throw UsageError("several inputs need --scene rough3");
-      surface = read_fracture_surface(path, opts.get_all("contact"), &route);
+      surface = read_fracture_surface(path, opts.has("closure") ? std::vector<std::string>{} : opts.get_all("contact"),
+                                      &route);
+    }
+    // 1b. The closure of a contact solve superposed on the grid apertures (one --contact pair a plane).
+    if (opts.has("closure") != opts.has("closure-reference"))
+      throw UsageError("options '--closure' and '--closure-reference' go together");
+    if (opts.has("closure")) {
+      const auto pairs = opts.get_all("contact");
+      const int planes = surface.plane.empty() ? 1 : *std::max_element(surface.plane.begin(), surface.plane.end()) + 1;
+      if (int(pairs.size()) != planes)
+        throw UsageError("option '--closure': needs one --contact pair per fracture plane (" + std::to_string(planes) +
+                         ", in the order main, upper, lower), got " + std::to_string(pairs.size()));
+      superpose_closure(surface, read_closure(run.input(opts.get("closure")), run.input(opts.get("closure-reference")), pairs));
+      route += "; minus the closure of " + opts.get("closure") + " from " + opts.get("closure-reference");
     }
     add_axis_sides(surface.mesh, opts);
     // 2. Viscosity, boundary conditions, contact aperture, linear solver.

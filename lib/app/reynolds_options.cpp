@@ -16,6 +16,9 @@ void declare_reynolds_options(Options& o) {
            "impermeable", default_text(d.contact_aperture));
   o.option("contact", "MORTAR:NONMORTAR", "with a solve-contact/fsi-step input: the pair whose non-mortar surface "
            "is a fracture (default: every pair of the file)", "", true);
+  o.option("closure", "STATE.h5", "a solve-contact output / fsi-step state whose closure (reference gap - gap, on each\n"
+           "      --contact pair's non-mortar surface, in plane order) is taken off the grid apertures");
+  o.option("closure-reference", "STATE0.h5", "the state the closure is measured from (the unloaded one); with --closure");
   o.option("scene", "rough3", "the input grids are the rough3 scene's fractures main [upper [lower]] (missing branches\n"
            "      reuse the main one), placed as surf2solid --scene rough3 places them (docs/reynolds.md)");
   o.option("size", "LX,LY,LZ", "rough3: the scene's box in m", "0.096,0.044,0.044");

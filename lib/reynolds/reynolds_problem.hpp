@@ -35,7 +35,7 @@ struct ReynoldsSolution {
   Index island_nodes = 0;          // open but not reached from a pressure boundary (dropped)
   Index islands = 0;               // components of open nodes with no pressure boundary
   double contact_fraction = 0;     // contact nodes / all nodes
-  double imbalance = 0;            // |sum of boundary flows| / max |flow|: conservation check
+  double imbalance = 0;            // |sum of boundary flows| / (T_max dp): conservation check
   SolveInfo solve;
 };
 

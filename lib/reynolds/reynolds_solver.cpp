@@ -157,13 +157,18 @@ ReynoldsSolution solve_reynolds(const FractureSurface& s, const ReynoldsParamete
   }
   for (const auto& [name, value] : bc.pressure) sol.flow_rate[name] = 0;
   for (const auto& name : bc.no_flow) sol.flow_rate.emplace(name, 0.0);
-  double sum = 0, biggest = 0;
   for (const auto& [node, r] : reaction) sol.flow_rate[owner[node]] -= r;
+  // Conservation relative to the flow scale T_max dp (the flow through a square of the largest
+  // transmissivity), which stays meaningful when contact blocks the flow (Q -> 0).
+  double sum = 0, pmin = 0, pmax = 0, tmax = 0;
+  bool first = true;
   for (const auto& [name, value] : bc.pressure) {
     sum += sol.flow_rate[name];
-    biggest = std::max(biggest, std::abs(sol.flow_rate[name]));
+    pmin = first ? value : std::min(pmin, value), pmax = first ? value : std::max(pmax, value), first = false;
   }
-  sol.imbalance = biggest > 0 ? std::abs(sum) / biggest : 0;
+  for (Index t : open_cells) tmax = std::max(tmax, sol.transmissivity[t]);
+  const double scale = tmax * (pmax - pmin);
+  sol.imbalance = scale > 0 ? std::abs(sum) / scale : 0;
   return sol;
 }
 
