@@ -120,17 +120,32 @@ prev_step = $(call pad,$(shell expr $(1) - 1))
 # closure per side of step N (m)
 load_of   = $(shell awk 'BEGIN { printf "%.6g", $(CLOSURE) * $(1) / $(STEPS) }')
 
-# MODEL=reynolds: solve-reynolds on the three fractures' aperture grids placed as the scene places them
-# (docs/reynolds.md, "rough3"); the load steps (the contact closure) are not in this model yet.
+# MODEL=reynolds (docs/reynolds.md, "rough3"): the closure curve by the Reynolds equation on the three
+# fractures' aperture grids placed as the scene places them, minus the closure of a contact solve per
+# load step (solve-contact, no fluid); OUT/reynolds_NNN.h5 and the curve OUT/reynolds_curve.csv.
 MODEL ?= fsi
 ifeq ($(MODEL),reynolds)
-all: $(OUT)/reynolds.h5
+all: $(OUT)/reynolds_curve.csv
 else
 all: $(OUT)/summary.json
 endif
-$(OUT)/reynolds.h5: $(OUT)/fracture_main.h5 $(OUT)/fracture_upper.h5 $(OUT)/fracture_lower.h5
-	$(BIN)/solve-reynolds --scene rough3 --size $(BOX) $^ --viscosity $(VISCOSITY) \
-	  --pressure left=$(DP) --pressure right=0 --no-slip front,back -o $@ > $(@:.h5=.log) 2>&1
+FRACTURES = $(OUT)/fracture_main.h5 $(OUT)/fracture_upper.h5 $(OUT)/fracture_lower.h5
+# the pairs of the main, upper and lower fracture, in solve-reynolds' plane order
+REYNOLDS_PAIRS = --contact bottom_body_fracture_main:top_body_fracture_main \
+                 --contact wedge_upper_fracture:top_body_fracture_branch \
+                 --contact bottom_body_fracture_branch:wedge_lower_fracture
+$(OUT)/contact_%.h5: $(OUT)/solid.h5
+	$(BIN)/solve-contact --quiet $< $(SOLID_BC) $(CONTACT) --young $(YOUNG) --poisson $(POISSON) \
+	  --displace top=free,free,-$(call load_of,$*) --displace bottom=free,free,$(call load_of,$*) -o $@ > $(@:.h5=.log)
+$(OUT)/reynolds_%.h5: $(OUT)/contact_%.h5 $(OUT)/contact_000.h5 $(FRACTURES)
+	$(BIN)/solve-reynolds --scene rough3 --size $(BOX) $(FRACTURES) --viscosity $(VISCOSITY) \
+	  --pressure left=$(DP) --pressure right=0 --no-slip front,back $(REYNOLDS_PAIRS) \
+	  --closure $< --closure-reference $(OUT)/contact_000.h5 -o $@ > $(@:.h5=.log) 2>&1
+$(OUT)/reynolds_curve.csv: $(foreach n,$(STEP_IDS),$(OUT)/reynolds_$(n).h5)
+	$(PYTHON) -c 'import sys, h5py; print("step,closure_per_side_m,flow_m3_s,hydraulic_aperture_m,contact_fraction"); \
+	  [print("%d,%.6g,%.6g,%.6g,%.6g" % (int(p[-6:-3]), $(CLOSURE) * int(p[-6:-3]) / $(STEPS), \
+	   *(float(h5py.File(p)["results/" + k][0]) for k in ("flow", "hydraulic_aperture", "contact_fraction")))) \
+	   for p in sys.argv[1:]]' $^ > $@
 
 # 1. Three synthetic fractures sharing their upper surface (matched at long wavelengths).
 $(OUT)/fracture_%.h5: | $(OUT)

@@ -1,11 +1,13 @@
 #!/usr/bin/python3
 """make -f pipelines/rough3.mk MODEL=reynolds at the CI size (docs/reynolds.md, "rough3"): the three
-fractures' grids, solve-reynolds --scene rough3 on them; the network's flow is conserved, the
-pressure lies between the boundary values, the junction line is shared, and the result is the one a
-direct solve-reynolds call gives.
+fractures' grids, the solid, a contact solve per load step, and solve-reynolds --scene rough3 on the
+grids minus each step's closure. The flow is conserved at every step, falls with the load, the
+contact fraction grows; the unloaded step (closure 0) is the plain network's solution, and the
+junction line is shared.
 
 Env: FRACFSI_BIN, FRACFSI_SOURCE, FRACFSI_TMP."""
 
+import csv
 import os
 import subprocess
 import sys
@@ -26,31 +28,40 @@ def scalar(f, name):
 class Rough3Reynolds(cc.ToolTestCase):
     PREFIX = "reynolds_rough3"
 
-    def test_pipeline(self):
+    def test_closure_curve(self):
         out = os.path.join(self.work, "r3")
         r = subprocess.run(["make", "-s", "-f", os.path.join(cc.SOURCE, "pipelines", "rough3.mk"), "MODEL=reynolds",
-                            "OUT=" + out, "BIN=" + cc.BIN], capture_output=True, text=True, cwd=cc.SOURCE, timeout=120)
+                            "OUT=" + out, "BIN=" + cc.BIN], capture_output=True, text=True, cwd=cc.SOURCE, timeout=300)
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-        with h5py.File(os.path.join(out, "reynolds.h5")) as f:
-            qin, qout = scalar(f, "results/flow_rate/left"), scalar(f, "results/flow_rate/right")
-            self.assertGreater(qout, 0)
-            self.assertLess(abs(qin + qout), 1e-12 * qout)
-            p = f["fields/pressure"][:]
-            self.assertTrue(np.all(p >= -1e-12) and np.all(p <= 0.1 + 1e-12))
-            pos = f["fields/position"][:]
-            xi = 0.4 * 0.012
-            line = np.abs(pos[:, 0] - xi) < 1e-12
-            self.assertEqual(int(line.sum()), 13)  # one junction line of 13 nodes (ny + 1)
-            self.assertLess(np.abs(pos[line, 2] - 0.003).max(), 1e-15)
-            decisions = [d.decode() if isinstance(d, bytes) else str(d) for d in np.ravel(f.attrs["model_decisions"])]
-            self.assertTrue(any(d.startswith("aperture: rough3 network") for d in decisions), decisions)
+        with open(os.path.join(out, "reynolds_curve.csv")) as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual([int(x["step"]) for x in rows], [0, 1, 2])  # STEPS = 2 at the CI size
+        q = [float(x["flow_m3_s"]) for x in rows]
+        c = [float(x["contact_fraction"]) for x in rows]
+        self.assertTrue(all(a > b for a, b in zip(q, q[1:])), q)  # closing reduces the flow
+        self.assertTrue(all(a <= b for a, b in zip(c, c[1:])), c)
+        self.assertGreater(c[-1], 0)  # the last step has contact (8e-4 closure, 6e-4 mean aperture)
+        for n in range(3):
+            with h5py.File(os.path.join(out, "reynolds_%03d.h5" % n)) as f:
+                self.assertLess(scalar(f, "results/flow_imbalance"), 1e-12)
+                p = f["fields/pressure"][:]
+                self.assertTrue(np.all(p >= -1e-12) and np.all(p <= 0.1 + 1e-12))
+                decisions = [d.decode() if isinstance(d, bytes) else str(d) for d in np.ravel(f.attrs["model_decisions"])]
+                self.assertTrue(any(d.startswith("aperture: rough3 network") and "closure" in d for d in decisions),
+                                decisions)
+                if n == 0:
+                    pos = f["fields/position"][:]
+                    line = np.abs(pos[:, 0] - 0.4 * 0.012) < 1e-12
+                    self.assertEqual(int(line.sum()), 13)  # one junction line of ny + 1 nodes
+                    self.assertLess(np.abs(pos[line, 2] - 0.003).max(), 1e-15)
+        # The unloaded step: closure 0 exactly, the network of the grids alone.
         direct = os.path.join(self.work, "direct.h5")
         grids = [os.path.join(out, "fracture_%s.h5" % k) for k in ("main", "upper", "lower")]
         r = cc.run("solve-reynolds", "--scene", "rough3", "--size", "0.012,0.006,0.006", *grids, "--pressure",
                    "left=0.1", "--pressure", "right=0", "-o", direct)
         self.assert_exit(r, 0)
-        with h5py.File(direct) as f:
-            self.assertEqual(scalar(f, "results/flow_rate/right"), qout)
+        with h5py.File(direct) as f, h5py.File(os.path.join(out, "reynolds_000.h5")) as g:
+            self.assertAlmostEqual(scalar(f, "results/flow") / scalar(g, "results/flow"), 1.0, delta=1e-12)
 
 
 if __name__ == "__main__":
