@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "base/error.hpp"
 
@@ -11,6 +12,19 @@ namespace fracfsi {
 
 ElementValues::ElementValues(const Mesh& mesh, const CellBlock& block, int order)
     : mesh_(&mesh), block_(&block), rule_(rule(block.type, order)), nn_(nodes_per_cell(block.type)) {
+  init();
+}
+
+ElementValues::ElementValues(const Mesh& mesh, const CellBlock& block, QuadratureRule custom)
+    : mesh_(&mesh), block_(&block), rule_(std::move(custom)), nn_(nodes_per_cell(block.type)) {
+  if (rule_.points.rows() != rule_.weights.size())
+    throw std::invalid_argument("ElementValues: custom rule points and weights differ in size");
+  init();
+}
+
+void ElementValues::init() {
+  const Mesh& mesh = *mesh_;
+  const CellBlock& block = *block_;
   const int cd = cell_dim(block.type);
   if (mesh.dim != 2 && mesh.dim != 3) throw std::invalid_argument("ElementValues: mesh.dim must be 2 or 3");
   if (cd == mesh.dim)

@@ -17,6 +17,9 @@ namespace fracfsi {
 class ElementValues {
  public:
   ElementValues(const Mesh& mesh, const CellBlock& block, int order);
+  // A custom rule on the reference cell (cut-cell quadrature, docs/fluid.md "Cut cells"): points in
+  // reference coordinates, weights in reference measure (JxW = weight * |det J|).
+  ElementValues(const Mesh& mesh, const CellBlock& block, QuadratureRule custom);
 
   // Throws InputError if a cell has det J <= 0 (a facet: zero area) at a quadrature point.
   void reinit(Index row);
@@ -63,6 +66,7 @@ class ElementValues {
   std::vector<NodeMatrix> dN_;
   std::vector<Jacobian> J_;
   std::vector<Eigen::Vector3d> n_;
+  void init();
 };
 
 }  // namespace fracfsi

@@ -58,8 +58,10 @@ struct FluidParameters {
   void check() const;
 };
 
-enum class CouplingKind { Augmented, Penalty, Multiplier };
-const char* coupling_kind_name(CouplingKind k);  // "augmented", "penalty", "multiplier"
+// Cut: the fluid lives on the exact fluid part of the cut cells (transfer/cut_cells.hpp), the wall
+// velocity is imposed by Nitsche's method, the cut cells carry a ghost penalty (docs/fluid.md "Cut cells").
+enum class CouplingKind { Augmented, Penalty, Multiplier, Cut };
+const char* coupling_kind_name(CouplingKind k);  // "augmented", "penalty", "multiplier", "cut"
 
 // The fictitious-domain coupling to an immersed solid (eq_coupling_weak, eq_indicator; fsi_coupling.hpp).
 struct CouplingParameters {
@@ -67,7 +69,12 @@ struct CouplingParameters {
   // eps of the penalty P_f = eps^-1 I M_f: kappa_k = (mu int|grad phi_k|^2 + rho/dt int phi_k) / eps.
   double relative_penalty = 1e-4;
   double threshold = 0.1;  // eq_indicator t: the fluid nodes with T_fsi 1 > t are coupled
-  // InputError naming the flag (--relative-penalty, --coupling-threshold) of a value out of range.
+  // Cut (docs/fluid.md "Cut cells"): Nitsche penalty gamma_N of gamma_N mu / h (--nitsche-penalty),
+  // ghost-penalty constants gamma_u, gamma_p of the velocity and pressure gradient jumps (--ghost-penalty).
+  double nitsche_penalty = 20;
+  double ghost_penalty_velocity = 0.1, ghost_penalty_pressure = 0.1;
+  // InputError naming the flag (--relative-penalty, --coupling-threshold, --nitsche-penalty,
+  // --ghost-penalty) of a value out of range.
   void check() const;
 };
 

@@ -13,6 +13,9 @@
 #include "fe/geometry.hpp"
 #include "fluid/block_ilu_gmres.hpp"
 #include "fluid/boundary_data.hpp"
+#include "fluid/cut_quadrature.hpp"
+#include "fluid/ghost_penalty.hpp"
+#include "fluid/nitsche.hpp"
 #include "fluid/ns_element.hpp"
 #include "la/solver_checks.hpp"
 #include "mesh/lookup.hpp"
@@ -43,6 +46,8 @@ FluidSolver::FluidSolver(const Mesh& mesh, FluidParameters prm, FluidBoundaryCon
 
 void FluidSolver::set_coupling(FsiCouplingInput in) { coupling_input_ = std::move(in); }
 
+void FluidSolver::set_cut(CutInput in) { cut_ = std::move(in); }
+
 // ---------------------------------------------------------------------------------------------
 // 1. Setup: dofs, pattern, boundary data, coupling, constraints.
 void FluidSolver::setup() {
@@ -61,6 +66,7 @@ void FluidSolver::setup() {
     local_sets_ = cell_sets(mesh_);
     pattern_ = sparsity_pattern(mesh_, ao);
   }
+  if (cut_) setup_cut();
   orientation_ = facet_orientation(mesh_);
 
   // Neumann data: traction -p n (eq_bc_f_nm) on the pressure boundaries.
@@ -89,18 +95,38 @@ void FluidSolver::setup() {
   for (const auto& [n, v] : bc_.velocity_function) cover(n);
   for (const auto& [n, v] : bc_.pressure) cover(n);
   pressure_pin_ = -1;
-  if (bc_.pressure.empty() && Index(covered.size()) == mesh_.num_facets()) {
+  bool pin = bc_.pressure.empty() && Index(covered.size()) == mesh_.num_facets();
+  if (cut_ && !pin) {  // cut: a traction boundary (pressure, do-nothing) must touch the active fluid
+    std::set<Index> traction;
+    for (const auto& [n, p] : bc_.pressure) {
+      const std::vector<Index>& f = boundary_facets(mesh_, n);
+      traction.insert(f.begin(), f.end());
+    }
+    for (Index f = 0; f < mesh_.num_facets(); ++f)
+      if (!covered.count(f)) traction.insert(f);
+    pin = true;
+    for (Index f : traction) {
+      const auto [blk, row] = mesh_.locate_facet(f);
+      const Connectivity& conn = mesh_.facets[size_t(blk)].conn;
+      for (Index a = 0; a < conn.cols(); ++a) {
+        const Index k = conn(row, a);
+        if (cut_dofs_.active[size_t(k)] && !cut_dofs_.isolated[size_t(k)]) pin = false;
+      }
+    }
+  }
+  if (pin) {
     std::vector<char> hanging(size_t(mesh_.num_points()), 0);
     for (const NodeConstraint& nc : mesh_.constraints) hanging[size_t(nc.node)] = 1;
     for (Index p = 0; p < mesh_.num_points() && pressure_pin_ < 0; ++p)
-      if (!hanging[size_t(p)]) pressure_pin_ = p;
-    decide("pressure level", "every boundary carries a velocity condition: p = 0 at node " +
+      if (!hanging[size_t(p)] && (!cut_ || (cut_dofs_.active[size_t(p)] && !cut_dofs_.isolated[size_t(p)])))
+        pressure_pin_ = p;
+    decide("pressure level", "every boundary that touches the fluid carries a velocity condition: p = 0 at node " +
                                  std::to_string(pressure_pin_));
   }
 
   // Fictitious-domain coupling (eq_coupling_weak, eq_indicator).
   coupling_.reset();
-  if (coupling_input_) {
+  if (coupling_input_ && !cut_) {
     AssemblyOptions so;
     const SparseMatrix K = stiffness_matrix(mesh_, so);
     const SparseMatrix M = mass_matrix(mesh_, so);
@@ -196,6 +222,11 @@ void FluidSolver::build_constraints(double t) {
         if (!hanging(k * c + i)) constraints_.add_line(k * c + i, {}, coupling_->target(Index(r), i), false);
     }
   if (pressure_pin_ >= 0) constraints_.add_line(pressure_pin_ * c + d, {}, 0.0, true);
+  if (cut_)  // inactive and isolated nodes (cut_dofs.hpp): x = 0
+    for (Index k = 0; k < mesh_.num_points(); ++k)
+      if (!cut_dofs_.active[size_t(k)] || cut_dofs_.isolated[size_t(k)])
+        for (int i = 0; i < c; ++i)
+          if (!hanging(k * c + i)) constraints_.add_line(k * c + i, {}, 0.0, true);
   constraints_.close();
 }
 
@@ -221,10 +252,23 @@ void FluidSolver::assemble(const Vector& x, bool matrix, bool picard, bool with_
   std::vector<Index> dofs;
   const Eigen::MatrixXd G = prm_.viscous_reconstruction ? projected_gradient(x) : Eigen::MatrixXd();
   for (const ElementSet& set : local_sets_) {
-    ElementValues ev(mesh_, *set.block, prm_.quadrature_order);
-    const int nn = ev.num_nodes();
+    ElementValues full(mesh_, *set.block, prm_.quadrature_order);
+    const int nn = full.num_nodes();
+    const Index offset = block_offset(mesh_, set.block);
     st.v.resize(nn, d), st.v_old.resize(nn, d), st.v_old2.resize(nn, d), st.p.resize(nn);
     for (Index r : set.rows) {
+      // Cut cells (docs/fluid.md "Cut cells"): Solid cells carry nothing, Cut cells their fluid part.
+      std::optional<ElementValues> part;
+      if (cut_) {
+        const Index cell = offset + r;
+        const CutState cs = cut_->cells.state[size_t(cell)];
+        if (cs == CutState::Solid) continue;
+        if (cs == CutState::Cut)
+          part.emplace(mesh_, *set.block,
+                       cut_rule(mesh_, *set.block, r, cut_->cells.volume, cut_->cells.volume_offset[size_t(cell)],
+                                cut_->cells.volume_offset[size_t(cell) + 1]));
+      }
+      ElementValues& ev = part ? *part : full;
       ev.reinit(r);
       for (int a = 0; a < nn; ++a) {
         const Index base = ev.node(a) * c;
@@ -261,6 +305,7 @@ void FluidSolver::assemble(const Vector& x, bool matrix, bool picard, bool with_
       else if (matrix) add_element_matrix(*J, dofs, Ke);
     }
   }
+  if (cut_) assemble_cut_terms(x, matrix, picard, J, R);
   if (distributed_) mpi_sum(R.data(), size_t(R.size()));
   R -= neumann_;
   // Penalty P_f = eps^-1 I M_f (lumped) and the Uzawa multiplier (eq_coupling_weak).
@@ -560,6 +605,7 @@ Eigen::MatrixXd FluidSolver::solid_nodal_force() const {
 }
 
 std::map<std::string, Eigen::Vector3d> FluidSolver::solid_region_forces() const {
+  if (cut_) return cut_region_forces();
   if (!coupling_) return {};
   return coupling_->region_forces(solid_nodal_force());
 }

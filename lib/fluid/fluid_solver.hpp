@@ -23,8 +23,11 @@
 #include "fe/hanging_constraints.hpp"
 #include "fluid/fluid_problem.hpp"
 #include "fluid/fsi_coupling.hpp"
+#include "fluid/ns_element.hpp"
 #include "fe/sparsity.hpp"
+#include "fluid/cut_dofs.hpp"
 #include "la/linear_solver.hpp"
+#include "transfer/cut_cells.hpp"
 #include "mesh/partition.hpp"
 #include "mesh/mesh.hpp"
 
@@ -44,6 +47,14 @@ struct NonlinearReport {
   double seconds_assembly = 0, seconds_linear = 0;
 };
 
+// The cut coupling (CouplingKind::Cut, docs/fluid.md "Cut cells"): the fluid part of each cell and
+// the wall (transfer/cut_cells.hpp), and the solid's velocity for the wall condition.
+struct CutInput {
+  CutCells cells;
+  const Mesh* solid = nullptr;     // with solid_velocity: g at a wall point from WallPoint::bary
+  Eigen::MatrixXd solid_velocity;  // n_solid x dim (empty: the solid is at rest)
+};
+
 class FluidSolver {
  public:
   // `coupling`: how an immersed solid given by set_coupling is coupled (eq_coupling_weak, eq_indicator).
@@ -51,6 +62,8 @@ class FluidSolver {
 
   // Immersed solid (fictitious domain); before setup().
   void set_coupling(FsiCouplingInput in);
+  // Cut cells instead (coupling parameters' kind must be Cut); before setup().
+  void set_cut(CutInput in);
   void setup();
 
   // Steady (or Stokes) solve from the current state.
@@ -73,9 +86,15 @@ class FluidSolver {
   double time() const { return time_; }
   int steps_done() const { return step_; }
   bool has_coupling() const { return bool(coupling_); }
+  bool has_cut() const { return bool(cut_); }
+  const CutCells* cut_cells() const { return cut_ ? &cut_->cells : nullptr; }
+  const CutDofs& cut_dofs() const { return cut_dofs_; }
+  // int_F v over the fluid domain (the fluid parts of cut cells only; cut_quadrature.hpp).
+  Eigen::Vector3d fluid_velocity_integral() const;
   const FsiCoupling* coupling() const { return coupling_.get(); }
   // lambda_fsi on the fluid nodes (n x d, N/m^d), force of the fluid on the solid nodes (B^T lambda,
-  // n_solid x d, N) and per solid region (N).
+  // n_solid x d, N) and per solid region (N). Cut: the Nitsche wall flux per region (nitsche.hpp;
+  // the residual-based force), no nodal force.
   Eigen::MatrixXd fsi_multiplier() const;
   Eigen::MatrixXd solid_nodal_force() const;
   std::map<std::string, Eigen::Vector3d> solid_region_forces() const;
@@ -117,6 +136,13 @@ class FluidSolver {
   std::vector<std::map<Index, Eigen::Vector3d>> slip_normals_;  // per free-slip boundary
   Index pressure_pin_ = -1;
   std::unique_ptr<FsiCoupling> coupling_;
+  std::optional<CutInput> cut_;
+  CutDofs cut_dofs_;
+  Eigen::MatrixXd wall_velocity_;  // g per wall point (rows of cut_->cells.wall x 3)
+  void setup_cut();
+  std::map<std::string, Eigen::Vector3d> cut_region_forces() const;
+  NsElementState cell_state(const CellBlock& b, Index row, const Vector& x) const;
+  void assemble_cut_terms(const Vector& x, bool matrix, bool picard, SparseMatrix* J, Vector& R) const;
   std::optional<FsiCouplingInput> coupling_input_;
   Eigen::VectorXd viscous_diag_, mass_diag_;
 

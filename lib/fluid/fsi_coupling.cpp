@@ -8,7 +8,7 @@
 namespace fracfsi {
 
 const char* coupling_kind_name(CouplingKind k) {
-  const char* names[] = {"augmented", "penalty", "multiplier"};
+  const char* names[] = {"augmented", "penalty", "multiplier", "cut"};
   return names[int(k)];
 }
 
@@ -17,6 +17,11 @@ void CouplingParameters::check() const {
     throw InputError("--coupling-threshold must be a number < 1 (eq_indicator compares T 1 > t)");
   if (!(relative_penalty > 0) || !std::isfinite(relative_penalty))
     throw InputError("--relative-penalty must be a positive number");
+  if (!(nitsche_penalty > 0) || !std::isfinite(nitsche_penalty))
+    throw InputError("--nitsche-penalty must be a positive number");
+  if (!(ghost_penalty_velocity >= 0) || !(ghost_penalty_pressure >= 0) || !std::isfinite(ghost_penalty_velocity) ||
+      !std::isfinite(ghost_penalty_pressure))
+    throw InputError("--ghost-penalty must be a number >= 0");
 }
 
 void FsiCoupling::setup(const Mesh& fluid, double rho, double mu, double dt, const Eigen::VectorXd& viscous_diag,

@@ -1,0 +1,201 @@
+// FluidSolver under the cut coupling (docs/fluid.md "Cut cells"): setup of the active unknowns, the
+// pattern with the ghost-penalty faces, the wall and face terms of the residual and Jacobian, the
+// per-region force. The volume terms are ns_element's on the fluid part (fluid_solver.cpp).
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "base/error.hpp"
+#include "base/format.hpp"
+#include "fe/assembly.hpp"
+#include "fe/dirichlet.hpp"
+#include "fe/geometry.hpp"
+#include "fluid/cut_quadrature.hpp"
+#include "fluid/fluid_solver.hpp"
+#include "fluid/ghost_penalty.hpp"
+#include "fluid/nitsche.hpp"
+
+namespace fracfsi {
+
+namespace {
+
+NitscheSettings nitsche_settings(const FluidParameters& prm, const CouplingParameters& cp, bool picard, double dt) {
+  NitscheSettings s;
+  s.rho = prm.density, s.mu = prm.viscosity, s.stokes = prm.stokes, s.picard = picard, s.dt = dt;
+  s.gamma = cp.nitsche_penalty;
+  return s;
+}
+
+}  // namespace
+
+void FluidSolver::setup_cut() {
+  if (coupling_prm_.kind != CouplingKind::Cut)
+    throw InputError("cut cells given but --coupling is " + std::string(coupling_kind_name(coupling_prm_.kind)));
+  if (distributed_) throw InputError("--coupling cut runs on one rank (not with --linear-solver petsc)");
+  coupling_prm_.check();
+  const CutCells& cc = cut_->cells;
+  const Index nc = mesh_.num_cells();
+  if (Index(cc.state.size()) != nc || Index(cc.volume_offset.size()) != nc + 1 || Index(cc.wall_offset.size()) != nc + 1)
+    throw InputError("cut cells: " + std::to_string(cc.state.size()) + " cell states for a fluid mesh of " +
+                     std::to_string(nc) + " cells (computed for another mesh?)");
+  for (const CellBlock& b : mesh_.cells)
+    if (b.type != CellType::Quadrilateral && b.type != CellType::Hexahedron)
+      throw InputError("--coupling cut needs a quadrilateral / hexahedral fluid mesh");
+  // Seeds of the cut-off test: the nodes of every boundary that is not a wall (inlets, outlets,
+  // do-nothing boundaries).
+  std::set<std::string> walls(bc_.no_slip.begin(), bc_.no_slip.end());
+  walls.insert(bc_.free_slip.begin(), bc_.free_slip.end());
+  std::vector<Index> seeds;
+  for (const auto& [name, facets] : mesh_.boundaries)
+    if (!walls.count(name))
+      for (Index p : boundary_nodes(mesh_, name)) seeds.push_back(p);
+  cut_dofs_ = fracfsi::cut_dofs(mesh_, cc.state, seeds);
+
+  // Solid velocity at the wall points.
+  wall_velocity_ = Eigen::MatrixXd::Zero(Index(cc.wall.size()), 3);
+  const Mesh* solid = cut_->solid;
+  const Eigen::MatrixXd& us = cut_->solid_velocity;
+  if (solid && us.size()) {
+    if (us.rows() != solid->num_points() || us.cols() < dim_) throw InputError("solid velocity has the wrong shape");
+    for (size_t q = 0; q < cc.wall.size(); ++q) {
+      const WallPoint& wp = cc.wall[q];
+      if (wp.solid_cell < 0) continue;
+      const auto [blk, row] = solid->locate_cell(wp.solid_cell);
+      const Connectivity& conn = solid->cells[size_t(blk)].conn;
+      for (Index a = 0; a < conn.cols(); ++a)
+        wall_velocity_.row(Index(q)).head(dim_) += wp.bary[a] * us.row(conn(row, a)).head(dim_);
+    }
+  }
+
+  // Pattern: the cells plus the two cells of every ghost face.
+  CellBlock ghost;
+  const int nn = nodes_per_cell(mesh_.cells[0].type);
+  ghost.type = mesh_.cells[0].type;
+  ghost.conn.resize(Index(cc.ghost_faces.size()), 2 * nn);
+  for (size_t f = 0; f < cc.ghost_faces.size(); ++f)
+    for (int s = 0; s < 2; ++s) {
+      const auto [blk, row] = mesh_.locate_cell(cc.ghost_faces[f].cell[s]);
+      for (int a = 0; a < nn; ++a) ghost.conn(Index(f), s * nn + a) = mesh_.cells[size_t(blk)].conn(row, a);
+    }
+  std::vector<ElementSet> sets = local_sets_;
+  ElementSet gs;
+  gs.block = &ghost;
+  for (Index f = 0; f < ghost.size(); ++f) gs.rows.push_back(f);
+  sets.push_back(gs);
+  pattern_ = sparsity_pattern(mesh_.num_points(), components(), sets);
+
+  Index n[3] = {0, 0, 0};
+  double fmin = 1;
+  for (size_t k = 0; k < cc.state.size(); ++k) {
+    ++n[int(cc.state[k])];
+    if (cc.state[k] == CutState::Cut) fmin = std::min(fmin, cc.fluid_fraction[k]);
+  }
+  auto fmt = [](double v) { return format_number(v); };
+  decide("fsi coupling",
+         "cut cells (docs/fluid.md \"Cut cells\"): " + std::to_string(n[0]) + " fluid, " + std::to_string(n[1]) +
+             " cut, " + std::to_string(n[2]) + " solid cells; smallest fluid fraction of a cut cell " +
+             (n[1] ? fmt(fmin) : std::string("-")) + "; " + std::to_string(cc.wall.size()) + " wall points, " +
+             std::to_string(cc.ghost_faces.size()) + " ghost-penalty faces");
+  decide("cut wall", "Nitsche, symmetric (adjoint consistent), gamma_N = " + fmt(coupling_prm_.nitsche_penalty) +
+                         " of gamma_N mu / h (--nitsche-penalty)" + (prm_.stokes ? "" : ", with the inflow term"));
+  decide("ghost penalty", "gradient jumps on the faces of cut cells: gamma_u = " +
+                              fmt(coupling_prm_.ghost_penalty_velocity) + ", gamma_p = " +
+                              fmt(coupling_prm_.ghost_penalty_pressure) + " (--ghost-penalty)");
+  decide("inactive unknowns", std::to_string(mesh_.num_points() - cut_dofs_.num_active) + " of " +
+                                  std::to_string(mesh_.num_points()) +
+                                  " fluid nodes lie in Solid cells only: eliminated (x = 0)");
+  if (cut_dofs_.num_isolated)
+    decide("cut-off fluid", std::to_string(cut_dofs_.isolated_regions) + " fluid region(s) of " +
+                                std::to_string(cut_dofs_.num_isolated) +
+                                " nodes reach no inlet or outlet: pinned (v = 0, p = 0)");
+}
+
+NsElementState FluidSolver::cell_state(const CellBlock& b, Index row, const Vector& x) const {
+  const int c = components(), d = dim_, nn = int(b.conn.cols());
+  NsElementState st;
+  st.v.resize(nn, d);
+  st.p.resize(nn);
+  for (int a = 0; a < nn; ++a) {
+    const Index base = b.conn(row, a) * c;
+    for (int i = 0; i < d; ++i) st.v(a, i) = x[base + i];
+    st.p[a] = x[base + d];
+  }
+  return st;
+}
+
+void FluidSolver::assemble_cut_terms(const Vector& x, bool matrix, bool picard, SparseMatrix* J, Vector& R) const {
+  const CutCells& cc = cut_->cells;
+  const int c = components();
+  const NitscheSettings ns = nitsche_settings(prm_, coupling_prm_, picard, dt_);
+  Eigen::VectorXd Fe;
+  Eigen::MatrixXd Ke;
+  std::vector<Index> dofs, dofs1;
+  // Nitsche on the wall of every active cell that carries wall points.
+  for (Index cell = 0; cell < mesh_.num_cells(); ++cell) {
+    const Index w0 = cc.wall_offset[size_t(cell)], w1 = cc.wall_offset[size_t(cell) + 1];
+    if (w1 == w0 || cc.state[size_t(cell)] == CutState::Solid) continue;
+    const auto [blk, row] = mesh_.locate_cell(cell);
+    const CellBlock& b = mesh_.cells[size_t(blk)];
+    ElementValues ev(mesh_, b, cut_rule(mesh_, b, row, cc.wall, w0, w1));
+    ev.reinit(row);
+    const NsElementState st = cell_state(b, row, x);
+    nitsche_wall(ev, &cc.wall[size_t(w0)], wall_velocity_.middleRows(w0, w1 - w0), ns, st, Fe, matrix ? &Ke : nullptr);
+    element_dofs(b, row, c, dofs);
+    add_element_vector(R, dofs, Fe);
+    if (matrix) add_element_matrix(*J, dofs, Ke);
+  }
+  // Ghost penalty on the faces of cut cells.
+  GhostPenaltySettings gs;
+  gs.rho = prm_.density, gs.mu = prm_.viscosity, gs.stokes = prm_.stokes, gs.dt = dt_;
+  gs.gamma_u = coupling_prm_.ghost_penalty_velocity, gs.gamma_p = coupling_prm_.ghost_penalty_pressure;
+  if (gs.gamma_u == 0 && gs.gamma_p == 0) return;
+  for (const GhostFace& f : cc.ghost_faces) {
+    const auto [b0, r0] = mesh_.locate_cell(f.cell[0]);
+    const auto [b1, r1] = mesh_.locate_cell(f.cell[1]);
+    const CellBlock &B0 = mesh_.cells[size_t(b0)], &B1 = mesh_.cells[size_t(b1)];
+    element_dofs(B0, r0, c, dofs);
+    element_dofs(B1, r1, c, dofs1);
+    dofs.insert(dofs.end(), dofs1.begin(), dofs1.end());
+    Eigen::VectorXd xl(Index(dofs.size()));
+    for (size_t k = 0; k < dofs.size(); ++k) xl[Index(k)] = x[dofs[k]];
+    ghost_penalty_face(f, B0.type, cell_coordinates(mesh_, B0, r0), cell_coordinates(mesh_, B1, r1), xl, gs, Fe,
+                       matrix ? &Ke : nullptr);
+    add_element_vector(R, dofs, Fe);
+    if (matrix) add_element_matrix(*J, dofs, Ke);
+  }
+}
+
+std::map<std::string, Eigen::Vector3d> FluidSolver::cut_region_forces() const {
+  const CutCells& cc = cut_->cells;
+  const NitscheSettings ns = nitsche_settings(prm_, coupling_prm_, false, dt_);
+  std::map<std::string, Eigen::Vector3d> F;
+  for (const std::string& name : cc.region_names) F[name].setZero();
+  for (Index cell = 0; cell < mesh_.num_cells(); ++cell) {
+    const Index w0 = cc.wall_offset[size_t(cell)], w1 = cc.wall_offset[size_t(cell) + 1];
+    if (w1 == w0 || cc.state[size_t(cell)] == CutState::Solid) continue;
+    const auto [blk, row] = mesh_.locate_cell(cell);
+    const CellBlock& b = mesh_.cells[size_t(blk)];
+    ElementValues ev(mesh_, b, cut_rule(mesh_, b, row, cc.wall, w0, w1));
+    ev.reinit(row);
+    const Eigen::MatrixXd t = nitsche_traction(ev, &cc.wall[size_t(w0)], wall_velocity_.middleRows(w0, w1 - w0), ns,
+                                               cell_state(b, row, x_));
+    for (Index q = 0; q < w1 - w0; ++q) {
+      const WallPoint& wp = cc.wall[size_t(w0 + q)];
+      const std::string name = wp.region >= 0 && size_t(wp.region) < cc.region_names.size()
+                                   ? cc.region_names[size_t(wp.region)]
+                                   : std::string("solid");
+      auto it = F.try_emplace(name, Eigen::Vector3d::Zero()).first;
+      it->second += wp.w * t.row(q).transpose();
+    }
+  }
+  return F;
+}
+
+Eigen::Vector3d FluidSolver::fluid_velocity_integral() const {
+  if (cut_) return fracfsi::fluid_velocity_integral(mesh_, cut_->cells, velocity(), prm_.quadrature_order);
+  CutCells all;
+  all.state.assign(size_t(mesh_.num_cells()), CutState::Fluid);
+  return fracfsi::fluid_velocity_integral(mesh_, all, velocity(), prm_.quadrature_order);
+}
+
+}  // namespace fracfsi
