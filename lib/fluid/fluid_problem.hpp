@@ -72,7 +72,7 @@ struct CouplingParameters {
   // Cut (docs/fluid.md "Cut cells"): Nitsche penalty gamma_N of gamma_N mu / h (--nitsche-penalty),
   // ghost-penalty constants gamma_u, gamma_p of the velocity and pressure gradient jumps (--ghost-penalty).
   double nitsche_penalty = 20;
-  double ghost_penalty_velocity = 0.1, ghost_penalty_pressure = 0.1;
+  double ghost_penalty_velocity = 0.01, ghost_penalty_pressure = 0.1;
   // InputError naming the flag (--relative-penalty, --coupling-threshold, --nitsche-penalty,
   // --ghost-penalty) of a value out of range.
   void check() const;

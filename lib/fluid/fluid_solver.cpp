@@ -348,6 +348,15 @@ Eigen::MatrixXd FluidSolver::projected_gradient(const Vector& x) const {
   return G;
 }
 
+SparseMatrix FluidSolver::condensed_jacobian() const {
+  SparseMatrix J;
+  Vector R;
+  assemble(x_, true, false, true, &J, R);
+  Vector b = -R;
+  constraints_.condense(J, b, true);
+  return J;
+}
+
 Vector FluidSolver::fluid_residual() const {
   Vector R;
   assemble(x_, false, false, false, nullptr, R);

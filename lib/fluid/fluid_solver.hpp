@@ -98,6 +98,9 @@ class FluidSolver {
   Eigen::MatrixXd fsi_multiplier() const;
   Eigen::MatrixXd solid_nodal_force() const;
   std::map<std::string, Eigen::Vector3d> solid_region_forces() const;
+  // The Jacobian at the current state with the constraints eliminated (P^T J P + s I_c, the matrix
+  // the linear solver sees; diagnostics such as condition estimates).
+  SparseMatrix condensed_jacobian() const;
   // Residual of the fluid rows alone (no coupling, no constraints): A_f(x) - f_f.
   Vector fluid_residual() const;
   // Model decisions taken in setup (what, choice) for Run::decide.

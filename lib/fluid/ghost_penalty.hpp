@@ -23,7 +23,7 @@ struct GhostPenaltySettings {
   double rho = 1, mu = 1;
   bool stokes = false;
   double dt = 0;
-  double gamma_u = 0.1, gamma_p = 0.1;
+  double gamma_u = 0.01, gamma_p = 0.1;
 };
 
 // Local dofs: the nodes of cell[0] then those of cell[1], (d+1) per node (a * (d+1) + comp).

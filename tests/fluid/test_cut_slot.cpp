@@ -1,107 +1,91 @@
-// Cut cells (issue 18, docs/fluid.md "Cut cells"): plane Poiseuille flow in a slot whose two walls
-// fall between the grid lines of a uniform quad box (exact cut data: cut_fixture.hpp), driven by a
-// body force G along the slot with do-nothing ends (the exact solution u = G/(2 mu) s (gap - s),
-// p = 0 satisfies them): the flow rate against the cubic law Q = G gap^3 / (12 mu) per unit width,
-// for 20 offsets of the walls across one cell, under refinement, tilted, and at moderate Re.
+// Cut cells (issue 18, docs/fluid.md "Cut cells"): Stokes flow in a slot whose walls fall between
+// the grid lines (cut_slot_case.hpp): the flow rate against the cubic law for 20 offsets of the
+// walls across one cell at 8 and 16 cells across (within 2.5 % and 0.7 %, smooth in the offset),
+// the observed order under refinement, walls tilted by 3 and 4 degrees, and the residual-based force
+// on each wall against the force balance G gap L / 2.
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <iomanip>
-#include <iostream>
 
-#include "cut_fixture.hpp"
-#include "fluid/cut_quadrature.hpp"
-#include "fluid_test_util.hpp"
+#include "cut_slot_case.hpp"
 
 using namespace fracfsi;
+using test::SlotCase;
+using test::SlotResult;
 
-namespace {
-
-constexpr double kGap = 1.0, kMu = 1.0, kG = 1.0;
-
-struct SlotCase {
-  int across = 8;        // cells across the gap
-  double offset = 0.3;   // lower wall at offset * h above a grid line
-  double angle = 0;      // tilt (radians)
-  double rho = 1;
-  bool stokes = true;
-  int length = 4;        // cells along x (tilted: more)
-  CouplingParameters cp = [] {
-    CouplingParameters c;
-    c.kind = CouplingKind::Cut;
-    return c;
-  }();
-};
-
-struct SlotResult {
-  double q = 0, q_exact = 0, err = 0;  // flow rate, exact, relative error
-  Eigen::Vector3d force_lower, force_upper;
-  double force_expected = 0;           // G * gap * L per wall, along the slot
-  NonlinearReport rep;
-  Index cut_cells = 0;
-  double min_fraction = 1;
-};
-
-SlotResult solve_slot(const SlotCase& sc) {
-  const double h = kGap / sc.across;
-  const double tilt_rise = std::abs(std::tan(sc.angle)) * sc.length * h;
-  const int below = 2 + int(std::ceil(tilt_rise / h)), above = 3 + int(std::ceil(tilt_rise / h));
-  const Mesh m = test::box2(sc.length * h, (sc.across + below + above) * h, sc.length, sc.across + below + above, false,
-                            0, -below * h);
-  const double a = sc.offset * h, x_mid = 0.5 * sc.length * h;
-  const auto walls = test::slot_walls(a, a + kGap / std::cos(sc.angle), sc.angle, x_mid);
-  CutInput in;
-  in.cells = test::half_space_cut_cells(m, walls);
-  const Eigen::Vector3d t(std::cos(sc.angle), std::sin(sc.angle), 0);
-  FluidParameters prm;
-  prm.density = sc.rho;
-  prm.viscosity = kMu;
-  prm.stokes = sc.stokes;
-  prm.body_force = [t](const Eigen::Vector3d&, double) -> Eigen::Vector3d { return kG * t; };
-  FluidBoundaryConditions bc;  // every side do-nothing
-  FluidSolver s(m, prm, bc, sc.cp);
-  SlotResult r;
-  for (CutState st : in.cells.state) r.cut_cells += st == CutState::Cut;
-  for (size_t k = 0; k < in.cells.state.size(); ++k)
-    if (in.cells.state[k] == CutState::Cut) r.min_fraction = std::min(r.min_fraction, in.cells.fluid_fraction[k]);
-  s.set_cut(std::move(in));
-  s.setup();
-  r.rep = s.solve_steady();
-  EXPECT_TRUE(r.rep.converged);
-  // Flow rate: int_F v . t over the middle half (x) of the slot divided by its length along t.
-  std::vector<char> mask(size_t(m.num_cells()), 0);
-  const CellBlock& cb = m.cell_block();
-  double x0 = 1e300, x1 = -1e300;
-  for (Index c = 0; c < cb.size(); ++c) {
-    const Eigen::Vector3d ctr = vertex_centroid(cell_coordinates(m, cb, c));
-    const double L = sc.length * h;
-    if (sc.angle == 0 || (ctr.x() > 0.25 * L && ctr.x() < 0.75 * L)) {
-      mask[size_t(c)] = 1;
-      x0 = std::min(x0, ctr.x() - 0.5 * h), x1 = std::max(x1, ctr.x() + 0.5 * h);
-    }
+TEST(CutSlot, TwentyOffsetsWithinTheCubicLaw) {
+  std::printf("slot, Stokes, walls at offset s h above a grid line (cubic-law error of the flow rate):\n");
+  std::printf("  offset   8 across    16 across\n");
+  std::vector<double> e8, e16;
+  for (int k = 0; k < 20; ++k) {
+    SlotCase sc;
+    sc.offset = k / 20.0;
+    sc.across = 8;
+    const SlotResult r8 = test::solve_slot(sc);
+    sc.across = 16;
+    const SlotResult r16 = test::solve_slot(sc);
+    std::printf("  %5.2f   %+.4f %%   %+.4f %%\n", sc.offset, 100 * r8.err, 100 * r16.err);
+    e8.push_back(r8.err), e16.push_back(r16.err);
+    EXPECT_LT(std::abs(r8.err), 0.025) << "8 across, offset " << sc.offset;
+    EXPECT_LT(std::abs(r16.err), 0.007) << "16 across, offset " << sc.offset;
   }
-  const Eigen::Vector3d I = fluid_velocity_integral(m, *s.cut_cells(), s.velocity(), 3, mask);
-  r.q = I.dot(t) / ((x1 - x0) / std::cos(sc.angle));
-  r.q_exact = kG * kGap * kGap * kGap / (12 * kMu);
-  r.err = (r.q - r.q_exact) / r.q_exact;
-  const auto F = s.solid_region_forces();
-  r.force_lower = F.at("lower"), r.force_upper = F.at("upper");
-  r.force_expected = kG * kGap * sc.length * h / std::cos(sc.angle) / 2;
-  return r;
+  // Smooth in the offset: neighbouring offsets (and the wrap-around to the next grid line) differ
+  // by less than a tenth of the error itself (the volume coupling jumps by tens of per cent).
+  for (const auto* e : {&e8, &e16}) {
+    double jump = 0, emax = 0;
+    for (size_t k = 0; k < e->size(); ++k) {
+      jump = std::max(jump, std::abs((*e)[(k + 1) % e->size()] - (*e)[k]));
+      emax = std::max(emax, std::abs((*e)[k]));
+    }
+    std::printf("  largest jump between neighbouring offsets: %.4f %% (largest error %.4f %%)\n", 100 * jump, 100 * emax);
+    EXPECT_LT(jump, 0.1 * emax);
+  }
 }
 
-}  // namespace
+TEST(CutSlot, SecondOrderUnderRefinement) {
+  std::vector<double> hs, es;
+  std::printf("slot, Stokes, offset 0.37 h, uniform refinement:\n");
+  for (int n : {8, 16, 32, 64}) {
+    SlotCase sc;
+    sc.across = n;
+    sc.offset = 0.37;
+    const SlotResult r = test::solve_slot(sc);
+    std::printf("  %2d across: flow-rate error %+.4e  (%ld cut cells, %ld of %ld nodes active)\n", n, r.err,
+                long(r.cut_cells), long(r.active_nodes), long(r.nodes));
+    hs.push_back(1.0 / n), es.push_back(std::abs(r.err));
+  }
+  const double rate = test::slope(hs, es);
+  std::printf("  observed order %.2f\n", rate);
+  EXPECT_GE(rate, 1.5);
+}
 
-TEST(CutSlot, Explore) {
-  for (int n : {8, 16}) {
-    for (int k = 0; k < 20; ++k) {
-      SlotCase sc;
-      sc.across = n;
-      sc.offset = k / 20.0;
-      const SlotResult r = solve_slot(sc);
-      std::printf("n %d offset %.2f err %+.4f %% it %d  F %.4f %.4f (exp %.4f) cut %ld minfrac %.3g\n", n, sc.offset,
-                  100 * r.err, r.rep.iterations, r.force_lower.x(), r.force_upper.x(), r.force_expected,
-                  long(r.cut_cells), r.min_fraction);
-    }
+TEST(CutSlot, TiltedWalls) {
+  std::printf("slot, Stokes, walls tilted (middle half measured):\n");
+  for (double deg : {3.0, 4.0})
+    for (int n : {8, 16})
+      for (double off : {0.0, 0.3, 0.7}) {
+        SlotCase sc;
+        sc.across = n;
+        sc.offset = off;
+        sc.angle = deg * M_PI / 180;
+        sc.length = 4 * n;
+        const SlotResult r = test::solve_slot(sc);
+        std::printf("  %.0f deg, %2d across, offset %.1f: error %+.4f %%, smallest cut fraction %.2e\n", deg, n, off,
+                    100 * r.err, r.min_fraction);
+        EXPECT_LT(std::abs(r.err), n == 8 ? 0.025 : 0.007);
+      }
+}
+
+TEST(CutSlot, WallForceBalancesTheBodyForce) {
+  // int_F G = forces on the two walls; by symmetry G gap L / 2 each, along the slot.
+  for (double off : {0.0, 0.37, 0.95}) {
+    SlotCase sc;
+    sc.offset = off;
+    const SlotResult r = test::solve_slot(sc);
+    std::printf("offset %.2f: F_lower = (%.6f, %.2e), F_upper = (%.6f, %.2e), expected %.6f\n", off, r.force_lower.x(),
+                r.force_lower.y(), r.force_upper.x(), r.force_upper.y(), r.force_expected);
+    EXPECT_NEAR(r.force_lower.x(), r.force_expected, 1e-3 * r.force_expected);
+    EXPECT_NEAR(r.force_upper.x(), r.force_expected, 1e-3 * r.force_expected);
+    EXPECT_NEAR(r.force_lower.y() + r.force_upper.y(), 0, 1e-6 * r.force_expected);
   }
 }

@@ -1,0 +1,124 @@
+// The slot of the cut-cell tests (issue 18): two rock walls (half-spaces, cut_fixture.hpp) a gap
+// apart, between the grid lines of a uniform quad box, the flow driven by a body force G along the
+// slot, do-nothing ends. Without wall velocity the exact solution is plane Poiseuille flow,
+// u = G/(2 mu) s (gap - s), p = 0, flow rate Q = G gap^3 / (12 mu) per unit width (the cubic law).
+// With a cross flow V through both walls (injection at the lower, suction at the upper wall:
+// v = V everywhere) it is the asymptotic suction profile, U'' - (V/nu) U' = -G/mu, exact too:
+//   U = G/(mu k) [s - gap (e^{k s} - 1)/(e^{k gap} - 1)],  k = V/nu,
+//   Q = G/(mu k) [gap^2/2 - gap/k + gap^2/(e^{k gap} - 1)].
+// The flow rate is measured as int_F v . t over (the middle half of) the slot divided by its length.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "cut_condition.hpp"
+#include "cut_fixture.hpp"
+#include "fluid/cut_quadrature.hpp"
+#include "fluid_test_util.hpp"
+
+namespace fracfsi::test {
+
+constexpr double kSlotGap = 1.0, kSlotMu = 1.0, kSlotG = 1.0;
+
+struct SlotCase {
+  int across = 8;        // cells across the gap
+  double offset = 0.3;   // lower wall at offset * h above a grid line
+  double angle = 0;      // tilt (radians); the middle half of the slot is measured
+  double rho = 1;
+  bool stokes = true;
+  double cross_velocity = 0;  // V through the walls (angle 0 only)
+  int length = 4;             // cells along x
+  std::string linear_solver = "auto";
+  CouplingParameters cp = [] {
+    CouplingParameters c;
+    c.kind = CouplingKind::Cut;
+    return c;
+  }();
+};
+
+struct SlotResult {
+  double q = 0, q_exact = 0, err = 0;  // flow rate, exact, relative error
+  Eigen::Vector3d force_lower, force_upper;
+  double force_expected = 0;           // G * gap * L / 2 per wall (Poiseuille), along the slot
+  NonlinearReport rep;
+  Index cut_cells = 0, active_nodes = 0, nodes = 0;
+  double min_fraction = 1;
+  double cond = 0;                     // 2-norm condition number of the free block (if asked)
+};
+
+inline double slot_exact_q(double rho, double V) {
+  const double g = kSlotGap;
+  if (V == 0) return kSlotG * g * g * g / (12 * kSlotMu);
+  const double k = V * rho / kSlotMu;
+  return kSlotG / (kSlotMu * k) * (g * g / 2 - g / k + g * g / std::expm1(k * g));
+}
+
+inline SlotResult solve_slot(const SlotCase& sc, bool condition = false) {
+  const double h = kSlotGap / sc.across;
+  const double tilt_rise = std::abs(std::tan(sc.angle)) * sc.length * h;
+  const int below = 2 + int(std::ceil(tilt_rise / h)), above = 3 + int(std::ceil(tilt_rise / h));
+  const Mesh m = box2(sc.length * h, (sc.across + below + above) * h, sc.length, sc.across + below + above, false, 0,
+                      -below * h);
+  const double a = sc.offset * h, x_mid = 0.5 * sc.length * h;
+  const auto walls = slot_walls(a, a + kSlotGap / std::cos(sc.angle), sc.angle, x_mid);
+  CutInput in;
+  in.cells = half_space_cut_cells(m, walls);
+  Mesh solid;  // one triangle carrying the wall velocity (0, V)
+  if (sc.cross_velocity != 0) {
+    solid.dim = 2;
+    solid.points = Points::Zero(3, 3);
+    solid.points(1, 0) = solid.points(2, 1) = 1;
+    CellBlock tri;
+    tri.type = CellType::Triangle;
+    tri.conn.resize(1, 3);
+    tri.conn << 0, 1, 2;
+    solid.cells.push_back(tri);
+    for (WallPoint& w : in.cells.wall) w.solid_cell = 0, w.bary = Eigen::Vector4d(1, 0, 0, 0);
+    in.solid = &solid;
+    in.solid_velocity = Eigen::MatrixXd::Zero(3, 2);
+    in.solid_velocity.col(1).setConstant(sc.cross_velocity);
+  }
+  const Eigen::Vector3d t(std::cos(sc.angle), std::sin(sc.angle), 0);
+  FluidParameters prm;
+  prm.density = sc.rho;
+  prm.viscosity = kSlotMu;
+  prm.stokes = sc.stokes;
+  prm.linear_solver = sc.linear_solver;
+  prm.body_force = [t](const Eigen::Vector3d&, double) -> Eigen::Vector3d { return kSlotG * t; };
+  FluidBoundaryConditions bc;  // every side do-nothing
+  FluidSolver s(m, prm, bc, sc.cp);
+  SlotResult r;
+  for (size_t k = 0; k < in.cells.state.size(); ++k)
+    if (in.cells.state[k] == CutState::Cut) ++r.cut_cells, r.min_fraction = std::min(r.min_fraction, in.cells.fluid_fraction[k]);
+  s.set_cut(std::move(in));
+  s.setup();
+  r.rep = s.solve_steady();
+  EXPECT_TRUE(r.rep.converged);
+  r.nodes = m.num_points();
+  r.active_nodes = s.cut_dofs().num_active;
+  std::vector<char> mask(size_t(m.num_cells()), 0);
+  const CellBlock& cb = m.cell_block();
+  double x0 = 1e300, x1 = -1e300;
+  const double L = sc.length * h;
+  for (Index c = 0; c < cb.size(); ++c) {
+    const Eigen::Vector3d ctr = vertex_centroid(cell_coordinates(m, cb, c));
+    if (sc.angle == 0 || (ctr.x() > 0.25 * L && ctr.x() < 0.75 * L)) {
+      mask[size_t(c)] = 1;
+      x0 = std::min(x0, ctr.x() - 0.5 * h), x1 = std::max(x1, ctr.x() + 0.5 * h);
+    }
+  }
+  const Eigen::Vector3d I = fluid_velocity_integral(m, *s.cut_cells(), s.velocity(), 3, mask);
+  r.q = I.dot(t) / ((x1 - x0) / std::cos(sc.angle));
+  r.q_exact = slot_exact_q(sc.rho, sc.cross_velocity);
+  r.err = (r.q - r.q_exact) / r.q_exact;
+  const auto F = s.solid_region_forces();
+  r.force_lower = F.at("lower"), r.force_upper = F.at("upper");
+  r.force_expected = kSlotG * kSlotGap * L / std::cos(sc.angle) / 2;
+  if (condition) r.cond = free_block_condition(s.condensed_jacobian());
+  return r;
+}
+
+}  // namespace fracfsi::test
