@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
 
     // 4. The solver, coupled to the solid through T_fsi (eq_coupling_weak).
     FluidSolver solver(fluid, setup.prm, setup.bc, setup.coupling);
-    if (solid.given()) solver.set_coupling(immersed_coupling(run, solid, fluid));
+    if (solid.given()) attach_immersed_solid(run, solid, fluid, setup.coupling.kind, solver);
     solver.setup();
     for (const auto& [what, choice] : solver.decisions()) run.decide(what, choice);
 

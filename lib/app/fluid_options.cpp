@@ -1,5 +1,7 @@
 #include "app/fluid_options.hpp"
 
+#include <cstdlib>
+
 #include "base/error.hpp"
 #include "fe/quadrature.hpp"
 #include "fluid/block_ilu_gmres.hpp"
@@ -28,8 +30,14 @@ void declare_fluid_options(Options& o, const std::string& prefix) {
   o.option("flux-plane", "NAME=POINT,NORMAL", "report the flow rate through a plane, e.g. mid=0.5,0,1,0", "", true);
   const FluidParameters fp;
   const CouplingParameters cp;
-  o.option("coupling", "KIND", "augmented (penalty + Uzawa multiplier), penalty, multiplier (exact)",
+  o.option("coupling", "KIND", "augmented (penalty + Uzawa multiplier), penalty, multiplier (exact), cut (the fluid "
+           "on the exact fluid part of cut cells, Nitsche walls, ghost penalty; solve-fluid)",
            coupling_kind_name(cp.kind));
+  o.option("nitsche-penalty", "GAMMA", "--coupling cut: Nitsche penalty gamma_N mu / h on the wall",
+           default_text(cp.nitsche_penalty));
+  o.option("ghost-penalty", "GU[,GP]", "--coupling cut: ghost-penalty constants of the velocity and pressure "
+           "gradient jumps on the faces of cut cells (one value: both)",
+           default_text(cp.ghost_penalty_velocity) + "," + default_text(cp.ghost_penalty_pressure));
   o.option("relative-penalty", "EPS", "relative penalty eps of the coupling: kappa_k = (mu int|grad phi_k|^2 + "
            "rho/dt int phi_k) / eps", default_text(cp.relative_penalty));
   o.option("coupling-threshold", "T", "fluid nodes with T_fsi 1 > T are coupled (eq_indicator)",
@@ -112,11 +120,27 @@ FluidSetup fluid_setup_from_options(const Options& o, const Mesh& fluid, const s
   for (const auto& [n, v] : bc.pressure) boundary_facets(fluid, n, source);
 
   const std::string kind = o.get("coupling");
-  if (kind != "augmented" && kind != "penalty" && kind != "multiplier")
-    throw UsageError("option '--coupling': expected augmented, penalty or multiplier, got '" + kind + "'");
+  if (kind != "augmented" && kind != "penalty" && kind != "multiplier" && kind != "cut")
+    throw UsageError("option '--coupling': expected augmented, penalty, multiplier or cut, got '" + kind + "'");
   s.coupling.kind = kind == "augmented" ? CouplingKind::Augmented
                     : kind == "penalty" ? CouplingKind::Penalty
+                    : kind == "cut"     ? CouplingKind::Cut
                                         : CouplingKind::Multiplier;
+  s.coupling.nitsche_penalty = o.get_double("nitsche-penalty");
+  {
+    const std::vector<std::string> g = split(o.get("ghost-penalty"), ',');
+    std::vector<double> v;
+    for (const auto& t : g) {
+      char* end = nullptr;
+      const double x = std::strtod(t.c_str(), &end);
+      if (t.empty() || *end) throw UsageError("option '--ghost-penalty': expected GU[,GP], got '" + o.get("ghost-penalty") + "'");
+      v.push_back(x);
+    }
+    if (v.empty() || v.size() > 2)
+      throw UsageError("option '--ghost-penalty': expected GU[,GP], got '" + o.get("ghost-penalty") + "'");
+    s.coupling.ghost_penalty_velocity = v[0];
+    s.coupling.ghost_penalty_pressure = v.size() == 2 ? v[1] : v[0];
+  }
   s.coupling.relative_penalty = o.get_double("relative-penalty");
   s.coupling.threshold = o.get_double("coupling-threshold");
   s.coupling.check();

@@ -83,6 +83,22 @@ FsiCouplingInput immersed_coupling(Run& run, const ImmersedSolid& solid, const M
   return in;
 }
 
+void attach_immersed_solid(Run& run, const ImmersedSolid& solid, const Mesh& fluid, CouplingKind kind,
+                           FluidSolver& solver) {
+  if (kind != CouplingKind::Cut) {
+    solver.set_coupling(immersed_coupling(run, solid, fluid));
+    return;
+  }
+  if (run.opts.has("transfer")) throw UsageError("option '--transfer' does not go with --coupling cut");
+  CutInput in;
+  in.cells = compute_cut_cells(fluid, solid.mesh);
+  in.solid = &solid.mesh;
+  in.solid_velocity = solid.velocity;
+  run.decide("cut cells", "computed from " + solid.path + " in " + num(in.cells.seconds) + " s (exact cell-solid "
+             "intersections, transfer/cut_cells)");
+  solver.set_cut(std::move(in));
+}
+
 FluidRunLog run_fluid(Run& run, FluidSolver& solver) {
   const FluidParameters& prm = solver.parameters();
   FluidInitialState init;

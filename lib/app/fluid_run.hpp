@@ -30,6 +30,10 @@ ImmersedSolid read_immersed_solid(Run& run, const Mesh& fluid);
 // The coupling input: the solid, its regions (--solid-region, else all) and T_fsi (--transfer, or
 // assembled on the fly); the choice recorded as a decision.
 FsiCouplingInput immersed_coupling(Run& run, const ImmersedSolid& solid, const Mesh& fluid);
+// The solid into the solver: --coupling cut computes the cut cells (transfer/cut_cells.hpp, its
+// time recorded as a decision), every other kind T_fsi (immersed_coupling).
+void attach_immersed_solid(Run& run, const ImmersedSolid& solid, const Mesh& fluid, CouplingKind kind,
+                           FluidSolver& solver);
 
 // Starts from --initial (if given) and runs the steady solve or prm.steps time steps, with progress.
 FluidRunLog run_fluid(Run& run, FluidSolver& solver);

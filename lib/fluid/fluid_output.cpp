@@ -55,6 +55,9 @@ void write_fluid_output(h5::File& f, const FluidSolver& s, const FluidRunLog& lo
     write_result(f, "fsi/uzawa_updates", {double(log.uzawa_updates)}, "1", root);
     write_result(f, "fsi/indicated_nodes", {double(s.coupling()->nodes.size())}, "1", root);
   }
+  if (s.has_cut())  // the Nitsche wall flux per solid region (docs/fluid.md "Cut cells")
+    for (const auto& [name, F] : sum.forces)
+      write_result(f, "force/" + name, std::vector<double>(F.data(), F.data() + d), "N", root);
   for (const auto& [name, q] : sum.flow_rates) write_result(f, "flow_rate/" + name, {q}, d == 3 ? "m^3/s" : "m^2/s", root);
   write_result(f, "residual_history/nonlinear", log.nonlinear_residuals, "1", root);
   write_result(f, "residual_history/linear", log.linear_residuals, "1", root);

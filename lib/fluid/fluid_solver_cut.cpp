@@ -19,6 +19,38 @@ namespace fracfsi {
 
 namespace {
 
+// Wall points on a face of their cell whose normal (into the fluid) leaves the cell through that face
+// border no fluid of the cell: the end faces of a solid that reaches the fluid mesh's boundary
+// (the inlet of a slot between rock slabs). Removed; returns their number.
+Index drop_outward_wall_points(const Mesh& mesh, CutCells& cc) {
+  const double tol = 1e-9;
+  std::vector<WallPoint> kept;
+  std::vector<Index> offset(cc.wall_offset.size(), 0);
+  Index dropped = 0;
+  for (Index cell = 0; cell < mesh.num_cells(); ++cell) {
+    const Index w0 = cc.wall_offset[size_t(cell)], w1 = cc.wall_offset[size_t(cell) + 1];
+    if (w1 > w0) {
+      const auto [blk, row] = mesh.locate_cell(cell);
+      const CellBlock& b = mesh.cells[size_t(blk)];
+      const NodeCoords X = cell_coordinates(mesh, b, row);
+      const Jacobian Jinv = jacobian_inverse(jacobian(b.type, X, reference_centroid(b.type)));
+      for (Index q = w0; q < w1; ++q) {
+        const WallPoint& wp = cc.wall[size_t(q)];
+        const Eigen::VectorXd dxi = Jinv * wp.normal.head(mesh.dim);  // d xi / ds along the normal
+        bool out = false;
+        for (int k = 0; k < mesh.dim; ++k)
+          out = out || (wp.ref[k] < tol && dxi[k] < -tol) || (wp.ref[k] > 1 - tol && dxi[k] > tol);
+        if (out) ++dropped;
+        else kept.push_back(wp);
+      }
+    }
+    offset[size_t(cell) + 1] = Index(kept.size());
+  }
+  cc.wall = std::move(kept);
+  cc.wall_offset = std::move(offset);
+  return dropped;
+}
+
 NitscheSettings nitsche_settings(const FluidParameters& prm, const CouplingParameters& cp, bool picard, double dt) {
   NitscheSettings s;
   s.rho = prm.density, s.mu = prm.viscosity, s.stokes = prm.stokes, s.picard = picard, s.dt = dt;
@@ -33,11 +65,12 @@ void FluidSolver::setup_cut() {
     throw InputError("cut cells given but --coupling is " + std::string(coupling_kind_name(coupling_prm_.kind)));
   if (distributed_) throw InputError("--coupling cut runs on one rank (not with --linear-solver petsc)");
   coupling_prm_.check();
-  const CutCells& cc = cut_->cells;
+  CutCells& cc = cut_->cells;
   const Index nc = mesh_.num_cells();
   if (Index(cc.state.size()) != nc || Index(cc.volume_offset.size()) != nc + 1 || Index(cc.wall_offset.size()) != nc + 1)
     throw InputError("cut cells: " + std::to_string(cc.state.size()) + " cell states for a fluid mesh of " +
                      std::to_string(nc) + " cells (computed for another mesh?)");
+  const Index dropped = drop_outward_wall_points(mesh_, cc);
   for (const CellBlock& b : mesh_.cells)
     if (b.type != CellType::Quadrilateral && b.type != CellType::Hexahedron)
       throw InputError("--coupling cut needs a quadrilateral / hexahedral fluid mesh");
@@ -97,7 +130,11 @@ void FluidSolver::setup_cut() {
              (n[1] ? fmt(fmin) : std::string("-")) + "; " + std::to_string(cc.wall.size()) + " wall points, " +
              std::to_string(cc.ghost_faces.size()) + " ghost-penalty faces");
   decide("cut wall", "Nitsche, symmetric (adjoint consistent), gamma_N = " + fmt(coupling_prm_.nitsche_penalty) +
-                         " of gamma_N mu / h (--nitsche-penalty)" + (prm_.stokes ? "" : ", with the inflow term"));
+                         " of gamma_N mu / h (--nitsche-penalty)" + (prm_.stokes ? "" : ", with the inflow term") +
+                         (dropped ? "; " + std::to_string(dropped) +
+                                        " wall points on cell faces facing away from the fluid (solid ends on the "
+                                        "mesh boundary) dropped"
+                                  : std::string()));
   decide("ghost penalty", "gradient jumps on the faces of cut cells: gamma_u = " +
                               fmt(coupling_prm_.ghost_penalty_velocity) + ", gamma_p = " +
                               fmt(coupling_prm_.ghost_penalty_pressure) + " (--ghost-penalty)");

@@ -5,7 +5,7 @@
 // of a convex cell is a convex polygon), its fluid part fan-triangulated with a triangle Gauss rule,
 // the wall = the clipped polygon's edges on a plane, with a line Gauss rule. 3D: half-spaces with
 // normals +-e_y only (the fluid part of a box cell is a box, tensor Gauss). Ghost faces: the faces
-// shared by two active cells of which one is cut. The half-spaces must not overlap inside the mesh.
+// shared by two active cells of which one is cut (a full cell with the wall on a face is cut). The half-spaces must not overlap inside the mesh.
 #pragma once
 
 #include <Eigen/Core>
@@ -89,7 +89,7 @@ inline CutCells half_space_cut_cells(const Mesh& m, const std::vector<HalfSpace>
       for (int a = 0; a < nn; ++a) P.push_back(Eigen::Vector3d(X(a, 0), X(a, 1), 0));
       for (const HalfSpace& s : solids) P = clip(P, s);
       fluid = P.size() >= 3 ? area(P) : 0.0;
-      if (fluid > 1e-14 * vol && fluid < vol * (1 - 1e-12))
+      if (fluid > 1e-14 * vol)
         for (size_t t = 1; t + 1 < P.size(); ++t) {  // fan triangles
           const Eigen::Vector3d e1 = P[t] - P[0], e2 = P[t + 1] - P[0];
           const double det = std::abs(e1.x() * e2.y() - e1.y() * e2.x());
@@ -134,7 +134,7 @@ inline CutCells half_space_cut_cells(const Mesh& m, const std::vector<HalfSpace>
       }
       fluid = yhi > ylo ? vol * (yhi - ylo) / (hi.y() - lo.y()) : 0.0;
       const Eigen::Vector3d blo(lo.x(), ylo, lo.z()), bhi(hi.x(), yhi, hi.z());
-      if (fluid > 1e-14 * vol && fluid < vol * (1 - 1e-12))
+      if (fluid > 1e-14 * vol)
         for (Index q = 0; q < hexr.size(); ++q) {
           CutPoint p;
           p.x = blo + Eigen::Vector3d(hexr.points.row(q).transpose()).cwiseProduct(bhi - blo);
@@ -163,7 +163,12 @@ inline CutCells half_space_cut_cells(const Mesh& m, const std::vector<HalfSpace>
     }
     const double frac = std::clamp(fluid / vol, 0.0, 1.0);
     cc.fluid_fraction[size_t(r)] = frac;
-    cc.state[size_t(r)] = frac <= 1e-12 ? CutState::Solid : frac >= 1 - 1e-12 ? CutState::Fluid : CutState::Cut;
+    // A full cell whose face carries the wall counts as cut (as compute_cut_cells has it): its faces get
+    // the ghost penalty, so the method is continuous as a wall slides onto a grid line.
+    const bool has_wall = Index(cc.wall.size()) > cc.wall_offset[size_t(r)];
+    cc.state[size_t(r)] = frac <= 1e-12                       ? CutState::Solid
+                          : frac >= 1 - 1e-12 && !has_wall ? CutState::Fluid
+                                                             : CutState::Cut;
     if (cc.state[size_t(r)] == CutState::Solid) cc.wall.resize(size_t(cc.wall_offset[size_t(r)]));
     if (cc.state[size_t(r)] != CutState::Cut) cc.volume.resize(size_t(cc.volume_offset[size_t(r)]));
     cc.volume_offset[size_t(r) + 1] = Index(cc.volume.size());

@@ -30,7 +30,12 @@ struct SlotCase {
   double rho = 1;
   bool stokes = true;
   double cross_velocity = 0;  // V through the walls (angle 0 only)
-  int length = 4;             // cells along x
+  int length = 4;             // cells along x (and z in 3D)
+  int dim = 2;
+  // Cut cells from compute_cut_cells (transfer/cut_cells.hpp) against triangle / tetrahedron slab
+  // meshes instead of the exact fixture; straight slabs end flush with the fluid box (their end faces
+  // on its boundary), tilted ones overhang it.
+  bool geometry = false;
   std::string linear_solver = "auto";
   CouplingParameters cp = [] {
     CouplingParameters c;
@@ -56,16 +61,49 @@ inline double slot_exact_q(double rho, double V) {
   return kSlotG / (kSlotMu * k) * (g * g / 2 - g / k + g * g / std::expm1(k * g));
 }
 
+// The two rock slabs as one simplex mesh with regions "lower" and "upper": boxes below y = a and
+// above y = b (b - a = gap / cos angle), x in [x0, x1] (z in [0, W] in 3D), rotated by `angle` about
+// (x_mid, a) and (x_mid, b).
+inline Mesh slot_slabs(int dim, double a, double b, double angle, double x0, double x1, double x_mid, double thick,
+                       double W) {
+  std::vector<Mesh> parts;
+  for (int k = 0; k < 2; ++k) {
+    BoxSpec bs;
+    bs.dim = dim;
+    bs.simplex = true;
+    bs.lo = {x0, k ? b : a - thick, 0};
+    bs.hi = {x1, k ? b + thick : a, dim == 3 ? W : 1};
+    bs.n = {5, 2, dim == 3 ? 3 : 1};
+    Mesh s = make_box(bs);
+    const double yc = k ? b : a, c = std::cos(angle), sn = std::sin(angle);
+    for (Index p = 0; p < s.num_points(); ++p) {
+      const double dx = s.points(p, 0) - x_mid, dy = s.points(p, 1) - yc;
+      s.points(p, 0) = x_mid + c * dx - sn * dy;
+      s.points(p, 1) = yc + sn * dx + c * dy;
+    }
+    parts.push_back(std::move(s));
+  }
+  return merge(parts, {"lower", "upper"});
+}
+
 inline SlotResult solve_slot(const SlotCase& sc, bool condition = false) {
   const double h = kSlotGap / sc.across;
   const double tilt_rise = std::abs(std::tan(sc.angle)) * sc.length * h;
   const int below = 2 + int(std::ceil(tilt_rise / h)), above = 3 + int(std::ceil(tilt_rise / h));
-  const Mesh m = box2(sc.length * h, (sc.across + below + above) * h, sc.length, sc.across + below + above, false, 0,
-                      -below * h);
-  const double a = sc.offset * h, x_mid = 0.5 * sc.length * h;
-  const auto walls = slot_walls(a, a + kSlotGap / std::cos(sc.angle), sc.angle, x_mid);
+  const int ny = sc.across + below + above;
+  const double L = sc.length * h;
+  const Mesh m = sc.dim == 2 ? box2(L, ny * h, sc.length, ny, false, 0, -below * h)
+                             : box3({0, -below * h, 0}, {L, (ny - below) * h, L}, {sc.length, ny, sc.length});
+  const double a = sc.offset * h, x_mid = 0.5 * L, b = a + kSlotGap / std::cos(sc.angle);
   CutInput in;
-  in.cells = half_space_cut_cells(m, walls);
+  Mesh slabs;
+  if (sc.geometry) {
+    const double over = sc.angle == 0 ? 0.0 : L;
+    slabs = slot_slabs(sc.dim, a, b, sc.angle, -over, L + over, x_mid, (ny + 2) * h, L);
+    in.cells = compute_cut_cells(m, slabs);
+  } else {
+    in.cells = half_space_cut_cells(m, slot_walls(a, b, sc.angle, x_mid));
+  }
   Mesh solid;  // one triangle carrying the wall velocity (0, V)
   if (sc.cross_velocity != 0) {
     solid.dim = 2;
@@ -102,7 +140,6 @@ inline SlotResult solve_slot(const SlotCase& sc, bool condition = false) {
   std::vector<char> mask(size_t(m.num_cells()), 0);
   const CellBlock& cb = m.cell_block();
   double x0 = 1e300, x1 = -1e300;
-  const double L = sc.length * h;
   for (Index c = 0; c < cb.size(); ++c) {
     const Eigen::Vector3d ctr = vertex_centroid(cell_coordinates(m, cb, c));
     if (sc.angle == 0 || (ctr.x() > 0.25 * L && ctr.x() < 0.75 * L)) {
@@ -111,12 +148,12 @@ inline SlotResult solve_slot(const SlotCase& sc, bool condition = false) {
     }
   }
   const Eigen::Vector3d I = fluid_velocity_integral(m, *s.cut_cells(), s.velocity(), 3, mask);
-  r.q = I.dot(t) / ((x1 - x0) / std::cos(sc.angle));
+  r.q = I.dot(t) / ((x1 - x0) / std::cos(sc.angle)) / (sc.dim == 3 ? L : 1.0);
   r.q_exact = slot_exact_q(sc.rho, sc.cross_velocity);
   r.err = (r.q - r.q_exact) / r.q_exact;
   const auto F = s.solid_region_forces();
   r.force_lower = F.at("lower"), r.force_upper = F.at("upper");
-  r.force_expected = kSlotG * kSlotGap * L / std::cos(sc.angle) / 2;
+  r.force_expected = kSlotG * kSlotGap * L / std::cos(sc.angle) / 2 * (sc.dim == 3 ? L : 1.0);
   if (condition) r.cond = free_block_condition(s.condensed_jacobian());
   return r;
 }

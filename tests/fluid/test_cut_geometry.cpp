@@ -1,0 +1,68 @@
+// Cut cells from the geometry kernel (transfer/cut_cells.cpp, compute_cut_cells) against rock slabs
+// meshed with triangles / tetrahedra that do not match the fluid mesh (issue 18): the slot's flow rate
+// equals the exact fixture's (cut_fixture.hpp) to round-off in 2D (both rules are exact for the Stokes
+// integrands on affine cells), tilted slabs meet the cubic-law tolerances, and the 3D slot between
+// two tetrahedral slabs meets them at 20 offsets (8 and 16 cells across). The straight slabs end
+// flush with the fluid box: their end faces, which lie on the inlet and outlet, are not walls.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "cut_slot_case.hpp"
+
+using namespace fracfsi;
+using test::SlotCase;
+using test::SlotResult;
+
+TEST(CutGeometry, SlotEqualsTheExactFixture2D) {
+  for (double off : {0.0, 0.05, 0.37, 0.5, 0.95}) {
+    SlotCase sc;
+    sc.offset = off;
+    const SlotResult fx = test::solve_slot(sc);
+    sc.geometry = true;
+    const SlotResult g = test::solve_slot(sc);
+    std::printf("2D offset %.2f: error %+.6f %% (geometry) vs %+.6f %% (fixture); F_lower %.6f vs %.6f\n", off,
+                100 * g.err, 100 * fx.err, g.force_lower.x(), fx.force_lower.x());
+    EXPECT_NEAR(g.q, fx.q, 1e-9 * fx.q);
+    EXPECT_NEAR(g.force_lower.x(), fx.force_lower.x(), 1e-8 * fx.force_expected);
+  }
+}
+
+TEST(CutGeometry, TiltedSlabs2D) {
+  for (double deg : {3.0, -4.0})
+    for (int n : {8, 16}) {
+      SlotCase sc;
+      sc.geometry = true;
+      sc.angle = deg * M_PI / 180;
+      sc.across = n;
+      sc.length = 4 * n;
+      sc.offset = 0.3;
+      const SlotResult r = test::solve_slot(sc);
+      std::printf("2D tilted %+.0f deg, %2d across: error %+.4f %%\n", deg, n, 100 * r.err);
+      EXPECT_LT(std::abs(r.err), n == 8 ? 0.025 : 0.007);
+    }
+}
+
+TEST(CutGeometry, Slot3DTwentyOffsets) {
+  std::printf("3D slot (hexes, tetrahedral slabs), Stokes:\n  offset   8 across    16 across\n");
+  std::vector<double> e8;
+  for (int k = 0; k < 20; ++k) {
+    SlotCase sc;
+    sc.dim = 3;
+    sc.geometry = true;
+    sc.length = 2;
+    sc.offset = k / 20.0;
+    sc.across = 8;
+    const SlotResult r8 = test::solve_slot(sc);
+    sc.across = 16;
+    const SlotResult r16 = test::solve_slot(sc);
+    std::printf("  %5.2f   %+.4f %%   %+.4f %%\n", sc.offset, 100 * r8.err, 100 * r16.err);
+    EXPECT_LT(std::abs(r8.err), 0.025);
+    EXPECT_LT(std::abs(r16.err), 0.007);
+    e8.push_back(r8.err);
+  }
+  double jump = 0, emax = 0;
+  for (size_t k = 0; k < e8.size(); ++k)
+    jump = std::max(jump, std::abs(e8[(k + 1) % e8.size()] - e8[k])), emax = std::max(emax, std::abs(e8[k]));
+  EXPECT_LT(jump, 0.1 * emax);
+}
