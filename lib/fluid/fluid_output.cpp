@@ -27,7 +27,8 @@ FluidSummary fluid_summary(const FluidSolver& s, const std::vector<FluxPlane>& p
   const Mesh& m = s.mesh();
   const Eigen::MatrixXd v = s.velocity();
   const std::vector<double> orient = facet_orientation(m);
-  for (const auto& [name, ids] : m.boundaries) sum.flow_rates[name] = boundary_flow_rate(m, v, name, orient);
+  for (const auto& [name, ids] : m.boundaries)
+    sum.flow_rates[name] = s.has_cut() ? s.boundary_flow_rate(name) : boundary_flow_rate(m, v, name, orient);
   for (const FluxPlane& p : planes) sum.flow_rates[p.name] = plane_flow_rate(m, v, p);
   sum.forces = s.solid_region_forces();
   sum.divergence_l2 = divergence_l2(m, v);

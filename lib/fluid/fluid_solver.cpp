@@ -13,6 +13,7 @@
 #include "fe/geometry.hpp"
 #include "fluid/block_ilu_gmres.hpp"
 #include "fluid/boundary_data.hpp"
+#include "fluid/cut_boundary.hpp"
 #include "fluid/cut_quadrature.hpp"
 #include "fluid/ghost_penalty.hpp"
 #include "fluid/nitsche.hpp"
@@ -74,7 +75,12 @@ void FluidSolver::setup() {
 
   // Neumann data: traction -p n (eq_bc_f_nm) on the pressure boundaries.
   neumann_ = Vector::Zero(ndofs_);
-  for (const auto& [name, p] : bc_.pressure) add_pressure_traction(mesh_, name, p, orientation_, c, neumann_);
+  for (const auto& [name, p] : bc_.pressure)
+    if (!cut_) add_pressure_traction(mesh_, name, p, orientation_, c, neumann_);
+    else  // cut: on the fluid part of each facet (cut_boundary.hpp)
+      for (const FacetPart& f : cut_boundary_facets(mesh_, cut_->cells, name))
+        for (size_t a = 0; a < f.nodes.size(); ++a)
+          for (int i = 0; i < dim_; ++i) neumann_[f.nodes[a] * c + i] -= p * f.normal[i] * f.weight[a];
   for (const auto& [name, umax] : bc_.parabolic_inflow) profiles_[name] = developed_profile(mesh_, name);
   slip_normals_.clear();
   for (const std::string& name : bc_.free_slip) slip_normals_.push_back(nodal_normals(mesh_, {name}, orientation_));

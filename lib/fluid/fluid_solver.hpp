@@ -91,6 +91,8 @@ class FluidSolver {
   const CutDofs& cut_dofs() const { return cut_dofs_; }
   // int_F v over the fluid domain (the fluid parts of cut cells only; cut_quadrature.hpp).
   Eigen::Vector3d fluid_velocity_integral() const;
+  // int v . n over the named boundary; cut: over the fluid part of its facets (cut_boundary.hpp).
+  double boundary_flow_rate(const std::string& name) const;
   const FsiCoupling* coupling() const { return coupling_.get(); }
   // lambda_fsi on the fluid nodes (n x d, N/m^d), force of the fluid on the solid nodes (B^T lambda,
   // n_solid x d, N) and per solid region (N). Cut: the Nitsche wall flux per region (nitsche.hpp;

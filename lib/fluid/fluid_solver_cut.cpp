@@ -10,7 +10,9 @@
 #include "fe/assembly.hpp"
 #include "fe/dirichlet.hpp"
 #include "fe/geometry.hpp"
+#include "fluid/cut_boundary.hpp"
 #include "fluid/cut_quadrature.hpp"
+#include "fluid/diagnostics.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "fluid/ghost_penalty.hpp"
 #include "fluid/nitsche.hpp"
@@ -226,6 +228,11 @@ std::map<std::string, Eigen::Vector3d> FluidSolver::cut_region_forces() const {
     }
   }
   return F;
+}
+
+double FluidSolver::boundary_flow_rate(const std::string& name) const {
+  if (cut_) return cut_boundary_flow_rate(mesh_, cut_->cells, velocity(), name);
+  return fracfsi::boundary_flow_rate(mesh_, velocity(), name, orientation_);
 }
 
 Eigen::Vector3d FluidSolver::fluid_velocity_integral() const {

@@ -36,6 +36,9 @@ struct SlotCase {
   // meshes instead of the exact fixture; straight slabs end flush with the fluid box (their end faces
   // on its boundary), tilted ones overhang it.
   bool geometry = false;
+  // Driven by the pressure drop G L between left and right (traction on the fluid part of the
+  // facets, cut_boundary.hpp) instead of the body force (angle 0 only).
+  bool pressure_driven = false;
   std::string linear_solver = "auto";
   CouplingParameters cp = [] {
     CouplingParameters c;
@@ -52,6 +55,7 @@ struct SlotResult {
   Index cut_cells = 0, active_nodes = 0, nodes = 0;
   double min_fraction = 1;
   double cond = 0;                     // 2-norm condition number of the free block (if asked)
+  double q_left = 0, q_right = 0;      // outward flow rates through the fluid part of the ends
 };
 
 inline double slot_exact_q(double rho, double V) {
@@ -125,8 +129,10 @@ inline SlotResult solve_slot(const SlotCase& sc, bool condition = false) {
   prm.viscosity = kSlotMu;
   prm.stokes = sc.stokes;
   prm.linear_solver = sc.linear_solver;
-  prm.body_force = [t](const Eigen::Vector3d&, double) -> Eigen::Vector3d { return kSlotG * t; };
   FluidBoundaryConditions bc;  // every side do-nothing
+  if (sc.pressure_driven && sc.dim == 3) bc.free_slip = {"front", "back"};
+  if (sc.pressure_driven) bc.pressure = {{"left", kSlotG * L}, {"right", 0.0}};
+  else prm.body_force = [t](const Eigen::Vector3d&, double) -> Eigen::Vector3d { return kSlotG * t; };
   FluidSolver s(m, prm, bc, sc.cp);
   SlotResult r;
   for (size_t k = 0; k < in.cells.state.size(); ++k)
@@ -151,6 +157,7 @@ inline SlotResult solve_slot(const SlotCase& sc, bool condition = false) {
   r.q = I.dot(t) / ((x1 - x0) / std::cos(sc.angle)) / (sc.dim == 3 ? L : 1.0);
   r.q_exact = slot_exact_q(sc.rho, sc.cross_velocity);
   r.err = (r.q - r.q_exact) / r.q_exact;
+  r.q_left = s.boundary_flow_rate("left"), r.q_right = s.boundary_flow_rate("right");
   const auto F = s.solid_region_forces();
   r.force_lower = F.at("lower"), r.force_upper = F.at("upper");
   r.force_expected = kSlotG * kSlotGap * L / std::cos(sc.angle) / 2 * (sc.dim == 3 ? L : 1.0);

@@ -28,6 +28,29 @@ TEST(CutGeometry, SlotEqualsTheExactFixture2D) {
   }
 }
 
+TEST(CutGeometry, PressureDrivenSlot) {
+  // The slabs reach the inlet and outlet: the traction -p n acts on the fluid part of the end facets
+  // only (cut_boundary.hpp): the flow rate meets the cubic law, inlet and outlet balance to
+  // round-off (3D: free-slip front and back, where the linear pressure breaks do-nothing).
+  for (int dim : {2, 3})
+    for (double off : {0.0, 0.37, 0.8}) {
+      SlotCase sc;
+      sc.dim = dim;
+      sc.geometry = true;
+      sc.pressure_driven = true;
+      sc.offset = off;
+      sc.length = dim == 2 ? 8 : 2;
+      const SlotResult r = test::solve_slot(sc);
+      const double area = dim == 3 ? sc.length / 8.0 : 1.0;
+      const double err_right = (r.q_right / area - r.q_exact) / r.q_exact;
+      std::printf("%dD pressure-driven, offset %.2f: error %+.4f %% (mean over the slot), %+.4f %% (outlet), "
+                  "Q_left + Q_right %.1e\n", dim, off, 100 * r.err, 100 * err_right, r.q_left + r.q_right);
+      EXPECT_LT(std::abs(r.err), 0.025);
+      EXPECT_LT(std::abs(err_right), 0.025);
+      EXPECT_NEAR(r.q_left, -r.q_right, 1e-9 * r.q_right);  // discrete mass balance over the fluid part
+    }
+}
+
 TEST(CutGeometry, TiltedSlabs2D) {
   for (double deg : {3.0, -4.0})
     for (int n : {8, 16}) {
@@ -50,7 +73,7 @@ TEST(CutGeometry, Slot3DTwentyOffsets) {
     SlotCase sc;
     sc.dim = 3;
     sc.geometry = true;
-    sc.length = 2;
+    sc.length = 1;
     sc.offset = k / 20.0;
     sc.across = 8;
     const SlotResult r8 = test::solve_slot(sc);
