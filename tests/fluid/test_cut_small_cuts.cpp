@@ -53,3 +53,20 @@ TEST(CutSmallCuts, GhostPenaltyBoundsTheConditionNumber) {
     if (f <= 1e-4) EXPECT_GT(c0, 1e3 * ref0) << "without the ghost penalty the sliver should show";
   }
 }
+TEST(CutSmallCuts, ThinChannelLimit) {
+  // The documented limit (docs/fluid.md "Cut cells"): a Q1 velocity cannot vanish on two walls inside
+  // one cell, so a slot of few cells across closes partly: the error falls like h^2 from ~2 cells on.
+  double prev = 1e9;
+  for (int n : {1, 2, 3, 4, 6}) {
+    double worst = 0;
+    for (double off : {0.0, 0.25, 0.5}) {
+      SlotCase sc;
+      sc.across = n;
+      sc.offset = off;
+      worst = std::max(worst, std::abs(test::solve_slot(sc).err));
+    }
+    std::printf("%d cells across: largest flow-rate error over offsets 0, 0.25, 0.5: %.2f %%\n", n, 100 * worst);
+    EXPECT_LT(worst, prev);
+    prev = worst;
+  }
+}
