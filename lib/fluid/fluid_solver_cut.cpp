@@ -149,6 +149,20 @@ void FluidSolver::setup_cut() {
                                 " nodes reach no inlet or outlet: pinned (v = 0, p = 0)");
 }
 
+void FluidSolver::for_each_wall_cell(
+    const std::function<void(const CellBlock&, Index, const ElementValues&, Index, Index)>& f) const {
+  const CutCells& cc = cut_->cells;
+  for (Index cell = 0; cell < mesh_.num_cells(); ++cell) {
+    const Index w0 = cc.wall_offset[size_t(cell)], w1 = cc.wall_offset[size_t(cell) + 1];
+    if (w1 == w0 || cc.state[size_t(cell)] == CutState::Solid) continue;
+    const auto [blk, row] = mesh_.locate_cell(cell);
+    const CellBlock& b = mesh_.cells[size_t(blk)];
+    ElementValues ev(mesh_, b, cut_rule(mesh_, b, row, cc.wall, w0, w1));
+    ev.reinit(row);
+    f(b, row, ev, w0, w1);
+  }
+}
+
 NsElementState FluidSolver::cell_state(const CellBlock& b, Index row, const Vector& x) const {
   const int c = components(), d = dim_, nn = int(b.conn.cols());
   NsElementState st;
@@ -170,19 +184,13 @@ void FluidSolver::assemble_cut_terms(const Vector& x, bool matrix, bool picard, 
   Eigen::MatrixXd Ke;
   std::vector<Index> dofs, dofs1;
   // Nitsche on the wall of every active cell that carries wall points.
-  for (Index cell = 0; cell < mesh_.num_cells(); ++cell) {
-    const Index w0 = cc.wall_offset[size_t(cell)], w1 = cc.wall_offset[size_t(cell) + 1];
-    if (w1 == w0 || cc.state[size_t(cell)] == CutState::Solid) continue;
-    const auto [blk, row] = mesh_.locate_cell(cell);
-    const CellBlock& b = mesh_.cells[size_t(blk)];
-    ElementValues ev(mesh_, b, cut_rule(mesh_, b, row, cc.wall, w0, w1));
-    ev.reinit(row);
-    const NsElementState st = cell_state(b, row, x);
-    nitsche_wall(ev, &cc.wall[size_t(w0)], wall_velocity_.middleRows(w0, w1 - w0), ns, st, Fe, matrix ? &Ke : nullptr);
+  for_each_wall_cell([&](const CellBlock& b, Index row, const ElementValues& ev, Index w0, Index w1) {
+    nitsche_wall(ev, &cc.wall[size_t(w0)], wall_velocity_.middleRows(w0, w1 - w0), ns, cell_state(b, row, x), Fe,
+                 matrix ? &Ke : nullptr);
     element_dofs(b, row, c, dofs);
     add_element_vector(R, dofs, Fe);
     if (matrix) add_element_matrix(*J, dofs, Ke);
-  }
+  });
   // Ghost penalty on the faces of cut cells.
   GhostPenaltySettings gs;
   gs.rho = prm_.density, gs.mu = prm_.viscosity, gs.stokes = prm_.stokes, gs.dt = dt_;
@@ -209,13 +217,7 @@ std::map<std::string, Eigen::Vector3d> FluidSolver::cut_region_forces() const {
   const NitscheSettings ns = nitsche_settings(prm_, coupling_prm_, false, dt_);
   std::map<std::string, Eigen::Vector3d> F;
   for (const std::string& name : cc.region_names) F[name].setZero();
-  for (Index cell = 0; cell < mesh_.num_cells(); ++cell) {
-    const Index w0 = cc.wall_offset[size_t(cell)], w1 = cc.wall_offset[size_t(cell) + 1];
-    if (w1 == w0 || cc.state[size_t(cell)] == CutState::Solid) continue;
-    const auto [blk, row] = mesh_.locate_cell(cell);
-    const CellBlock& b = mesh_.cells[size_t(blk)];
-    ElementValues ev(mesh_, b, cut_rule(mesh_, b, row, cc.wall, w0, w1));
-    ev.reinit(row);
+  for_each_wall_cell([&](const CellBlock& b, Index row, const ElementValues& ev, Index w0, Index w1) {
     const Eigen::MatrixXd t = nitsche_traction(ev, &cc.wall[size_t(w0)], wall_velocity_.middleRows(w0, w1 - w0), ns,
                                                cell_state(b, row, x_));
     for (Index q = 0; q < w1 - w0; ++q) {
@@ -226,7 +228,7 @@ std::map<std::string, Eigen::Vector3d> FluidSolver::cut_region_forces() const {
       auto it = F.try_emplace(name, Eigen::Vector3d::Zero()).first;
       it->second += wp.w * t.row(q).transpose();
     }
-  }
+  });
   return F;
 }
 

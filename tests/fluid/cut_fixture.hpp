@@ -82,6 +82,16 @@ inline CutCells half_space_cut_cells(const Mesh& m, const std::vector<HalfSpace>
     const NodeCoords X = cell_coordinates(m, cb, r);
     auto ref_of = [&](const Eigen::Vector3d& x) { return map_to_reference(cb.type, X, x).xi; };
     const double vol = element_measure(cb.type, X);
+    auto add_wall = [&](const Eigen::Vector3d& x, double w, size_t k) {
+      WallPoint p;
+      p.x = x;
+      p.ref = ref_of(x);
+      p.w = w;
+      p.normal = solids[k].n;
+      p.bary.setZero();
+      p.region = int(k);
+      cc.wall.push_back(p);
+    };
     double hcell = std::pow(vol, 1.0 / d);
     double fluid = 0;
     if (d == 2) {
@@ -111,16 +121,7 @@ inline CutCells half_space_cut_cells(const Mesh& m, const std::vector<HalfSpace>
               continue;
             const double len = (B - A).norm();
             if (len <= tol) continue;
-            for (Index q = 0; q < line.size(); ++q) {
-              WallPoint w;
-              w.x = A + line.points(q, 0) * (B - A);
-              w.ref = ref_of(w.x);
-              w.w = line.weights[q] * len;
-              w.normal = solids[k].n;
-              w.bary.setZero();
-              w.region = int(k);
-              cc.wall.push_back(w);
-            }
+            for (Index q = 0; q < line.size(); ++q) add_wall(A + line.points(q, 0) * (B - A), line.weights[q] * len, k);
           }
     } else {
       // 3D: walls y = const only; the fluid part of the box cell is the box [y_lo, y_hi].
@@ -148,17 +149,10 @@ inline CutCells half_space_cut_cells(const Mesh& m, const std::vector<HalfSpace>
           if (yw < lo.y() - 1e-12 * hcell || yw > hi.y() + 1e-12 * hcell) continue;
           if (std::abs(yw - (solids[k].n.y() > 0 ? ylo : yhi)) > 1e-12 * hcell) continue;
           const double a = (hi.x() - lo.x()) * (hi.z() - lo.z());
-          for (Index q = 0; q < quadr.size(); ++q) {
-            WallPoint w;
-            w.x = Eigen::Vector3d(lo.x() + quadr.points(q, 0) * (hi.x() - lo.x()), yw,
-                                  lo.z() + quadr.points(q, 1) * (hi.z() - lo.z()));
-            w.ref = ref_of(w.x);
-            w.w = quadr.weights[q] * a;
-            w.normal = solids[k].n;
-            w.bary.setZero();
-            w.region = int(k);
-            cc.wall.push_back(w);
-          }
+          for (Index q = 0; q < quadr.size(); ++q)
+            add_wall(Eigen::Vector3d(lo.x() + quadr.points(q, 0) * (hi.x() - lo.x()), yw,
+                                     lo.z() + quadr.points(q, 1) * (hi.z() - lo.z())),
+                     quadr.weights[q] * a, k);
         }
     }
     const double frac = std::clamp(fluid / vol, 0.0, 1.0);

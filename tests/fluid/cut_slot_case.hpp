@@ -58,6 +58,15 @@ struct SlotResult {
   double q_left = 0, q_right = 0;      // outward flow rates through the fluid part of the ends
 };
 
+// Largest difference of neighbouring entries (cyclic: the last offset's neighbour is the next grid
+// line's first) and the largest |entry|: "smooth in the offset" is jump < 0.1 max.
+inline std::pair<double, double> offset_jump(const std::vector<double>& e) {
+  double jump = 0, emax = 0;
+  for (size_t k = 0; k < e.size(); ++k)
+    jump = std::max(jump, std::abs(e[(k + 1) % e.size()] - e[k])), emax = std::max(emax, std::abs(e[k]));
+  return {jump, emax};
+}
+
 inline double slot_exact_q(double rho, double V) {
   const double g = kSlotGap;
   if (V == 0) return kSlotG * g * g * g / (12 * kSlotMu);
@@ -163,6 +172,31 @@ inline SlotResult solve_slot(const SlotCase& sc, bool condition = false) {
   r.force_expected = kSlotG * kSlotGap * L / std::cos(sc.angle) / 2 * (sc.dim == 3 ? L : 1.0);
   if (condition) r.cond = free_block_condition(s.condensed_jacobian());
   return r;
+}
+
+// The acceptance sweep: 20 offsets s = k / 20 of `base` at 8 and 16 cells across, printed as a table
+// and checked against 2.5 % / 0.7 % and for smoothness.
+inline void offset_sweep(SlotCase base) {
+  std::printf("  offset   8 across    16 across\n");
+  std::vector<double> e8, e16;
+  for (int k = 0; k < 20; ++k) {
+    base.offset = k / 20.0;
+    base.across = 8;
+    const SlotResult r8 = solve_slot(base);
+    base.across = 16;
+    const SlotResult r16 = solve_slot(base);
+    std::printf("  %5.2f   %+.4f %%   %+.4f %%\n", base.offset, 100 * r8.err, 100 * r16.err);
+    e8.push_back(r8.err), e16.push_back(r16.err);
+    EXPECT_LT(std::abs(r8.err), 0.025) << "8 across, offset " << base.offset;
+    EXPECT_LT(std::abs(r16.err), 0.007) << "16 across, offset " << base.offset;
+  }
+  // Smooth in the offset: neighbouring offsets (and the wrap-around to the next grid line) differ
+  // by less than a tenth of the error itself (the volume coupling jumps by tens of per cent).
+  for (const auto* e : {&e8, &e16}) {
+    const auto [jump, emax] = offset_jump(*e);
+    std::printf("  largest jump between neighbouring offsets: %.4f %% (largest error %.4f %%)\n", 100 * jump, 100 * emax);
+    EXPECT_LT(jump, 0.1 * emax);
+  }
 }
 
 }  // namespace fracfsi::test

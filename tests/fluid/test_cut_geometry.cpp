@@ -67,25 +67,10 @@ TEST(CutGeometry, TiltedSlabs2D) {
 }
 
 TEST(CutGeometry, Slot3DTwentyOffsets) {
-  std::printf("3D slot (hexes, tetrahedral slabs), Stokes:\n  offset   8 across    16 across\n");
-  std::vector<double> e8;
-  for (int k = 0; k < 20; ++k) {
-    SlotCase sc;
-    sc.dim = 3;
-    sc.geometry = true;
-    sc.length = 1;
-    sc.offset = k / 20.0;
-    sc.across = 8;
-    const SlotResult r8 = test::solve_slot(sc);
-    sc.across = 16;
-    const SlotResult r16 = test::solve_slot(sc);
-    std::printf("  %5.2f   %+.4f %%   %+.4f %%\n", sc.offset, 100 * r8.err, 100 * r16.err);
-    EXPECT_LT(std::abs(r8.err), 0.025);
-    EXPECT_LT(std::abs(r16.err), 0.007);
-    e8.push_back(r8.err);
-  }
-  double jump = 0, emax = 0;
-  for (size_t k = 0; k < e8.size(); ++k)
-    jump = std::max(jump, std::abs(e8[(k + 1) % e8.size()] - e8[k])), emax = std::max(emax, std::abs(e8[k]));
-  EXPECT_LT(jump, 0.1 * emax);
+  std::printf("3D slot (hexes, tetrahedral slabs), Stokes:\n");
+  SlotCase sc;
+  sc.dim = 3;
+  sc.geometry = true;
+  sc.length = 1;
+  test::offset_sweep(sc);
 }

@@ -15,31 +15,7 @@ using test::SlotResult;
 
 TEST(CutSlot, TwentyOffsetsWithinTheCubicLaw) {
   std::printf("slot, Stokes, walls at offset s h above a grid line (cubic-law error of the flow rate):\n");
-  std::printf("  offset   8 across    16 across\n");
-  std::vector<double> e8, e16;
-  for (int k = 0; k < 20; ++k) {
-    SlotCase sc;
-    sc.offset = k / 20.0;
-    sc.across = 8;
-    const SlotResult r8 = test::solve_slot(sc);
-    sc.across = 16;
-    const SlotResult r16 = test::solve_slot(sc);
-    std::printf("  %5.2f   %+.4f %%   %+.4f %%\n", sc.offset, 100 * r8.err, 100 * r16.err);
-    e8.push_back(r8.err), e16.push_back(r16.err);
-    EXPECT_LT(std::abs(r8.err), 0.025) << "8 across, offset " << sc.offset;
-    EXPECT_LT(std::abs(r16.err), 0.007) << "16 across, offset " << sc.offset;
-  }
-  // Smooth in the offset: neighbouring offsets (and the wrap-around to the next grid line) differ
-  // by less than a tenth of the error itself (the volume coupling jumps by tens of per cent).
-  for (const auto* e : {&e8, &e16}) {
-    double jump = 0, emax = 0;
-    for (size_t k = 0; k < e->size(); ++k) {
-      jump = std::max(jump, std::abs((*e)[(k + 1) % e->size()] - (*e)[k]));
-      emax = std::max(emax, std::abs((*e)[k]));
-    }
-    std::printf("  largest jump between neighbouring offsets: %.4f %% (largest error %.4f %%)\n", 100 * jump, 100 * emax);
-    EXPECT_LT(jump, 0.1 * emax);
-  }
+  test::offset_sweep(SlotCase());
 }
 
 TEST(CutSlot, SecondOrderUnderRefinement) {
