@@ -21,7 +21,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <unordered_map>
 
 #include "base/error.hpp"
 #include "geom/convex_difference.hpp"
@@ -73,28 +72,25 @@ struct SolidCell {
 };
 
 using FacetKey = std::array<Index, 3>;
-struct FacetHash {
-  std::size_t operator()(const FacetKey& k) const {
-    std::uint64_t h = 1469598103934665603ull;
-    for (Index v : k) h = (h ^ std::uint64_t(v)) * 1099511628211ull;
-    return std::size_t(h);
-  }
-};
 
 std::vector<SolidCell> solid_cells(const Mesh& solid, int dim, std::vector<std::string>& region_names) {
   const CellType want = dim == 3 ? CellType::Tetrahedron : CellType::Triangle;
   const int nv = dim + 1;
   std::vector<SolidCell> out;
   out.reserve(std::size_t(solid.num_cells()));
-  std::unordered_map<FacetKey, int, FacetHash> facets;
-  std::vector<std::array<FacetKey, 4>> keys;
+  struct Facet {
+    FacetKey key;
+    std::int64_t cell;
+    int face;
+  };
+  std::vector<Facet> facets;
+  facets.reserve(std::size_t(solid.num_cells()) * std::size_t(nv));
   for (const CellBlock& b : solid.cells) {
     if (b.type != want)
       throw InputError(std::string("solid mesh: cut cells need ") + cell_type_name(want) + " cells, found " +
                        cell_type_name(b.type));
     for (Index r = 0; r < b.size(); ++r) {
       SolidCell s;
-      std::array<FacetKey, 4> k{};
       for (int i = 0; i < nv; ++i) {
         s.v[i] = v3(solid.points.row(b.conn(r, i)).transpose());
         s.box.add(s.v[i]);
@@ -103,8 +99,7 @@ std::vector<SolidCell> solid_cells(const Mesh& solid, int dim, std::vector<std::
         FacetKey f{-1, -1, -1};
         for (int j = 1, m = 0; j < nv; ++j) f[std::size_t(m++)] = b.conn(r, (i + j) % nv);
         std::sort(f.begin(), f.begin() + dim);
-        k[std::size_t(i)] = f;
-        ++facets[f];
+        facets.push_back({f, std::int64_t(out.size()), i});
       }
       Eigen::Matrix3d M = Eigen::Matrix3d::Identity();
       for (int i = 1; i < nv; ++i) M.col(i - 1) = e3(s.v[i] - s.v[0]);
@@ -126,12 +121,16 @@ std::vector<SolidCell> solid_cells(const Mesh& solid, int dim, std::vector<std::
         }
       }
       out.push_back(s);
-      keys.push_back(k);
     }
   }
-  for (std::size_t c = 0; c < out.size(); ++c)
-    for (int i = 0; i < nv; ++i)
-      if (facets[keys[c][std::size_t(i)]] == 1) out[c].boundary |= std::uint8_t(1u << i);
+  // boundary facets: keys that occur once
+  std::sort(facets.begin(), facets.end(), [](const Facet& a, const Facet& b) { return a.key < b.key; });
+  for (std::size_t i = 0; i < facets.size();) {
+    std::size_t j = i + 1;
+    while (j < facets.size() && facets[j].key == facets[i].key) ++j;
+    if (j == i + 1) out[std::size_t(facets[i].cell)].boundary |= std::uint8_t(1u << facets[i].face);
+    i = j;
+  }
   for (const auto& [name, cells] : solid.regions) {
     const int id = int(region_names.size());
     region_names.push_back(name);
@@ -321,6 +320,18 @@ struct Work : CellWork {
   std::vector<typename G::Wall> wp, wq;
 };
 
+// Compensated (Neumaier) sum: the totals add up to 10^6 equal cell volumes, where naive summation
+// loses ~n eps relative.
+struct Sum {
+  double s = 0, c = 0;
+  void add(double x) {
+    const double t = s + x;
+    c += std::abs(s) >= std::abs(x) ? (s - t) + x : (x - t) + s;
+    s = t;
+  }
+  double value() const { return s + c; }
+};
+
 struct CellResult {
   CutState state = CutState::Fluid;
   double fraction = 1.0;
@@ -349,15 +360,55 @@ CellResult cut_cell(const Eigen::Vector3d* x, const Affine& a, const std::vector
   CellResult res;
   if (w.cand.empty()) return res;
 
-  // fluid part: K minus every candidate solid cell
-  for (Index s : w.cand) {
-    const SolidCell& S = solid[std::size_t(s)];
-    if (S.degenerate) continue;
+  if (opt.volume_method == CutVolumeMethod::Subtract) {
+    // fluid part: K minus every candidate solid cell
+    for (Index s : w.cand) {
+      const SolidCell& S = solid[std::size_t(s)];
+      if (S.degenerate) continue;
+      w.q.clear();
+      for (const auto& P : w.p) subtract(P, G::planes(S), G::kSolidFaces, tol, min_vol, w.q);
+      std::swap(w.p, w.q);
+      G::split(w.p, min_vol);
+      if (w.p.empty()) break;
+    }
+  } else {
+    // fluid part: K split by the planes of the boundary facets crossing it (a piece only where the
+    // facet's box meets the piece's), then the pieces inside the union dropped. No boundary facet
+    // crosses a final piece, so each lies inside or outside the union as a whole.
+    for (Index s : w.cand) {
+      const SolidCell& S = solid[std::size_t(s)];
+      if (S.degenerate || !S.boundary) continue;
+      for (int i = 0; i < G::kSolidFaces; ++i) {
+        if (!(S.boundary & (1u << i))) continue;
+        Aabb fb;
+        for (int j = 1; j <= dim; ++j) fb.add(S.v[(i + j) % (dim + 1)]);
+        fb = fb.padded(0.0, tol);
+        if (!overlaps(fb, box)) continue;
+        w.q.clear();
+        for (const auto& P : w.p) {
+          if (overlaps(fb, bounding_box(P)))
+            split(P, G::planes(S)[i], tol, min_vol, w.q);
+          else
+            w.q.push_back(P);
+        }
+        std::swap(w.p, w.q);
+        G::split(w.p, min_vol);
+      }
+    }
     w.q.clear();
-    for (const auto& P : w.p) subtract(P, G::planes(S), G::kSolidFaces, tol, min_vol, w.q);
+    for (const auto& P : w.p) {
+      const Vec3 c = vertex_mean(P);
+      bool inside = false;
+      for (std::size_t k = 0; k < w.cand.size() && !inside; ++k) {
+        const SolidCell& S = solid[std::size_t(w.cand[k])];
+        if (S.degenerate) continue;
+        inside = true;
+        for (int j = 0; j < G::kSolidFaces && inside; ++j)
+          inside = signed_distance(G::planes(S)[j], G::pt(c)) >= -tol;
+      }
+      if (!inside) w.q.push_back(P);
+    }
     std::swap(w.p, w.q);
-    G::split(w.p, min_vol);
-    if (w.p.empty()) break;
   }
   double fluid_vol = 0;
   for (const auto& P : w.p) fluid_vol += measure(P);
@@ -482,6 +533,7 @@ void compute_all(const Mesh& fluid, const std::vector<SolidCell>& solid, const C
   out.fluid_fraction.assign(std::size_t(n), 1.0);
   out.volume_offset.assign(std::size_t(n) + 1, 0);
   out.wall_offset.assign(std::size_t(n) + 1, 0);
+  Sum volume, measure;
   for (Index c = 0; c < n; ++c) {
     maps[std::size_t(c)] = fluid_affine(fluid, c, x);
     const CellResult r = cut_cell<G>(x, maps[std::size_t(c)], solid, tree, opt, w, out.volume, out.wall, fluid.dim);
@@ -491,11 +543,15 @@ void compute_all(const Mesh& fluid, const std::vector<SolidCell>& solid, const C
     out.volume_offset[std::size_t(c) + 1] = Index(out.volume.size());
     out.wall_offset[std::size_t(c) + 1] = Index(out.wall.size());
     const double cell_vol = std::abs(maps[std::size_t(c)].J.determinant());
-    out.fluid_volume += r.fraction * cell_vol;
+    volume.add(r.fraction * cell_vol);
   }
-  for (const WallPoint& p : out.wall) out.wall_measure += p.w;
+  for (const WallPoint& p : out.wall) measure.add(p.w);
+  out.fluid_volume = volume.value();
+  out.wall_measure = measure.value();
   if (!opt.ghost_faces) return;
-  for (const FaceNeighbor& f : face_neighbors(fluid, "fluid mesh")) {
+  std::vector<char> cut(std::size_t(n), 0);
+  for (Index c = 0; c < n; ++c) cut[std::size_t(c)] = out.state[std::size_t(c)] == CutState::Cut;
+  for (const FaceNeighbor& f : face_neighbors(fluid, "fluid mesh", cut)) {
     const CutState s0 = out.state[std::size_t(f.cell[0])], s1 = out.state[std::size_t(f.cell[1])];
     if (s0 == CutState::Solid || s1 == CutState::Solid) continue;
     if (s0 != CutState::Cut && s1 != CutState::Cut) continue;

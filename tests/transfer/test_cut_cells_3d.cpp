@@ -3,6 +3,7 @@
 // theorem tying the volume and wall rules together for planar and faceted solids, agreement with
 // the exact cell-tet intersection kernel (one body; two overlapping bodies by inclusion-exclusion),
 // touching and overlapping bodies, mesh-level totals on conforming and hanging-node meshes.
+// Every case runs both volume decompositions and compares them (cuttest::cut).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -64,7 +65,7 @@ TEST(CutCells3D, HalfSpaceAtManyOffsets) {
   o.volume_order = 4;
   for (int k = 0; k <= 24; ++k) {
     const double c = 0.1 + k / 24.0;
-    const CutCells cc = compute_cut_cells(fluid, half_space(c, 0, 0), o);
+    const CutCells cc = cut(fluid, half_space(c, 0, 0), o);
     if (k == 24) {
       EXPECT_EQ(cc.state[0], CutState::Solid);
       continue;
@@ -90,6 +91,21 @@ TEST(CutCells3D, HalfSpaceAtManyOffsets) {
   }
 }
 
+TEST(CutCells3D, SmallCutsDownTo1e9) {
+  // slivers of fluid (and of solid) keep their exact fractions and a full wall
+  const Mesh fluid = box(3, {0, 0, 0}, {1, 1, 1}, {1, 1, 1});
+  for (double eps : {1e-3, 1e-6, 1e-9}) {
+    for (double c : {1 - eps, eps}) {
+      const CutCells cc = cut(fluid, half_space(c, 0, 0));
+      ASSERT_EQ(cc.state[0], CutState::Cut);
+      EXPECT_NEAR(cc.fluid_fraction[0], 1 - c, 1e-15 + 1e-15 * (1 - c));
+      EXPECT_NEAR(volume_sum(cc, 0), 1 - c, 1e-15 + 1e-15 * (1 - c));
+      EXPECT_NEAR(wall_sum(cc, 0), 1.0, 1e-14);
+      for (const CutPoint& p : cc.volume) EXPECT_GE(p.x.z(), c - 1e-15);
+    }
+  }
+}
+
 TEST(CutCells3D, TiltedPlane) {
   const Mesh fluid = box(3, {0, 0, 0}, {1, 1, 1}, {1, 1, 1});
   CutOptions o;
@@ -97,7 +113,7 @@ TEST(CutCells3D, TiltedPlane) {
   for (double tx : {0.05, -0.2})
     for (double ty : {0.1, 0.03})
       for (double c : {0.3, 0.55}) {
-        const CutCells cc = compute_cut_cells(fluid, half_space(c, tx, ty), o);
+        const CutCells cc = cut(fluid, half_space(c, tx, ty), o);
         EXPECT_NEAR(cc.fluid_fraction[0], 1 - c - tx / 2 - ty / 2, 1e-14);
         EXPECT_NEAR(wall_sum(cc, 0), std::sqrt(1 + tx * tx + ty * ty), 1e-14);
         const Eigen::Vector3d n = Eigen::Vector3d(-tx, -ty, 1).normalized();
@@ -113,7 +129,7 @@ TEST(CutCells3D, DivergenceTheoremFacetedSolids) {
   const Mesh tet = simplices(3, {{Eigen::Vector3d(0.2, 0.1, -0.3), Eigen::Vector3d(1.4, 0.3, 0.4),
                                   Eigen::Vector3d(0.5, 1.2, 0.6), Eigen::Vector3d(0.4, 0.5, 1.3)}});
   for (const Mesh* m : {&tet}) {
-    const CutCells cc = compute_cut_cells(fluid, *m, o);
+    const CutCells cc = cut(fluid, *m, o);
     ASSERT_EQ(cc.state[0], CutState::Cut);
     EXPECT_LT(divergence_mismatch(cc, 0, {0, 0, 0}, {1, 1, 1}), 1e-14);
     CutCells bad = cc;
@@ -121,7 +137,7 @@ TEST(CutCells3D, DivergenceTheoremFacetedSolids) {
     EXPECT_GT(divergence_mismatch(bad, 0, {0, 0, 0}, {1, 1, 1}), 1e-4);
   }
   for (double r : {0.4, 0.7}) {
-    const CutCells cc = compute_cut_cells(fluid, octahedron({0.3, 0.6, 0.45}, r), o);
+    const CutCells cc = cut(fluid, octahedron({0.3, 0.6, 0.45}, r), o);
     EXPECT_LT(divergence_mismatch(cc, 0, {0, 0, 0}, {1, 1, 1}), 1e-14) << r;
   }
 }
@@ -145,20 +161,14 @@ TEST(CutCells3D, AgreesWithIntersectionKernelOneAndTwoBodies) {
   using namespace fracfsi::geom;
   CellPieces3 K, S, T;
   cell_pieces(fluid, 0, K);
-  auto overlap = [&](const Mesh& m) {
-    double a = 0;
-    for (Index s = 0; s < m.num_cells(); ++s) {
-      cell_pieces(m, s, S);
-      a += intersect(K, S, nullptr);
-    }
-    return a;
-  };
+  double measure = 0;
+  auto overlap = [&](const Mesh& m) { return kernel_overlap(fluid, 0, m, &measure); };
   const Mesh A = body({-0.3, 0.1, 0.2}, {0.8, 0.7, 0.9}), B = body({0.4, -0.2, -0.1}, {1.5, 0.5, 0.6});
   const double kA = overlap(A), kB = overlap(B);
   ASSERT_GT(kA, 0.1);
   // round-off of sums over ~4000 fluid sub-tets and ~100 intersection polyhedra: ~100 eps
   const double tol = 3e-14;
-  EXPECT_NEAR(compute_cut_cells(fluid, A).fluid_fraction[0] * K.volume + kA, K.volume, tol);
+  EXPECT_NEAR(cut(fluid, A).fluid_fraction[0] * K.volume + kA, K.volume, tol);
   double kAB = 0;
   for (Index a = 0; a < A.num_cells(); ++a)
     for (Index b = 0; b < B.num_cells(); ++b) {
@@ -169,7 +179,7 @@ TEST(CutCells3D, AgreesWithIntersectionKernelOneAndTwoBodies) {
       if (p.clip(S.p[0].pl, 4) && p.clip(T.p[0].pl, 4)) kAB += p.volume();
     }
   ASSERT_GT(kAB, 0.01);
-  const CutCells cc = compute_cut_cells(fluid, merge({A, B}, {"a", "b"}));
+  const CutCells cc = cut(fluid, merge({A, B}, {"a", "b"}));
   EXPECT_NEAR(cc.fluid_fraction[0] * K.volume, K.volume - kA - kB + kAB, tol);
   EXPECT_NEAR(volume_sum(cc, 0), K.volume - kA - kB + kAB, tol);
 }
@@ -188,7 +198,7 @@ TEST(CutCells3D, TouchingAndOverlappingBodiesCarryOneWall) {
   for (const Case& k : cases) {
     const Mesh A = box(3, {-1, -1, -1}, {3, 2, k.a1}, {2, 3, 2}, true);
     const Mesh B = box(3, {-0.5, -0.7, k.b0}, {2, 2.5, k.b1}, {3, 2, 1}, true);
-    const CutCells cc = compute_cut_cells(fluid, merge({A, B}, {"A", "B"}));
+    const CutCells cc = cut(fluid, merge({A, B}, {"A", "B"}));
     EXPECT_NEAR(cc.fluid_fraction[0], k.fluid, 1e-14) << k.b0;
     EXPECT_NEAR(wall_sum(cc, 0), k.wall, 1e-14) << k.b0;
     double down = 0;
@@ -199,7 +209,7 @@ TEST(CutCells3D, TouchingAndOverlappingBodiesCarryOneWall) {
 
 TEST(CutCells3D, MeshTotalsConformingAndHanging) {
   const Mesh solid = box(3, {-0.1, -0.1, -0.1}, {1.1, 1.1, 0.37}, {3, 2, 2}, true);
-  const CutCells cu = compute_cut_cells(box(3, {0, 0, 0}, {1, 1, 1}, {4, 4, 4}), solid);
+  const CutCells cu = cut(box(3, {0, 0, 0}, {1, 1, 1}, {4, 4, 4}), solid);
   EXPECT_NEAR(cu.fluid_volume, 0.63, 1e-12 * 0.63);
   EXPECT_NEAR(cu.wall_measure, 1.0, 1e-12);
   EXPECT_EQ(cu.count(CutState::Solid), 16);
@@ -213,7 +223,7 @@ TEST(CutCells3D, MeshTotalsConformingAndHanging) {
   f.refine(flag);
   f.balance();
   const Mesh fine = f.mesh();
-  const CutCells ch = compute_cut_cells(fine, solid);
+  const CutCells ch = cut(fine, solid);
   EXPECT_NEAR(ch.fluid_volume, 0.63, 1e-12 * 0.63);
   EXPECT_NEAR(ch.wall_measure, 1.0, 1e-12);
   int hanging = 0;
@@ -242,4 +252,37 @@ TEST(CutCells3D, MeshTotalsConformingAndHanging) {
   // the refined corner's upper (cut) children face the cut coarse cells in x and y (2 sub-faces
   // each) and the fluid coarse cell above (4 sub-faces); its lower children are solid
   EXPECT_EQ(hanging, 2 + 2 + 4);
+}
+
+TEST(CutCells3D, RoughSurfaceVolumeWallAndDivergencePerCell) {
+  // a rock block whose top is a random height field (many non-coplanar facets per fluid cell),
+  // in 2D and 3D: per cell, the fluid volume matches |K| - sum |K ∩ S| of the intersection kernel
+  // and (3D) the divergence theorem holds; the wall area exceeds the flat cross-section
+  for (int dim : {2, 3}) {
+    Mesh rock = box(dim, {-0.05, -0.05, -0.05}, {1.05, dim == 2 ? 0.5 : 1.05, dim == 3 ? 0.5 : 0.0}, {7, dim == 2 ? 2 : 6, 2}, true);
+    std::mt19937 gen(17);
+    std::uniform_real_distribution<double> U(-0.06, 0.06);
+    const int up = dim - 1;
+    for (Index p = 0; p < rock.num_points(); ++p)
+      if (rock.points(p, up) > 0.49) rock.points(p, up) += U(gen);
+    const Mesh fluid = box(dim, {0, 0, 0}, {1, 1, dim == 3 ? 1.0 : 0.0}, {3, 3, dim == 3 ? 3 : 1});
+    CutOptions o;
+    o.volume_order = 6, o.wall_order = 6;
+    const CutCells cc = cut(fluid, rock, o);
+    const auto& conn = fluid.cells[0].conn;
+    double kernel_fluid = 0;
+    for (Index c = 0; c < fluid.num_cells(); ++c) {
+      double vol = 0;
+      const double inter = kernel_overlap(fluid, c, rock, &vol);
+      kernel_fluid += vol - inter;
+      EXPECT_NEAR(cc.fluid_fraction[std::size_t(c)] * vol, vol - inter, 1e-15) << dim << " " << c;
+      if (cc.state[std::size_t(c)] != CutState::Cut) continue;
+      if (dim == 2) continue;  // (2D: the divergence theorem in test_cut_cells.cpp)
+      const Eigen::Vector3d lo = fluid.points.row(conn(c, 0)).transpose(), hi = fluid.points.row(conn(c, 6)).transpose();
+      EXPECT_LT(divergence_mismatch(cc, c, lo, hi), 1e-15) << c;
+    }
+    EXPECT_NEAR(cc.fluid_volume, kernel_fluid, 1e-14);
+    EXPECT_GT(cc.wall_measure, 1.0);
+    EXPECT_GT(cc.count(CutState::Cut), 0);
+  }
 }
