@@ -50,7 +50,9 @@ TEST(CutSmallCuts, GhostPenaltyBoundsTheConditionNumber) {
     const double c = cond(f, def.ghost_penalty_velocity, def.ghost_penalty_pressure), c0 = cond(f, 0, 0);
     std::printf("  %.0e      %.3e       %.3e\n", f, c, c0);
     EXPECT_LT(c, 20 * ref) << "fraction " << f;
-    if (f <= 1e-4) EXPECT_GT(c0, 1e3 * ref0) << "without the ghost penalty the sliver should show";
+    if (f <= 1e-4) {
+      EXPECT_GT(c0, 1e3 * ref0) << "without the ghost penalty the sliver should show";
+    }
   }
 }
 TEST(CutSmallCuts, ThinChannelLimit) {
