@@ -5,6 +5,7 @@
 
 #include "base/error.hpp"
 #include "la/iterative_solvers.hpp"
+#include "la/petsc_solver.hpp"
 
 namespace fracfsi {
 
@@ -59,9 +60,9 @@ std::unique_ptr<LinearSolver> make_fluid_linear_solver(const std::string& kind, 
       return std::make_unique<DirectOrIterative>(make_solver(k, opt),
                                                  [opt, dim] { return make_block_ilu_gmres(opt, dim + 1); });
   }
-  if (chosen) *chosen = k;
+  if (chosen) *chosen = k == "fieldsplit" ? k + " (PETSc " + fieldsplit_options() + ")" : k;
   if (k == "gmres-bilu0") return make_block_ilu_gmres(opt, dim + 1);
-  if (k == "petsc") {  // rows split by whole nodes, the (d+1) x (d+1) node blocks known to PETSc
+  if (k == "petsc" || k == "fieldsplit") {  // rows split by whole nodes, the (d+1) x (d+1) node blocks known to PETSc
     SolverOptions o = opt;
     o.block_size = dim + 1;
     return make_solver(k, o);

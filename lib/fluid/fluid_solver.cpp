@@ -14,6 +14,7 @@
 #include "fluid/block_ilu_gmres.hpp"
 #include "fluid/boundary_data.hpp"
 #include "fluid/ns_element.hpp"
+#include "fluid/schur_preconditioner.hpp"
 #include "la/solver_checks.hpp"
 #include "mesh/lookup.hpp"
 
@@ -52,7 +53,7 @@ void FluidSolver::setup() {
   ndofs_ = mesh_.num_points() * c;
   AssemblyOptions ao;
   ao.components = c;
-  distributed_ = prm_.linear_solver == "petsc";
+  distributed_ = prm_.linear_solver == "petsc" || prm_.linear_solver == "fieldsplit";
   if (distributed_) {
     partition_ = partition_mesh(mesh_, mpi_size());
     local_sets_ = part_cell_sets(mesh_, partition_.cell_part, mpi_rank());
@@ -317,6 +318,7 @@ void FluidSolver::newton_loop(NonlinearReport& rep) {
   SolverOptions so;
   so.tolerance = prm_.linear_tolerance;
   if (distributed_ && partition_.parts > 1) so.node_rank = partition_.node_part;
+  so.schur_mass = [this] { return schur_pressure_mass(mesh_, prm_.density, prm_.viscosity, dt_); };
   std::string chosen;
   auto solver = make_fluid_linear_solver(prm_.linear_solver, dim_, long(nn), so, &chosen);
   Vector R, Rt, xt;

@@ -61,7 +61,7 @@ std::map<std::string, SolverFactory>& registered_kinds() {
 
 std::vector<std::string> builtin_kinds() {
   std::vector<std::string> k = {"auto", "cholmod", "umfpack", "cg", "cg-jacobi", "bicgstab", "gmres"};
-  if (have_petsc_solver()) k.push_back("petsc");
+  if (have_petsc_solver()) k.push_back("petsc"), k.push_back("fieldsplit");
   return k;
 }
 
@@ -88,6 +88,7 @@ std::unique_ptr<LinearSolver> make_solver(const std::string& kind, const SolverO
   if (kind == "bicgstab") return make_bicgstab_solver(opt);
   if (kind == "gmres") return make_gmres_solver(opt);
   if (kind == "petsc" && have_petsc_solver()) return make_petsc_solver(opt);
+  if (kind == "fieldsplit" && have_petsc_solver()) return make_petsc_fieldsplit_solver(opt);
   if (auto r = registered_kinds().find(kind); r != registered_kinds().end()) return r->second(opt);
   std::string known;
   for (const auto& k : solver_kinds()) known += (known.empty() ? "" : ", ") + k;

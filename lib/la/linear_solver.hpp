@@ -9,6 +9,8 @@
 //        "gmres"     restarted GMRES + ILUT (unsymmetric), Eigen unsupported module
 //        "auto"      symmetric with positive diagonal -> cholmod, else (or if Cholesky fails) umfpack
 //        "petsc"     PETSc KSP, distributed over the MPI ranks (built with PETSc only; petsc_solver.hpp)
+//        "fieldsplit" GMRES + a Schur-complement block preconditioner of a saddle-point system with
+//                    block_size - 1 velocity and 1 pressure unknowns per node (PETSc; petsc_solver.hpp)
 // Failure (factorization or iteration not successful, non-finite solution, direct-solve backward
 // error or iterative true residual above the SolverOptions limits) throws fracfsi::SolverError.
 #pragma once
@@ -56,6 +58,10 @@ struct SolverOptions {
   // petsc: the rank owning each node (block of block_size rows), e.g. a METIS partition; empty =
   // contiguous ranges of whole nodes
   std::vector<int> node_rank;
+  // fieldsplit: the pressure mass part of the Schur preconditioner, a scalar nodal matrix (one row
+  // per node), e.g. fluid/schur_preconditioner's M_p / (mu + rho tau_C); called on the first
+  // factorize. Empty: the pressure block alone (not h-robust).
+  std::function<SparseMatrix()> schur_mass;
 };
 
 class LinearSolver {

@@ -6,6 +6,7 @@
 #include "base/error.hpp"
 #include "base/format.hpp"
 #include "base/parallel.hpp"
+#include "la/petsc_fieldsplit.hpp"
 #include "la/solver_checks.hpp"
 
 #ifdef FRACFSI_HAVE_PETSC
@@ -39,7 +40,11 @@ bool partial_looks_spd(const SparseMatrix& A) {
 
 class PetscSolver : public LinearSolver {
  public:
-  explicit PetscSolver(const SolverOptions& opt) : opt_(opt) {}
+  PetscSolver(const SolverOptions& opt, bool fieldsplit) : opt_(opt), fieldsplit_(fieldsplit) {
+    if (fieldsplit_ && opt_.block_size < 2)
+      throw SolverError("fieldsplit: needs the velocity-pressure layout (block_size = d + 1, got " +
+                        std::to_string(opt_.block_size) + ")");
+  }
   ~PetscSolver() override { destroy(); }
 
   bool supports_partial() const override { return true; }
@@ -57,6 +62,8 @@ class PetscSolver : public LinearSolver {
     PetscScalar* pb;
     VecGetArray(b_, &pb);
     for (PetscInt i = 0; i < nloc_; ++i) pb[i] = b[old_of_local(i)];
+    if (!flip_.empty())
+      for (PetscInt i = 0; i < nloc_; ++i) pb[i] *= flip_[std::size_t(i)];
     VecRestoreArray(b_, &pb);
     check(KSPSolve(ksp_, b_, x_), "KSPSolve");
     KSPConvergedReason reason;
@@ -180,6 +187,7 @@ class PetscSolver : public LinearSolver {
       for (std::size_t k = 0; k < rval.size(); ++k) rorder[fill[std::size_t(ridx[2 * k] - rstart_)]++] = k;
     }
     std::vector<PetscInt> ia(std::size_t(nloc_) + 1, 0), ja;
+    if (fieldsplit_) flip_.assign(std::size_t(nloc_), 1), pinned_.assign(std::size_t(nloc_ / bs_), 0);
     std::vector<PetscScalar> va;
     ja.reserve(std::size_t(double(R.nonZeros()) / std::max(1, size) * 1.1));
     va.reserve(ja.capacity());
@@ -195,6 +203,7 @@ class PetscSolver : public LinearSolver {
         else ja.push_back(row[k].first), va.push_back(row[k].second);
       }
       ia[std::size_t(i) + 1] = PetscInt(ja.size());
+      if (fieldsplit_ && (rstart_ + i) % bs_ == bs_ - 1) negate_pressure_row(i, ia, ja, va);
     }
     R = {};  // before PETSc's copy of the rows: one matrix fewer at the peak
     if (M_) MatDestroy(&M_);  // the vectors and the gather keep the layout
@@ -216,6 +225,15 @@ class PetscSolver : public LinearSolver {
       check(VecDuplicate(b_, &r_), "VecDuplicate");
       check(VecScatterCreateToAll(x_, &gather_, &xall_), "VecScatterCreateToAll");
     }
+    if (fieldsplit_) {  // a new KSP for the new operator and S_p (the AMG hierarchies are rebuilt anyway)
+      build_schur_preconditioner();
+      if (ksp_) KSPDestroy(&ksp_);
+      check(KSPCreate(PETSC_COMM_WORLD, &ksp_), "KSPCreate");
+      check(KSPSetOperators(ksp_, M_, M_), "KSPSetOperators");
+      const PetscInt maxit = opt_.max_iterations > 0 ? opt_.max_iterations : 10000;
+      KSPSetTolerances(ksp_, opt_.tolerance, 1e-300, PETSC_DEFAULT, maxit);
+      check(la_detail::configure_fieldsplit(ksp_, bs_, Sp_, opt_.gmres_restart), "configuring PCFIELDSPLIT");
+    }
     if (!ksp_) create_ksp(spd);
     check(KSPSetOperators(ksp_, M_, M_), "KSPSetOperators");
     check(KSPSetUp(ksp_), "KSPSetUp (preconditioner)");
@@ -228,8 +246,61 @@ class PetscSolver : public LinearSolver {
     PCGetType(pc, &pt);
     const int size = mpi_size();
     info_ = SolveInfo{};
-    info_.method = std::string("petsc(") + kt + "+" + pt + (size > 1 ? ", " + std::to_string(size) + " ranks" : "") + ")";
+    info_.method = std::string(fieldsplit_ ? "fieldsplit(" : "petsc(") + kt + "+" + pt +
+                   (fieldsplit_ ? " schur" : "") + (size > 1 ? ", " + std::to_string(size) + " ranks" : "") + ")";
     info_.setup_seconds = sw.seconds();
+  }
+  // fieldsplit: the pressure row (local row i, entries ia[i] .. ia[i+1]) negated where its diagonal
+  // is negative (the continuity equation written as -div v - C p: the Schur complement is then
+  // SPD); a row holding only its diagonal (a pinned or constrained pressure) is recorded in pinned_.
+  void negate_pressure_row(PetscInt i, const std::vector<PetscInt>& ia, const std::vector<PetscInt>& ja,
+                           std::vector<PetscScalar>& va) {
+    const PetscInt g = rstart_ + i;
+    bool coupled = false;
+    double diag = 0;
+    for (PetscInt k = ia[std::size_t(i)]; k < ia[std::size_t(i) + 1]; ++k) {
+      if (ja[std::size_t(k)] == g) diag = va[std::size_t(k)];
+      else coupled = coupled || va[std::size_t(k)] != 0.0;
+    }
+    if (!coupled) pinned_[std::size_t(i / bs_)] = 1;
+    if (!(diag < 0)) return;
+    flip_[std::size_t(i)] = -1;
+    for (PetscInt k = ia[std::size_t(i)]; k < ia[std::size_t(i) + 1]; ++k) va[std::size_t(k)] = -va[std::size_t(k)];
+  }
+  // S_p = A_11 (the PSPG block C, made positive by negate_pressure_row) + the nodal schur_mass on the unpinned pressure nodes,
+  // in the layout of the pressure rows (PETSc node numbering).
+  void build_schur_preconditioner() {
+    if (Sp_) MatDestroy(&Sp_);
+    IS isp;
+    check(ISCreateStride(PETSC_COMM_WORLD, nloc_ / bs_, rstart_ + bs_ - 1, bs_, &isp), "ISCreateStride");
+    check(MatCreateSubMatrix(M_, isp, isp, MAT_INITIAL_MATRIX, &Sp_), "MatCreateSubMatrix (A_11)");
+    ISDestroy(&isp);
+    if (!opt_.schur_mass) return;
+    const PetscInt nb = n_ / bs_, first = rstart_ / bs_;
+    if (mass_.rows() == 0) {
+      mass_ = opt_.schur_mass();
+      if (mass_.rows() != nb || mass_.cols() != nb)
+        throw SolverError("fieldsplit: the Schur mass matrix has " + std::to_string(mass_.rows()) + " rows for " +
+                          std::to_string(nb) + " nodes");
+    }
+    std::vector<double> pinned(std::size_t(nb), 0.0);  // by PETSc node, every rank
+    for (std::size_t k = 0; k < pinned_.size(); ++k) pinned[std::size_t(first) + k] = pinned_[k];
+    if (mpi_size() > 1) mpi_sum(pinned.data(), pinned.size());
+    std::vector<PetscInt> cols;
+    std::vector<PetscScalar> vals;
+    for (PetscInt r = 0; r < nloc_ / bs_; ++r) {
+      const PetscInt g = first + r;
+      if (pinned[std::size_t(g)] != 0) continue;
+      const Eigen::Index k = permuted_ ? Eigen::Index(iperm_[std::size_t(g)]) : Eigen::Index(g);
+      cols.clear(), vals.clear();
+      for (SparseMatrix::InnerIterator it(mass_, k); it; ++it) {  // symmetric: column k = row k
+        const PetscInt c = permuted_ ? perm_[std::size_t(it.row())] : PetscInt(it.row());
+        if (pinned[std::size_t(c)] == 0) cols.push_back(c), vals.push_back(it.value());
+      }
+      check(MatSetValues(Sp_, 1, &g, PetscInt(cols.size()), cols.data(), vals.data(), ADD_VALUES), "MatSetValues (S_p)");
+    }
+    check(MatAssemblyBegin(Sp_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin (S_p)");
+    check(MatAssemblyEnd(Sp_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd (S_p)");
   }
   // ILU(0) of the block-Jacobi blocks: PETSc's zero-pivot test is absolute (2.2e-14), and the PSPG
   // pressure rows of the fluid inside a solid are about 1e-14 in SI units (DIVERGED_PC_FAILED on the
@@ -279,6 +350,7 @@ class PetscSolver : public LinearSolver {
     if (b_) VecDestroy(&b_);
     if (r_) VecDestroy(&r_);
     if (M_) MatDestroy(&M_);
+    if (Sp_) MatDestroy(&Sp_);
   }
   void destroy() {
     destroy_matrix();
@@ -286,6 +358,11 @@ class PetscSolver : public LinearSolver {
   }
 
   SolverOptions opt_;
+  bool fieldsplit_ = false;
+  std::vector<PetscScalar> flip_;  // fieldsplit: the sign each local row was given (-1: a negated pressure row)
+  std::vector<char> pinned_;       // fieldsplit: local nodes whose pressure row holds only its diagonal
+  SparseMatrix mass_;              // fieldsplit: opt_.schur_mass(), nodal numbering
+  Mat Sp_ = nullptr;               // fieldsplit: the Schur complement's preconditioning matrix
   Mat M_ = nullptr;
   Vec x_ = nullptr, b_ = nullptr, r_ = nullptr, xall_ = nullptr;
   VecScatter gather_ = nullptr;
@@ -299,13 +376,23 @@ class PetscSolver : public LinearSolver {
 }  // namespace
 
 bool have_petsc_solver() { return true; }
-std::unique_ptr<LinearSolver> make_petsc_solver(const SolverOptions& opt) { return std::make_unique<PetscSolver>(opt); }
+std::unique_ptr<LinearSolver> make_petsc_solver(const SolverOptions& opt) {
+  return std::make_unique<PetscSolver>(opt, false);
+}
+std::unique_ptr<LinearSolver> make_petsc_fieldsplit_solver(const SolverOptions& opt) {
+  return std::make_unique<PetscSolver>(opt, true);
+}
+std::string fieldsplit_options() { return la_detail::fieldsplit_options_text(); }
 
 #else
 
 bool have_petsc_solver() { return false; }
 std::unique_ptr<LinearSolver> make_petsc_solver(const SolverOptions&) {
   throw SolverError("solver kind 'petsc': this fracfsi was built without PETSc (cmake -DFRACFSI_WITH_PETSC=ON)");
+}
+std::string fieldsplit_options() { return ""; }
+std::unique_ptr<LinearSolver> make_petsc_fieldsplit_solver(const SolverOptions&) {
+  throw SolverError("solver kind 'fieldsplit': this fracfsi was built without PETSc (cmake -DFRACFSI_WITH_PETSC=ON)");
 }
 
 #endif

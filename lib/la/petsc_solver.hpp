@@ -16,5 +16,10 @@ namespace fracfsi {
 
 bool have_petsc_solver();  // built with PETSc
 std::unique_ptr<LinearSolver> make_petsc_solver(const SolverOptions& opt);
+// Kind "fieldsplit": GMRES with the Schur-complement block preconditioner of la/petsc_fieldsplit.hpp
+// (opt.block_size = d + 1 interleaved velocity-pressure unknowns, opt.schur_mass the M_p part).
+std::unique_ptr<LinearSolver> make_petsc_fieldsplit_solver(const SolverOptions& opt);
+// The PETSc options of kind "fieldsplit" ("-name value ..."; "(given)" where the command line sets one).
+std::string fieldsplit_options();
 
 }  // namespace fracfsi
