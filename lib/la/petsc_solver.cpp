@@ -153,6 +153,40 @@ class PetscSolver : public LinearSolver {
     check(MatSetType(M_, MATAIJ), "MatSetType");
     check(MatSetBlockSize(M_, bs_), "MatSetBlockSize");
   }
+  // One rank: A's CSR in arrays that the PETSc matrix uses in place (MatCreateSeqAIJWithArrays, no
+  // copy); a matrix of the pattern already held only overwrites the values.
+  void set_rows_serial(const SparseMatrix& A) {
+    std::vector<PetscInt> ia(std::size_t(n_) + 1, 0);
+    for (Eigen::Index k = 0; k < A.nonZeros(); ++k) ++ia[std::size_t(A.innerIndexPtr()[k]) + 1];
+    for (PetscInt i = 0; i < n_; ++i) ia[std::size_t(i) + 1] += ia[std::size_t(i)];
+    bool same = M_ && ia == ia_;
+    std::vector<PetscInt> next(ia.begin(), ia.end() - 1);
+    for (int j = 0; same && j < A.outerSize(); ++j)  // the same columns in each row
+      for (SparseMatrix::InnerIterator it(A, j); same && it; ++it) same = ja_[std::size_t(next[std::size_t(it.row())]++)] == j;
+    if (!same) {
+      if (M_) MatDestroy(&M_);  // a KSP holding it reads no values of it when it is replaced
+      ia_ = std::move(ia);
+      ja_.assign(std::size_t(ia_.back()), 0);
+      va_.assign(std::size_t(ia_.back()), 0.0);
+    }
+    next.assign(ia_.begin(), ia_.end() - 1);
+    for (int j = 0; j < A.outerSize(); ++j)
+      for (SparseMatrix::InnerIterator it(A, j); it; ++it) {
+        const std::size_t pos = std::size_t(next[std::size_t(it.row())]++);
+        ja_[pos] = j, va_[pos] = it.value();
+      }
+    if (fieldsplit_)
+      for (PetscInt i = bs_ - 1; i < n_; i += bs_) negate_pressure_row(i, ia_, ja_, va_);
+    if (same) {  // the values changed under the matrix: a new object state, so the PC is set up again
+      PetscScalar* a;
+      check(MatSeqAIJGetArray(M_, &a), "MatSeqAIJGetArray");
+      check(MatSeqAIJRestoreArray(M_, &a), "MatSeqAIJRestoreArray");
+      return;
+    }
+    check(MatCreateSeqAIJWithArrays(PETSC_COMM_WORLD, n_, n_, ia_.data(), ja_.data(), va_.data(), &M_),
+          "MatCreateSeqAIJWithArrays");
+    check(MatSetBlockSize(M_, bs_), "MatSetBlockSize");
+  }
   // This rank's rows (PETSc numbering) as sorted CSR, preallocated exactly: its own entries of them
   // and, when `partial`, the entries the other ranks assembled for them (rows of nodes on the part
   // boundary), summed; without `partial` A is the whole matrix and the other rows are skipped.
@@ -219,7 +253,16 @@ class PetscSolver : public LinearSolver {
     petsc_initialize();
     layout(A.rows());
     const bool spd = !ksp_ && (partial ? partial_looks_spd(A) : la_detail::looks_spd(A));
-    set_rows(A, partial);
+    if (fieldsplit_) {  // the old S_p and KSP (with the AMG hierarchies) go before the new matrix comes
+      if (ksp_) KSPDestroy(&ksp_);
+      if (Sp_) MatDestroy(&Sp_);
+    }
+    if (mpi_size() == 1) {
+      if (fieldsplit_) flip_.assign(std::size_t(nloc_), 1), pinned_.assign(std::size_t(nloc_ / bs_), 0);
+      set_rows_serial(A);
+    } else {
+      set_rows(A, partial);
+    }
     if (!b_) {
       check(MatCreateVecs(M_, &x_, &b_), "MatCreateVecs");
       check(VecDuplicate(b_, &r_), "VecDuplicate");
@@ -227,7 +270,6 @@ class PetscSolver : public LinearSolver {
     }
     if (fieldsplit_) {  // a new KSP for the new operator and S_p (the AMG hierarchies are rebuilt anyway)
       build_schur_preconditioner();
-      if (ksp_) KSPDestroy(&ksp_);
       check(KSPCreate(PETSC_COMM_WORLD, &ksp_), "KSPCreate");
       check(KSPSetOperators(ksp_, M_, M_), "KSPSetOperators");
       const PetscInt maxit = opt_.max_iterations > 0 ? opt_.max_iterations : 10000;
@@ -351,10 +393,11 @@ class PetscSolver : public LinearSolver {
     if (r_) VecDestroy(&r_);
     if (M_) MatDestroy(&M_);
     if (Sp_) MatDestroy(&Sp_);
+    ia_ = {}, ja_ = {}, va_ = {};
   }
   void destroy() {
-    destroy_matrix();
     if (ksp_ && petsc_initialized()) KSPDestroy(&ksp_);
+    destroy_matrix();
   }
 
   SolverOptions opt_;
@@ -363,6 +406,8 @@ class PetscSolver : public LinearSolver {
   std::vector<char> pinned_;       // fieldsplit: local nodes whose pressure row holds only its diagonal
   SparseMatrix mass_;              // fieldsplit: opt_.schur_mass(), nodal numbering
   Mat Sp_ = nullptr;               // fieldsplit: the Schur complement's preconditioning matrix
+  std::vector<PetscInt> ia_, ja_;  // one rank: the CSR arrays M_ uses in place
+  std::vector<PetscScalar> va_;
   Mat M_ = nullptr;
   Vec x_ = nullptr, b_ = nullptr, r_ = nullptr, xall_ = nullptr;
   VecScatter gather_ = nullptr;
