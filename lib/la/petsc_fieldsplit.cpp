@@ -36,7 +36,7 @@ std::string fieldsplit_options_text() {
   return s;
 }
 
-PetscErrorCode configure_fieldsplit(KSP ksp, PetscInt bs, Mat Sp, PetscInt restart) {
+PetscErrorCode configure_fieldsplit(KSP ksp, PetscInt bs, Mat Sp, PetscInt restart, IS isu, IS isp) {
   PetscFunctionBeginUser;
   for (const auto& [k, v] : fieldsplit_default_options())
     if (!given(k)) PetscCall(PetscOptionsSetValue(nullptr, k.c_str(), v.c_str()));
@@ -46,12 +46,17 @@ PetscErrorCode configure_fieldsplit(KSP ksp, PetscInt bs, Mat Sp, PetscInt resta
   PC pc;
   PetscCall(KSPGetPC(ksp, &pc));
   PetscCall(PCSetType(pc, PCFIELDSPLIT));
-  PetscCall(PCFieldSplitSetBlockSize(pc, bs));
-  std::vector<PetscInt> u(static_cast<std::size_t>(bs - 1));
-  for (PetscInt i = 0; i + 1 < bs; ++i) u[static_cast<std::size_t>(i)] = i;
-  const PetscInt p = bs - 1;
-  PetscCall(PCFieldSplitSetFields(pc, "u", bs - 1, u.data(), u.data()));
-  PetscCall(PCFieldSplitSetFields(pc, "p", 1, &p, &p));
+  if (isu && isp) {
+    PetscCall(PCFieldSplitSetIS(pc, "u", isu));
+    PetscCall(PCFieldSplitSetIS(pc, "p", isp));
+  } else {
+    PetscCall(PCFieldSplitSetBlockSize(pc, bs));
+    std::vector<PetscInt> u(static_cast<std::size_t>(bs - 1));
+    for (PetscInt i = 0; i + 1 < bs; ++i) u[static_cast<std::size_t>(i)] = i;
+    const PetscInt p = bs - 1;
+    PetscCall(PCFieldSplitSetFields(pc, "u", bs - 1, u.data(), u.data()));
+    PetscCall(PCFieldSplitSetFields(pc, "p", 1, &p, &p));
+  }
   PetscCall(PCFieldSplitSetType(pc, PC_COMPOSITE_SCHUR));
   PetscCall(PCFieldSplitSetSchurFactType(pc, PC_FIELDSPLIT_SCHUR_FACT_UPPER));
   PetscCall(PCFieldSplitSetSchurPre(pc, PC_FIELDSPLIT_SCHUR_PRE_USER, Sp));

@@ -27,9 +27,9 @@ std::string fieldsplit_options_text();
 
 #ifdef FRACFSI_HAVE_PETSC
 // ksp: GMRES(restart), right-preconditioned, by the fieldsplit above on bs interleaved fields;
-// Sp: the Schur complement's preconditioning matrix (the pressure rows' layout). Then
-// KSPSetFromOptions.
-PetscErrorCode configure_fieldsplit(KSP ksp, PetscInt bs, Mat Sp, PetscInt restart);
+// Sp: the Schur complement's preconditioning matrix (the pressure rows' layout); the fields are the
+// index sets isu, isp (a MATNEST's) or, when null, the interleaved components. Then KSPSetFromOptions.
+PetscErrorCode configure_fieldsplit(KSP ksp, PetscInt bs, Mat Sp, PetscInt restart, IS isu = nullptr, IS isp = nullptr);
 #endif
 
 }  // namespace fracfsi::la_detail

@@ -1,6 +1,7 @@
 #include "la/petsc_solver.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 
 #include "base/error.hpp"
@@ -109,6 +110,7 @@ class PetscSolver : public LinearSolver {
   void layout(Eigen::Index n) {
     if (n == n_ && bs_ > 0) return;
     n_ = PetscInt(n);
+    nest_ = fieldsplit_ && mpi_size() == 1 && opt_.block_size > 1 && n % opt_.block_size == 0;
     bs_ = opt_.block_size > 1 && n % opt_.block_size == 0 ? opt_.block_size : 1;
     const int size = mpi_size(), rank = mpi_rank();
     const PetscInt nb = n_ / bs_;
@@ -141,10 +143,18 @@ class PetscSolver : public LinearSolver {
     destroy_matrix();
   }
   PetscInt new_of_old(Eigen::Index i) const {
+    if (nest_) {  // velocity of node k at k*d + c, its pressure after all velocities
+      const PetscInt k = PetscInt(i) / bs_, c = PetscInt(i) % bs_, d = bs_ - 1;
+      return c < d ? k * d + c : (n_ / bs_) * d + k;
+    }
     return permuted_ ? bs_ * perm_[std::size_t(i / bs_)] + PetscInt(i % bs_) : PetscInt(i);
   }
   Eigen::Index old_of_local(PetscInt i) const {
     const PetscInt g = rstart_ + i;
+    if (nest_) {
+      const PetscInt d = bs_ - 1, nu = (n_ / bs_) * d;
+      return Eigen::Index(g < nu ? (g / d) * bs_ + g % d : (g - nu) * bs_ + d);
+    }
     return permuted_ ? Eigen::Index(bs_ * iperm_[std::size_t(g / bs_)] + g % bs_) : Eigen::Index(g);
   }
   void create_matrix() {
@@ -152,6 +162,83 @@ class PetscSolver : public LinearSolver {
     check(MatSetSizes(M_, nloc_, nloc_, n_, n_), "MatSetSizes");
     check(MatSetType(M_, MATAIJ), "MatSetType");
     check(MatSetBlockSize(M_, bs_), "MatSetBlockSize");
+  }
+  // fieldsplit on one rank: the four velocity/pressure blocks of A as CSR arrays that PETSc uses in
+  // place (MatCreateSeqAIJWithArrays), composed as a MATNEST, so that PCFIELDSPLIT takes the blocks
+  // without copying them; the PETSc numbering is new_of_old's (velocities, then pressures). A
+  // matrix of the pattern already held only overwrites the values.
+  void set_blocks_serial(const SparseMatrix& A) {
+    const PetscInt d = bs_ - 1, nb = n_ / bs_;
+    auto part = [&](Eigen::Index i) { return int(i % bs_ == d); };
+    auto local = [&](Eigen::Index i) { return part(i) ? PetscInt(i / bs_) : PetscInt(i / bs_) * d + PetscInt(i % bs_); };
+    const PetscInt rows[2] = {nb * d, nb};
+    std::array<std::vector<PetscInt>, 4> ia;
+    for (int b = 0; b < 4; ++b) ia[std::size_t(b)].assign(std::size_t(rows[b / 2]) + 1, 0);
+    for (int j = 0; j < A.outerSize(); ++j)
+      for (SparseMatrix::InnerIterator it(A, j); it; ++it)
+        ++ia[std::size_t(2 * part(it.row()) + part(j))][std::size_t(local(it.row())) + 1];
+    for (auto& v : ia)
+      for (std::size_t i = 0; i + 1 < v.size(); ++i) v[i + 1] += v[i];
+    bool same = M_ != nullptr;
+    for (int b = 0; b < 4 && same; ++b) same = ia[std::size_t(b)] == bia_[std::size_t(b)];
+    std::array<std::vector<PetscInt>, 4> next;
+    for (int b = 0; b < 4; ++b) next[std::size_t(b)].assign(ia[std::size_t(b)].begin(), ia[std::size_t(b)].end() - 1);
+    for (int j = 0; same && j < A.outerSize(); ++j)
+      for (SparseMatrix::InnerIterator it(A, j); same && it; ++it) {
+        const std::size_t b = std::size_t(2 * part(it.row()) + part(j));
+        same = bja_[b][std::size_t(next[b][std::size_t(local(it.row()))]++)] == local(j);
+      }
+    if (!same) {
+      if (M_) MatDestroy(&M_);
+      for (int b = 0; b < 4; ++b) {
+        bia_[std::size_t(b)] = std::move(ia[std::size_t(b)]);
+        bja_[std::size_t(b)].assign(std::size_t(bia_[std::size_t(b)].back()), 0);
+        bva_[std::size_t(b)].assign(std::size_t(bia_[std::size_t(b)].back()), 0.0);
+      }
+    }
+    for (int b = 0; b < 4; ++b) next[std::size_t(b)].assign(bia_[std::size_t(b)].begin(), bia_[std::size_t(b)].end() - 1);
+    for (int j = 0; j < A.outerSize(); ++j)
+      for (SparseMatrix::InnerIterator it(A, j); it; ++it) {
+        const std::size_t b = std::size_t(2 * part(it.row()) + part(j));
+        const std::size_t pos = std::size_t(next[b][std::size_t(local(it.row()))]++);
+        bja_[b][pos] = local(j), bva_[b][pos] = it.value();
+      }
+    // The pressure rows: negated where the diagonal is negative; pinned where only the diagonal is set.
+    for (PetscInt k = 0; k < nb; ++k) {
+      double diag = 0;
+      bool coupled = false;
+      for (int b : {2, 3})
+        for (PetscInt q = bia_[std::size_t(b)][std::size_t(k)]; q < bia_[std::size_t(b)][std::size_t(k) + 1]; ++q) {
+          if (b == 3 && bja_[3][std::size_t(q)] == k) diag = bva_[3][std::size_t(q)];
+          else coupled = coupled || bva_[std::size_t(b)][std::size_t(q)] != 0.0;
+        }
+      if (!coupled) pinned_[std::size_t(k)] = 1;
+      if (!(diag < 0)) continue;
+      flip_[std::size_t(nb * d + k)] = -1;
+      for (int b : {2, 3})
+        for (PetscInt q = bia_[std::size_t(b)][std::size_t(k)]; q < bia_[std::size_t(b)][std::size_t(k) + 1]; ++q)
+          bva_[std::size_t(b)][std::size_t(q)] = -bva_[std::size_t(b)][std::size_t(q)];
+    }
+    if (same) {  // new values under the blocks: new object states, the PC is set up again
+      for (int b = 0; b < 4; ++b) {
+        Mat blk;
+        PetscScalar* a;
+        check(MatNestGetSubMat(M_, b / 2, b % 2, &blk), "MatNestGetSubMat");
+        check(MatSeqAIJGetArray(blk, &a), "MatSeqAIJGetArray");
+        check(MatSeqAIJRestoreArray(blk, &a), "MatSeqAIJRestoreArray");
+      }
+      check(MatAssemblyBegin(M_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin (nest)");
+      check(MatAssemblyEnd(M_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd (nest)");
+      return;
+    }
+    Mat blk[4];
+    for (int b = 0; b < 4; ++b)
+      check(MatCreateSeqAIJWithArrays(PETSC_COMM_WORLD, rows[b / 2], rows[b % 2], bia_[std::size_t(b)].data(),
+                                      bja_[std::size_t(b)].data(), bva_[std::size_t(b)].data(), &blk[b]),
+            "MatCreateSeqAIJWithArrays (block)");
+    check(MatSetBlockSize(blk[0], d), "MatSetBlockSize (velocity block)");
+    check(MatCreateNest(PETSC_COMM_WORLD, 2, nullptr, 2, nullptr, blk, &M_), "MatCreateNest");
+    for (Mat& m : blk) MatDestroy(&m);  // the nest holds them
   }
   // One rank: A's CSR in arrays that the PETSc matrix uses in place (MatCreateSeqAIJWithArrays, no
   // copy); a matrix of the pattern already held only overwrites the values.
@@ -252,16 +339,25 @@ class PetscSolver : public LinearSolver {
     la_detail::check_matrix(A, "petsc");
     petsc_initialize();
     layout(A.rows());
-    const bool spd = !ksp_ && (partial ? partial_looks_spd(A) : la_detail::looks_spd(A));
+    const bool spd = !fieldsplit_ && !ksp_ && (partial ? partial_looks_spd(A) : la_detail::looks_spd(A));
     if (fieldsplit_) {  // the old S_p and KSP (with the AMG hierarchies) go before the new matrix comes
       if (ksp_) KSPDestroy(&ksp_);
       if (Sp_) MatDestroy(&Sp_);
     }
     if (mpi_size() == 1) {
       if (fieldsplit_) flip_.assign(std::size_t(nloc_), 1), pinned_.assign(std::size_t(nloc_ / bs_), 0);
-      set_rows_serial(A);
+      if (nest_) set_blocks_serial(A);
+      else set_rows_serial(A);
     } else {
       set_rows(A, partial);
+    }
+    if (!b_ && nest_) {  // plain vectors in the nest's numbering (MatMult_Nest takes their sub-vectors)
+      check(VecCreate(PETSC_COMM_WORLD, &x_), "VecCreate");
+      check(VecSetSizes(x_, nloc_, n_), "VecSetSizes");
+      check(VecSetType(x_, VECSTANDARD), "VecSetType");
+      check(VecDuplicate(x_, &b_), "VecDuplicate");
+      check(VecDuplicate(b_, &r_), "VecDuplicate");
+      check(VecScatterCreateToAll(x_, &gather_, &xall_), "VecScatterCreateToAll");
     }
     if (!b_) {
       check(MatCreateVecs(M_, &x_, &b_), "MatCreateVecs");
@@ -274,7 +370,9 @@ class PetscSolver : public LinearSolver {
       check(KSPSetOperators(ksp_, M_, M_), "KSPSetOperators");
       const PetscInt maxit = opt_.max_iterations > 0 ? opt_.max_iterations : 10000;
       KSPSetTolerances(ksp_, opt_.tolerance, 1e-300, PETSC_DEFAULT, maxit);
-      check(la_detail::configure_fieldsplit(ksp_, bs_, Sp_, opt_.gmres_restart), "configuring PCFIELDSPLIT");
+      IS is[2] = {nullptr, nullptr};
+      if (nest_) check(MatNestGetISs(M_, is, nullptr), "MatNestGetISs");
+      check(la_detail::configure_fieldsplit(ksp_, bs_, Sp_, opt_.gmres_restart, is[0], is[1]), "configuring PCFIELDSPLIT");
     }
     if (!ksp_) create_ksp(spd);
     check(KSPSetOperators(ksp_, M_, M_), "KSPSetOperators");
@@ -313,10 +411,16 @@ class PetscSolver : public LinearSolver {
   // in the layout of the pressure rows (PETSc node numbering).
   void build_schur_preconditioner() {
     if (Sp_) MatDestroy(&Sp_);
-    IS isp;
-    check(ISCreateStride(PETSC_COMM_WORLD, nloc_ / bs_, rstart_ + bs_ - 1, bs_, &isp), "ISCreateStride");
-    check(MatCreateSubMatrix(M_, isp, isp, MAT_INITIAL_MATRIX, &Sp_), "MatCreateSubMatrix (A_11)");
-    ISDestroy(&isp);
+    if (nest_) {  // a copy of the pressure block (the nest's own is the operator's)
+      Mat A11;
+      check(MatNestGetSubMat(M_, 1, 1, &A11), "MatNestGetSubMat");
+      check(MatDuplicate(A11, MAT_COPY_VALUES, &Sp_), "MatDuplicate (A_11)");
+    } else {
+      IS isp;
+      check(ISCreateStride(PETSC_COMM_WORLD, nloc_ / bs_, rstart_ + bs_ - 1, bs_, &isp), "ISCreateStride");
+      check(MatCreateSubMatrix(M_, isp, isp, MAT_INITIAL_MATRIX, &Sp_), "MatCreateSubMatrix (A_11)");
+      ISDestroy(&isp);
+    }
     if (!opt_.schur_mass) return;
     const PetscInt nb = n_ / bs_, first = rstart_ / bs_;
     if (mass_.rows() == 0) {
@@ -394,6 +498,7 @@ class PetscSolver : public LinearSolver {
     if (M_) MatDestroy(&M_);
     if (Sp_) MatDestroy(&Sp_);
     ia_ = {}, ja_ = {}, va_ = {};
+    for (int b = 0; b < 4; ++b) bia_[std::size_t(b)] = {}, bja_[std::size_t(b)] = {}, bva_[std::size_t(b)] = {};
   }
   void destroy() {
     if (ksp_ && petsc_initialized()) KSPDestroy(&ksp_);
@@ -408,6 +513,9 @@ class PetscSolver : public LinearSolver {
   Mat Sp_ = nullptr;               // fieldsplit: the Schur complement's preconditioning matrix
   std::vector<PetscInt> ia_, ja_;  // one rank: the CSR arrays M_ uses in place
   std::vector<PetscScalar> va_;
+  bool nest_ = false;  // fieldsplit on one rank: M_ is a MATNEST of the CSR blocks below
+  std::array<std::vector<PetscInt>, 4> bia_, bja_;  // blocks uu, up, pu, pp
+  std::array<std::vector<PetscScalar>, 4> bva_;
   Mat M_ = nullptr;
   Vec x_ = nullptr, b_ = nullptr, r_ = nullptr, xall_ = nullptr;
   VecScatter gather_ = nullptr;
