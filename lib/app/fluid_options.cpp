@@ -47,9 +47,10 @@ void declare_fluid_options(Options& o, const std::string& prefix) {
            default_text(fp.tolerance));
   o.option(prefix + "max-iterations", "N", "fluid nonlinear iterations per solve (per Uzawa round)",
            std::to_string(fp.max_iterations));
-  o.option(prefix + "linear-solver", "KIND", std::string("auto (umfpack in 2D and up to 100000 nodes in 3D, "
-           "gmres-bilu0 above), umfpack, gmres-bilu0, bicgstab, gmres") +
-           (have_petsc_solver() ? ", petsc (KSP, MPI-distributed; PETSc options after the tool's own)" : ""),
+  o.option(prefix + "linear-solver", "KIND", std::string("auto (umfpack in 2D and up to 8000 nodes in 3D, ") +
+           auto_iterative_kind() + " above), umfpack, gmres-bilu0, bicgstab, gmres" +
+           (have_petsc_solver() ? ", petsc (KSP, MPI-distributed; PETSc options after the tool's own), fieldsplit "
+                                  "(GMRES + Schur block preconditioner with AMG, MPI-distributed)" : ""),
            fp.linear_solver);
   o.option(prefix + "linear-tolerance", "TOL", "iterative linear solvers: relative residual",
            default_text(fp.linear_tolerance));

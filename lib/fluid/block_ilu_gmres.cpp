@@ -50,15 +50,20 @@ class DirectOrIterative : public LinearSolver {
 
 }  // namespace
 
+std::string auto_iterative_kind() { return have_petsc_solver() ? "fieldsplit" : "gmres-bilu0"; }
+
 std::unique_ptr<LinearSolver> make_fluid_linear_solver(const std::string& kind, int dim, long num_nodes,
                                                       const SolverOptions& opt, std::string* chosen) {
   std::string k = kind;
-  if (k == "auto") {
-    k = (dim == 2 || num_nodes <= kAutoIterativeNodeLimit) ? "umfpack" : "gmres-bilu0";
-    if (chosen) *chosen = k;
-    if (k == "umfpack")
-      return std::make_unique<DirectOrIterative>(make_solver(k, opt),
-                                                 [opt, dim] { return make_block_ilu_gmres(opt, dim + 1); });
+  if (k == "auto") {  // the measured table of docs/fluid.md, "Linear solvers"
+    const std::string iterative = auto_iterative_kind();
+    k = (dim == 2 || num_nodes <= kAutoIterativeNodeLimit) ? "umfpack" : iterative;
+    if (k == "umfpack") {
+      if (chosen) *chosen = k;
+      return std::make_unique<DirectOrIterative>(make_solver(k, opt), [=] {
+        return make_fluid_linear_solver(iterative, dim, num_nodes, opt);
+      });
+    }
   }
   if (chosen) *chosen = k == "fieldsplit" ? k + " (PETSc " + fieldsplit_options() + ")" : k;
   if (k == "gmres-bilu0") return make_block_ilu_gmres(opt, dim + 1);

@@ -44,7 +44,7 @@ struct FluidParameters {
   int max_iterations = 50;
   double tolerance = 1e-9;           // relative to the first residual of the solve
   double absolute_tolerance = 0;     // 0: 1e-14 times the residual scale of the data
-  std::string linear_solver = "auto";  // auto: umfpack in 2D and up to 100000 nodes in 3D, else gmres-bilu0
+  std::string linear_solver = "auto";  // auto: umfpack in 2D and up to 8000 nodes in 3D, else fieldsplit (gmres-bilu0 without PETSc)
   double linear_tolerance = 1e-8;      // iterative solvers: relative residual
   int quadrature_order = 3;
   bool viscous_reconstruction = false;  // consistent r_M via projected grad v, lagged (ns_element.hpp)

@@ -2,8 +2,10 @@
 // equal-order saddle-point system, unknowns interleaved per node (velocity 0..bs-2, pressure bs-1):
 // PETSc PCFIELDSPLIT of type Schur with the upper block-triangular factorisation (Elman, Silvester
 // & Wathen 2014, sec. 9.1; PETSc 3.18 manual, "Solving Block Matrices"), the velocity block A_00 by
-// one BoomerAMG V-cycle (hypre; unknown-based coarsening of the bs-1 components), the Schur
-// complement by one BoomerAMG V-cycle on the user matrix S_p = C + M_p / (mu + rho tau_C)
+// one GAMG V-cycle (smoothed aggregation of whole nodes, block size d: the d translations as near
+// null space; BoomerAMG, -fieldsplit_u_pc_type hypre, keeps the count flat but costs 1.4x the memory
+// and more time: docs/fluid.md), the Schur complement by one BoomerAMG V-cycle (hypre; GAMG there
+// needs 10x the iterations) on the user matrix S_p = C + M_p / (mu + rho tau_C)
 // (fluid/schur_preconditioner.hpp) supplied with PC_FIELDSPLIT_SCHUR_PRE_USER. Not PCLSC (it
 // ignores the A_11 = -C block of PSPG) and not selfp (diag(A_00)^-1 scaling: h-dependent).
 // The system must read [A -B^T; B C] with C >= 0 (fluid/ns_element's signs), whose Schur

@@ -146,7 +146,7 @@ TEST(BlockIluGmres, FailuresThrow) {
   EXPECT_THROW(make_fluid_linear_solver("gmres-bilu1", 2, 10, {}), UsageError);
   std::string chosen;
   make_fluid_linear_solver("auto", 3, kAutoIterativeNodeLimit + 1, {}, &chosen);
-  EXPECT_EQ(chosen, "gmres-bilu0");
+  EXPECT_EQ(chosen.rfind(auto_iterative_kind(), 0), 0u) << chosen;
 }
 
 namespace {
