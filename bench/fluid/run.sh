@@ -10,7 +10,10 @@
 #   BENCH_QUICK=1          a/4 and the 1e4 duct only, 1 run each (smoke test, ~1 min)
 #   BENCH_FLUID_2D         channel mesh sizes as divisors k of the aperture, h_fluid = a/k ("4 8 16 24")
 #   BENCH_REPS             runs per case (>= 3; medians), default 3 (the 5e5 duct: 1 run)
-#   BENCH_FLUID_PARTS      "2d 3d" (default), "2d" or "3d": run one part only
+#   BENCH_FLUID_PARTS      "2d 3d boxes" (default), or some of them: run those parts only; "boxes" is
+#                          boxes.py (issue 17: 3D hex boxes at 1e4 and 1e5 nodes, Stokes and Navier-Stokes,
+#                          fracfsi's linear-solver kinds against FEniCSx Q1-Q1 with MUMPS and iterative;
+#                          BENCH_BOXES, BENCH_BOXES_KINDS, BENCH_FLUID_MEM_GB: see its docstring)
 #   BENCH_FLUID_3D         duct sizes n (4n x n x n hexahedra) instead of "13 29 49"
 #   BENCH_FLUID_BIG=0      skip the 5e5-node duct
 #   BENCH_FLUID_TIMEOUT    seconds before a 3D run is killed and reported as unfinished (900)
@@ -26,4 +29,10 @@ done
 /usr/bin/python3 -c "import dolfinx, h5py, scipy" 2>/dev/null ||
   { echo "fluid: /usr/bin/python3 cannot import dolfinx/h5py/scipy (make bench-deps)" >&2; exit 1; }
 export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-exec /usr/bin/python3 "$(dirname "$0")/compare.py" "$BUILD" "$RESULTS"
+PARTS=" ${BENCH_FLUID_PARTS:-2d 3d boxes} "
+if [[ $PARTS == *" 2d "* || $PARTS == *" 3d "* ]]; then
+  /usr/bin/python3 "$(dirname "$0")/compare.py" "$BUILD" "$RESULTS"
+fi
+if [[ $PARTS == *" boxes "* ]]; then
+  /usr/bin/python3 "$(dirname "$0")/boxes.py" "$BUILD" "$RESULTS"
+fi
