@@ -106,9 +106,16 @@ class UmfpackSolver : public LinearSolver {
       throw SolverError(info_.method + ": symbolic analysis failed (" + status_text(st) + ")");
     }
     ++info_.symbolic_analyses;
-    // The predicted nonzeros of L and U (an upper bound under the symbolic's pivot order), at
-    // 8 bytes of value and 8 of index each, with a margin for the frontal work space.
-    const double nz = info_arr_[UMFPACK_LNZ_ESTIMATE] + info_arr_[UMFPACK_UNZ_ESTIMATE];
+    // The predicted nonzeros of L and U at 8 bytes of value and 8 of index each, with a margin for
+    // the frontal work space. The symmetric strategy (the stabilised fluid systems: a nonzero
+    // diagonal) pivots on the diagonal of the ordered A + A': its count without off-diagonal pivots,
+    // UMFPACK_SYMMETRIC_LUNZ, is the estimate (18^3 Stokes box: 34.0 M predicted, 27.5 M in the
+    // factors; the bound LNZ_ESTIMATE + UNZ_ESTIMATE says 143 M, 5x too many, and refused the
+    // 36^3 box at 77.6 GiB). Otherwise the bound under the symbolic's column order.
+    const bool symmetric = info_arr_[UMFPACK_STRATEGY_USED] == UMFPACK_STRATEGY_SYMMETRIC &&
+                           info_arr_[UMFPACK_SYMMETRIC_LUNZ] > 0;
+    const double nz = symmetric ? info_arr_[UMFPACK_SYMMETRIC_LUNZ]
+                                : info_arr_[UMFPACK_LNZ_ESTIMATE] + info_arr_[UMFPACK_UNZ_ESTIMATE];
     estimate_bytes_ = std::int64_t(1.25 * 16.0 * nz);
     info_.memory_estimate_bytes = estimate_bytes_;
   }

@@ -2,6 +2,7 @@
 // factorization (issue 17, the direct path).
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
 
 #include "base/error.hpp"
@@ -55,6 +56,19 @@ TEST(UmfpackSolver, SolvesAndReportsTheFactors) {
   EXPECT_EQ(i.method, "umfpack");
   EXPECT_GE(i.factor_nonzeros, A.nonZeros());  // L + U hold at least A's pattern
   EXPECT_GT(i.memory_estimate_bytes, 16 * i.factor_nonzeros / 2);
+}
+
+// The estimate covers the factors and is not the loose worst-case bound (which was 5x the factors
+// of the 18^3 fluid box and refused the 36^3 box at 77.6 GiB): the symmetric strategy's count.
+TEST(UmfpackSolver, MemoryEstimateCoversTheFactorsWithinAMargin) {
+  const SparseMatrix A = grid3d(12, 4);
+  auto s = make_solver("umfpack");
+  s->factorize(A);
+  const SolveInfo i = s->info();
+  const double ratio = double(i.memory_estimate_bytes) / (16.0 * double(i.factor_nonzeros));
+  std::printf("L+U %lld nonzeros, estimate %.2f x their 16 bytes each\n", static_cast<long long>(i.factor_nonzeros), ratio);
+  EXPECT_GE(ratio, 1.0);
+  EXPECT_LE(ratio, 2.0);
 }
 
 // Nested dissection (METIS) fills a 3D grid less than AMD; "auto" takes the better of the two.
