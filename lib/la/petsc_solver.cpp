@@ -41,11 +41,7 @@ bool partial_looks_spd(const SparseMatrix& A) {
 
 class PetscSolver : public LinearSolver {
  public:
-  PetscSolver(const SolverOptions& opt, bool fieldsplit) : opt_(opt), fieldsplit_(fieldsplit) {
-    if (fieldsplit_ && opt_.block_size < 2)
-      throw SolverError("fieldsplit: needs the velocity-pressure layout (block_size = d + 1, got " +
-                        std::to_string(opt_.block_size) + ")");
-  }
+  PetscSolver(const SolverOptions& opt, bool fieldsplit) : opt_(opt), fieldsplit_(fieldsplit) {}
   ~PetscSolver() override { destroy(); }
 
   bool supports_partial() const override { return true; }
@@ -336,7 +332,10 @@ class PetscSolver : public LinearSolver {
   // first matrix) and the preconditioner.
   void setup(const SparseMatrix& A, bool partial) {
     la_detail::Stopwatch sw;
-    la_detail::check_matrix(A, "petsc");
+    la_detail::check_matrix(A, fieldsplit_ ? "fieldsplit" : "petsc");
+    if (fieldsplit_ && (opt_.block_size < 2 || A.rows() % opt_.block_size != 0))
+      throw SolverError("fieldsplit: needs the velocity-pressure layout of block_size = d + 1 unknowns per node (" +
+                        std::to_string(A.rows()) + " rows, block_size " + std::to_string(opt_.block_size) + ")");
     petsc_initialize();
     layout(A.rows());
     const bool spd = !fieldsplit_ && !ksp_ && (partial ? partial_looks_spd(A) : la_detail::looks_spd(A));
