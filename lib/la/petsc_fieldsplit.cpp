@@ -9,6 +9,8 @@ std::vector<std::pair<std::string, std::string>> fieldsplit_default_options() {
           {"-fieldsplit_u_ksp_type", "preonly"},
           {"-fieldsplit_u_pc_type", "gamg"},
           {"-fieldsplit_u_pc_gamg_threshold", "0.02"},
+          {"-fieldsplit_u_mg_levels_ksp_type", "richardson"},
+          {"-fieldsplit_u_mg_levels_pc_type", "sor"},
           {"-fieldsplit_p_ksp_type", "preonly"},
           {"-fieldsplit_p_pc_type", "hypre"},
           {"-fieldsplit_p_pc_hypre_type", "boomeramg"},

@@ -3,7 +3,8 @@
 // PETSc PCFIELDSPLIT of type Schur with the upper block-triangular factorisation (Elman, Silvester
 // & Wathen 2014, sec. 9.1; PETSc 3.18 manual, "Solving Block Matrices"), the velocity block A_00 by
 // one GAMG V-cycle (smoothed aggregation of whole nodes, block size d: the d translations as near
-// null space; BoomerAMG, -fieldsplit_u_pc_type hypre, keeps the count flat but costs 1.4x the memory
+// null space; SOR smoothing, which is robust for the convective block where PETSc's default Chebyshev/Jacobi
+// is not (12 167-node box at Re 83: 32 against 57 iterations, Stokes 19 against 30); BoomerAMG, -fieldsplit_u_pc_type hypre, keeps the count flat but costs 1.4x the memory
 // and more time: docs/fluid.md), the Schur complement by one BoomerAMG V-cycle (hypre; GAMG there
 // needs 10x the iterations) on the user matrix S_p = C + M_p / (mu + rho tau_C)
 // (fluid/schur_preconditioner.hpp) supplied with PC_FIELDSPLIT_SCHUR_PRE_USER. Not PCLSC (it
