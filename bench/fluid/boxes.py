@@ -5,7 +5,8 @@ Stokes and Navier-Stokes, fracfsi's linear-solver kinds side by side with FEniCS
 
 usage: boxes.py BUILD RESULTS   (run.sh calls it for BENCH_FLUID_PARTS containing "boxes")
 Environment: BENCH_BOXES cell counts n ("22 46"), BENCH_REPS runs per case (median; 3),
-BENCH_BOXES_KINDS ("umfpack fieldsplit gmres-bilu0"), BENCH_FLUID_MEM_GB address-space limit of
+BENCH_BOXES_KINDS ("umfpack fieldsplit gmres-bilu0"), BENCH_BOXES_FLOWS ("stokes ns"),
+BENCH_BOXES_PEER (FEniCSx's solvers, "mumps iterative"), BENCH_FLUID_MEM_GB address-space limit of
 each run (14), BENCH_FLUID_TIMEOUT seconds (900). A case that cannot run is reported with its reason:
 MUMPS above 6e4 nodes (7.1 GB at 5e4 nodes, fill ~ n^(4/3): > 14 GB), UMFPACK's own estimate (exit 1).
 Writes RESULTS/fluid_boxes.csv and RESULTS/fluid_boxes.md.
@@ -30,6 +31,8 @@ os.makedirs(TMP, exist_ok=True)
 SIZES = [int(n) for n in os.environ.get("BENCH_BOXES", "22 46").split()]
 REPEAT = int(os.environ.get("BENCH_REPS", "3"))
 KINDS = os.environ.get("BENCH_BOXES_KINDS", "umfpack fieldsplit gmres-bilu0").split()
+FLOWS = os.environ.get("BENCH_BOXES_FLOWS", "stokes ns").split()
+PEER = os.environ.get("BENCH_BOXES_PEER", "mumps iterative").split()
 MEM = int(float(os.environ.get("BENCH_FLUID_MEM_GB", "14")) * 2 ** 30)
 TIMEOUT = float(os.environ.get("BENCH_FLUID_TIMEOUT", "900"))
 L, RHO, MU, DP = 1e-3, 1000.0, 1e-3, 1.0
@@ -105,10 +108,10 @@ fenicsx.warm = False
 have_dolfinx = subprocess.run(["/usr/bin/python3", "-c", "import dolfinx"], capture_output=True).returncode == 0
 rows = []
 for n in SIZES:
-    for flow in ("stokes", "ns"):
+    for flow in FLOWS:
         cases = [("fracfsi", k, lambda k=k: fracfsi(n, flow, k)) for k in KINDS]
         if have_dolfinx:
-            cases += [("FEniCSx", s, lambda s=s: fenicsx(n, flow, s)) for s in ("mumps", "iterative")]
+            cases += [("FEniCSx", s, lambda s=s: fenicsx(n, flow, s)) for s in PEER]
         for tool, kind, f in cases:
             try:
                 r = f()
