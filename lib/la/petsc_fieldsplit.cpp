@@ -7,10 +7,9 @@ namespace fracfsi::la_detail {
 std::vector<std::pair<std::string, std::string>> fieldsplit_default_options() {
   return {{"-pc_fieldsplit_schur_fact_type", "upper"},
           {"-fieldsplit_u_ksp_type", "preonly"},
-          {"-fieldsplit_u_pc_type", "gamg"},
-          {"-fieldsplit_u_pc_gamg_threshold", "0.02"},
-          {"-fieldsplit_u_mg_levels_ksp_type", "richardson"},
-          {"-fieldsplit_u_mg_levels_pc_type", "sor"},
+          {"-fieldsplit_u_pc_type", "hypre"},
+          {"-fieldsplit_u_pc_hypre_type", "boomeramg"},
+          {"-fieldsplit_u_pc_hypre_boomeramg_strong_threshold", "0.5"},
           {"-fieldsplit_p_ksp_type", "preonly"},
           {"-fieldsplit_p_pc_type", "hypre"},
           {"-fieldsplit_p_pc_hypre_type", "boomeramg"},
