@@ -53,11 +53,12 @@ class DirectOrIterative : public LinearSolver {
 std::string auto_iterative_kind() { return have_petsc_solver() ? "fieldsplit" : "gmres-bilu0"; }
 
 std::unique_ptr<LinearSolver> make_fluid_linear_solver(const std::string& kind, int dim, long num_nodes,
-                                                      const SolverOptions& opt, std::string* chosen) {
+                                                      const SolverOptions& opt, std::string* chosen, bool coupled) {
   std::string k = kind;
   if (k == "auto") {  // the measured table of docs/fluid.md, "Linear solvers"
-    const std::string iterative = auto_iterative_kind();
-    k = (dim == 2 || num_nodes <= kAutoIterativeNodeLimit) ? "umfpack" : iterative;
+    const std::string iterative = coupled ? "gmres-bilu0" : auto_iterative_kind();
+    const long limit = coupled ? kAutoCoupledIterativeNodeLimit : kAutoIterativeNodeLimit;
+    k = (dim == 2 || num_nodes <= limit) ? "umfpack" : iterative;
     if (k == "umfpack") {
       if (chosen) *chosen = k;
       return std::make_unique<DirectOrIterative>(make_solver(k, opt), [=] {

@@ -20,13 +20,17 @@ std::unique_ptr<LinearSolver> make_block_ilu_gmres(const SolverOptions& opt, int
 // kAutoIterativeNodeLimit nodes, auto_iterative_kind() above and also where the LU's predicted
 // memory exceeds the limit (base/memory_limit; the method then says why): the measured table of
 // docs/fluid.md, "Linear solvers" (3D Stokes boxes: UMFPACK 3.4 s at 6 859 nodes, 28 s at 12 167;
-// fieldsplit 4.1 s and 5-10 s; an augmented fsi coupling costs fieldsplit 1.4x the iterations and
-// does not change the choice). Otherwise "gmres-bilu0", "fieldsplit" (velocity-pressure blocks of
-// d + 1 interleaved unknowns; opt.schur_mass) or any la/ kind (an explicit "umfpack" that does not
-// fit throws FactorMemoryError: exit 1).
+// fieldsplit 4.1 s and 5-10 s). With a volume coupling (`coupled`: fsi rows whose pressure holds
+// only PSPG terms; the multiplier-coupled 35 502-node benchmark3d CI case did not finish in 11 min
+// with fieldsplit) the previous table: umfpack up to kAutoCoupledIterativeNodeLimit nodes,
+// gmres-bilu0 above. Otherwise "gmres-bilu0", "fieldsplit" (velocity-pressure blocks of d + 1
+// interleaved unknowns; opt.schur_mass) or any la/ kind (an explicit "umfpack" that does not fit
+// throws FactorMemoryError: exit 1).
 std::unique_ptr<LinearSolver> make_fluid_linear_solver(const std::string& kind, int dim, long num_nodes,
-                                                      const SolverOptions& opt, std::string* chosen = nullptr);
+                                                      const SolverOptions& opt, std::string* chosen = nullptr,
+                                                      bool coupled = false);
 constexpr long kAutoIterativeNodeLimit = 8000;
+constexpr long kAutoCoupledIterativeNodeLimit = 100000;
 // "fieldsplit" in a PETSc build, else "gmres-bilu0".
 std::string auto_iterative_kind();
 

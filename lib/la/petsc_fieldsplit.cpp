@@ -26,12 +26,26 @@ bool given(const std::string& name) {
 }
 }  // namespace
 
+// A split's hypre sub-options only while its PC is hypre (a command-line -fieldsplit_u_pc_type
+// gamg would leave them unused, and petsc_finalize names unused options as typos).
+static bool applies(const std::string& name) {
+  for (const char* split : {"-fieldsplit_u_", "-fieldsplit_p_"}) {
+    const std::string pre = split;
+    if (name.rfind(pre + "pc_hypre_", 0) != 0) continue;
+    char type[64] = "";
+    PetscBool set = PETSC_FALSE;
+    PetscOptionsGetString(nullptr, nullptr, (pre + "pc_type").c_str(), type, sizeof type, &set);
+    return !set || std::string(type) == "hypre";
+  }
+  return true;
+}
+
 std::string fieldsplit_options_text() {
   petsc_initialize();  // the command line's options database
   std::string s = "-ksp_type gmres -ksp_pc_side right -pc_type fieldsplit -pc_fieldsplit_type schur "
                   "-pc_fieldsplit_schur_precondition user";
   for (const auto& [k, v] : fieldsplit_default_options()) {
-    s += " " + k + " " + (given(k) ? std::string("(given)") : v);
+    if (applies(k)) s += " " + k + " " + (given(k) ? std::string("(given)") : v);
   }
   return s;
 }
@@ -39,7 +53,7 @@ std::string fieldsplit_options_text() {
 PetscErrorCode configure_fieldsplit(KSP ksp, PetscInt bs, Mat Sp, PetscInt restart, IS isu, IS isp) {
   PetscFunctionBeginUser;
   for (const auto& [k, v] : fieldsplit_default_options())
-    if (!given(k)) PetscCall(PetscOptionsSetValue(nullptr, k.c_str(), v.c_str()));
+    if (!given(k) && applies(k)) PetscCall(PetscOptionsSetValue(nullptr, k.c_str(), v.c_str()));
   PetscCall(KSPSetType(ksp, KSPGMRES));
   PetscCall(KSPGMRESSetRestart(ksp, restart));
   PetscCall(KSPSetPCSide(ksp, PC_RIGHT));

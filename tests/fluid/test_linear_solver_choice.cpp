@@ -78,6 +78,11 @@ TEST(FluidLinearSolverChoice, AutoChoosesByDimensionAndSize) {
   EXPECT_EQ(chosen, "umfpack");
   make_fluid_linear_solver("auto", 3, kAutoIterativeNodeLimit + 1, SolverOptions{}, &chosen);
   EXPECT_EQ(chosen.rfind(have_petsc_solver() ? "fieldsplit (PETSc -ksp_type gmres" : "gmres-bilu0", 0), 0u) << chosen;
+  // a volume coupling: the LU up to kAutoCoupledIterativeNodeLimit, gmres-bilu0 above
+  make_fluid_linear_solver("auto", 3, kAutoCoupledIterativeNodeLimit, SolverOptions{}, &chosen, true);
+  EXPECT_EQ(chosen, "umfpack");
+  make_fluid_linear_solver("auto", 3, kAutoCoupledIterativeNodeLimit + 1, SolverOptions{}, &chosen, true);
+  EXPECT_EQ(chosen, "gmres-bilu0");
 }
 
 // A 3D Stokes box above the limit: auto runs the iterative kind and agrees with UMFPACK.
