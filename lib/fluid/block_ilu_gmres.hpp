@@ -20,9 +20,11 @@ std::unique_ptr<LinearSolver> make_block_ilu_gmres(const SolverOptions& opt, int
 // kAutoIterativeNodeLimit nodes, auto_iterative_kind() above and also where the LU's predicted
 // memory exceeds the limit (base/memory_limit; the method then says why): the measured table of
 // docs/fluid.md, "Linear solvers" (3D Stokes boxes: UMFPACK 3.4 s at 6 859 nodes, 28 s at 12 167;
-// fieldsplit 4.1 s and 5-10 s). With a volume coupling (`coupled`: fsi rows whose pressure holds
-// only PSPG terms; the multiplier-coupled 35 502-node benchmark3d CI case did not finish in 11 min
-// with fieldsplit) the previous table: umfpack up to kAutoCoupledIterativeNodeLimit nodes,
+// fieldsplit 4.1 s and 5-10 s). With `coupled` — a volume coupling (fsi rows whose pressure
+// holds only PSPG terms: the multiplier-coupled 35 502-node benchmark3d CI case did not finish in
+// 11 min with fieldsplit) or simplex cells (fewer couplings per row, so the LU is cheap and the
+// AMG V-cycle is not: 96 iterations on the 28 653-node body-fitted benchmark3d channels) — the
+// previous table: umfpack up to kAutoCoupledIterativeNodeLimit nodes,
 // gmres-bilu0 above. Otherwise "gmres-bilu0", "fieldsplit" (velocity-pressure blocks of d + 1
 // interleaved unknowns; opt.schur_mass) or any la/ kind (an explicit "umfpack" that does not fit
 // throws FactorMemoryError: exit 1).

@@ -144,8 +144,8 @@ void FluidSolver::setup() {
     pattern_ = sparsity_pattern(mesh_.num_points(), c, local_sets_, &masters);
   }
   std::string chosen;  // the kind --linear-solver auto resolves to (and a check of the kind)
-  make_fluid_linear_solver(prm_.linear_solver, dim_, long(mesh_.num_points()), {}, &chosen,
-                           coupling_ && !coupling_->nodes.empty());
+  const bool coupled_or_simplex = (coupling_ && !coupling_->nodes.empty()) || is_simplex(mesh_.cell_block().type);
+  make_fluid_linear_solver(prm_.linear_solver, dim_, long(mesh_.num_points()), {}, &chosen, coupled_or_simplex);
   decide("linear solver", chosen + (prm_.linear_solver == "auto" ? " (auto: " + std::to_string(mesh_.num_points()) +
                                                                        " nodes, " + std::to_string(dim_) + "D)"
                                                                  : ""));
@@ -321,8 +321,8 @@ void FluidSolver::newton_loop(NonlinearReport& rep) {
   if (distributed_ && partition_.parts > 1) so.node_rank = partition_.node_part;
   so.schur_mass = [this] { return schur_pressure_mass(mesh_, prm_.density, prm_.viscosity, dt_); };
   std::string chosen;
-  auto solver = make_fluid_linear_solver(prm_.linear_solver, dim_, long(nn), so, &chosen,
-                                         coupling_ && !coupling_->nodes.empty());
+  const bool coupled_or_simplex = (coupling_ && !coupling_->nodes.empty()) || is_simplex(mesh_.cell_block().type);
+  auto solver = make_fluid_linear_solver(prm_.linear_solver, dim_, long(nn), so, &chosen, coupled_or_simplex);
   Vector R, Rt, xt;
   SparseMatrix J;
   la_detail::Stopwatch sw;
