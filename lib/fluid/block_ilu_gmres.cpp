@@ -5,6 +5,7 @@
 
 #include "base/error.hpp"
 #include "la/iterative_solvers.hpp"
+#include "la/petsc_solver.hpp"
 
 namespace fracfsi {
 
@@ -49,19 +50,25 @@ class DirectOrIterative : public LinearSolver {
 
 }  // namespace
 
+std::string auto_iterative_kind() { return have_petsc_solver() ? "fieldsplit" : "gmres-bilu0"; }
+
 std::unique_ptr<LinearSolver> make_fluid_linear_solver(const std::string& kind, int dim, long num_nodes,
-                                                      const SolverOptions& opt, std::string* chosen) {
+                                                      const SolverOptions& opt, std::string* chosen, bool coupled) {
   std::string k = kind;
-  if (k == "auto") {
-    k = (dim == 2 || num_nodes <= kAutoIterativeNodeLimit) ? "umfpack" : "gmres-bilu0";
-    if (chosen) *chosen = k;
-    if (k == "umfpack")
-      return std::make_unique<DirectOrIterative>(make_solver(k, opt),
-                                                 [opt, dim] { return make_block_ilu_gmres(opt, dim + 1); });
+  if (k == "auto") {  // the measured table of docs/fluid.md, "Linear solvers"
+    const std::string iterative = coupled ? "gmres-bilu0" : auto_iterative_kind();
+    const long limit = coupled ? kAutoCoupledIterativeNodeLimit : kAutoIterativeNodeLimit;
+    k = (dim == 2 || num_nodes <= limit) ? "umfpack" : iterative;
+    if (k == "umfpack") {
+      if (chosen) *chosen = k;
+      return std::make_unique<DirectOrIterative>(make_solver(k, opt), [=] {
+        return make_fluid_linear_solver(iterative, dim, num_nodes, opt);
+      });
+    }
   }
-  if (chosen) *chosen = k;
+  if (chosen) *chosen = k == "fieldsplit" ? k + " (PETSc " + fieldsplit_options() + ")" : k;
   if (k == "gmres-bilu0") return make_block_ilu_gmres(opt, dim + 1);
-  if (k == "petsc") {  // rows split by whole nodes, the (d+1) x (d+1) node blocks known to PETSc
+  if (k == "petsc" || k == "fieldsplit") {  // rows split by whole nodes, the (d+1) x (d+1) node blocks known to PETSc
     SolverOptions o = opt;
     o.block_size = dim + 1;
     return make_solver(k, o);

@@ -18,6 +18,7 @@
 #include "fluid/ghost_penalty.hpp"
 #include "fluid/nitsche.hpp"
 #include "fluid/ns_element.hpp"
+#include "fluid/schur_preconditioner.hpp"
 #include "la/solver_checks.hpp"
 #include "mesh/lookup.hpp"
 
@@ -58,7 +59,7 @@ void FluidSolver::setup() {
   ndofs_ = mesh_.num_points() * c;
   AssemblyOptions ao;
   ao.components = c;
-  distributed_ = prm_.linear_solver == "petsc";
+  distributed_ = prm_.linear_solver == "petsc" || prm_.linear_solver == "fieldsplit";
   if (distributed_) {
     partition_ = partition_mesh(mesh_, mpi_size());
     local_sets_ = part_cell_sets(mesh_, partition_.cell_part, mpi_rank());
@@ -178,7 +179,8 @@ void FluidSolver::setup() {
     pattern_ = sparsity_pattern(mesh_.num_points(), c, local_sets_, &masters);
   }
   std::string chosen;  // the kind --linear-solver auto resolves to (and a check of the kind)
-  make_fluid_linear_solver(prm_.linear_solver, dim_, long(mesh_.num_points()), {}, &chosen);
+  const bool coupled_or_simplex = (coupling_ && !coupling_->nodes.empty()) || is_simplex(mesh_.cell_block().type);
+  make_fluid_linear_solver(prm_.linear_solver, dim_, long(mesh_.num_points()), {}, &chosen, coupled_or_simplex);
   decide("linear solver", chosen + (prm_.linear_solver == "auto" ? " (auto: " + std::to_string(mesh_.num_points()) +
                                                                        " nodes, " + std::to_string(dim_) + "D)"
                                                                  : ""));
@@ -380,8 +382,10 @@ void FluidSolver::newton_loop(NonlinearReport& rep) {
   SolverOptions so;
   so.tolerance = prm_.linear_tolerance;
   if (distributed_ && partition_.parts > 1) so.node_rank = partition_.node_part;
+  so.schur_mass = [this] { return schur_pressure_mass(mesh_, prm_.density, prm_.viscosity, dt_); };
   std::string chosen;
-  auto solver = make_fluid_linear_solver(prm_.linear_solver, dim_, long(nn), so, &chosen);
+  const bool coupled_or_simplex = (coupling_ && !coupling_->nodes.empty()) || is_simplex(mesh_.cell_block().type);
+  auto solver = make_fluid_linear_solver(prm_.linear_solver, dim_, long(nn), so, &chosen, coupled_or_simplex);
   Vector R, Rt, xt;
   SparseMatrix J;
   la_detail::Stopwatch sw;

@@ -1,11 +1,13 @@
 #include "la/petsc_solver.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 
 #include "base/error.hpp"
 #include "base/format.hpp"
 #include "base/parallel.hpp"
+#include "la/petsc_fieldsplit.hpp"
 #include "la/solver_checks.hpp"
 
 #ifdef FRACFSI_HAVE_PETSC
@@ -39,7 +41,7 @@ bool partial_looks_spd(const SparseMatrix& A) {
 
 class PetscSolver : public LinearSolver {
  public:
-  explicit PetscSolver(const SolverOptions& opt) : opt_(opt) {}
+  PetscSolver(const SolverOptions& opt, bool fieldsplit) : opt_(opt), fieldsplit_(fieldsplit) {}
   ~PetscSolver() override { destroy(); }
 
   bool supports_partial() const override { return true; }
@@ -57,6 +59,8 @@ class PetscSolver : public LinearSolver {
     PetscScalar* pb;
     VecGetArray(b_, &pb);
     for (PetscInt i = 0; i < nloc_; ++i) pb[i] = b[old_of_local(i)];
+    if (!flip_.empty())
+      for (PetscInt i = 0; i < nloc_; ++i) pb[i] *= flip_[std::size_t(i)];
     VecRestoreArray(b_, &pb);
     check(KSPSolve(ksp_, b_, x_), "KSPSolve");
     KSPConvergedReason reason;
@@ -102,6 +106,7 @@ class PetscSolver : public LinearSolver {
   void layout(Eigen::Index n) {
     if (n == n_ && bs_ > 0) return;
     n_ = PetscInt(n);
+    nest_ = fieldsplit_ && mpi_size() == 1 && opt_.block_size > 1 && n % opt_.block_size == 0;
     bs_ = opt_.block_size > 1 && n % opt_.block_size == 0 ? opt_.block_size : 1;
     const int size = mpi_size(), rank = mpi_rank();
     const PetscInt nb = n_ / bs_;
@@ -134,16 +139,135 @@ class PetscSolver : public LinearSolver {
     destroy_matrix();
   }
   PetscInt new_of_old(Eigen::Index i) const {
+    if (nest_) {  // velocity of node k at k*d + c, its pressure after all velocities
+      const PetscInt k = PetscInt(i) / bs_, c = PetscInt(i) % bs_, d = bs_ - 1;
+      return c < d ? k * d + c : (n_ / bs_) * d + k;
+    }
     return permuted_ ? bs_ * perm_[std::size_t(i / bs_)] + PetscInt(i % bs_) : PetscInt(i);
   }
   Eigen::Index old_of_local(PetscInt i) const {
     const PetscInt g = rstart_ + i;
+    if (nest_) {
+      const PetscInt d = bs_ - 1, nu = (n_ / bs_) * d;
+      return Eigen::Index(g < nu ? (g / d) * bs_ + g % d : (g - nu) * bs_ + d);
+    }
     return permuted_ ? Eigen::Index(bs_ * iperm_[std::size_t(g / bs_)] + g % bs_) : Eigen::Index(g);
   }
   void create_matrix() {
     check(MatCreate(PETSC_COMM_WORLD, &M_), "MatCreate");
     check(MatSetSizes(M_, nloc_, nloc_, n_, n_), "MatSetSizes");
     check(MatSetType(M_, MATAIJ), "MatSetType");
+    check(MatSetBlockSize(M_, bs_), "MatSetBlockSize");
+  }
+  // fieldsplit on one rank: the four velocity/pressure blocks of A as CSR arrays that PETSc uses in
+  // place (MatCreateSeqAIJWithArrays), composed as a MATNEST, so that PCFIELDSPLIT takes the blocks
+  // without copying them; the PETSc numbering is new_of_old's (velocities, then pressures). A
+  // matrix of the pattern already held only overwrites the values.
+  void set_blocks_serial(const SparseMatrix& A) {
+    const PetscInt d = bs_ - 1, nb = n_ / bs_;
+    auto part = [&](Eigen::Index i) { return int(i % bs_ == d); };
+    auto local = [&](Eigen::Index i) { return part(i) ? PetscInt(i / bs_) : PetscInt(i / bs_) * d + PetscInt(i % bs_); };
+    const PetscInt rows[2] = {nb * d, nb};
+    std::array<std::vector<PetscInt>, 4> ia;
+    for (int b = 0; b < 4; ++b) ia[std::size_t(b)].assign(std::size_t(rows[b / 2]) + 1, 0);
+    for (int j = 0; j < A.outerSize(); ++j)
+      for (SparseMatrix::InnerIterator it(A, j); it; ++it)
+        ++ia[std::size_t(2 * part(it.row()) + part(j))][std::size_t(local(it.row())) + 1];
+    for (auto& v : ia)
+      for (std::size_t i = 0; i + 1 < v.size(); ++i) v[i + 1] += v[i];
+    bool same = M_ != nullptr;
+    for (int b = 0; b < 4 && same; ++b) same = ia[std::size_t(b)] == bia_[std::size_t(b)];
+    std::array<std::vector<PetscInt>, 4> next;
+    for (int b = 0; b < 4; ++b) next[std::size_t(b)].assign(ia[std::size_t(b)].begin(), ia[std::size_t(b)].end() - 1);
+    for (int j = 0; same && j < A.outerSize(); ++j)
+      for (SparseMatrix::InnerIterator it(A, j); same && it; ++it) {
+        const std::size_t b = std::size_t(2 * part(it.row()) + part(j));
+        same = bja_[b][std::size_t(next[b][std::size_t(local(it.row()))]++)] == local(j);
+      }
+    if (!same) {
+      if (M_) MatDestroy(&M_);
+      for (int b = 0; b < 4; ++b) {
+        bia_[std::size_t(b)] = std::move(ia[std::size_t(b)]);
+        bja_[std::size_t(b)].assign(std::size_t(bia_[std::size_t(b)].back()), 0);
+        bva_[std::size_t(b)].assign(std::size_t(bia_[std::size_t(b)].back()), 0.0);
+      }
+    }
+    for (int b = 0; b < 4; ++b) next[std::size_t(b)].assign(bia_[std::size_t(b)].begin(), bia_[std::size_t(b)].end() - 1);
+    for (int j = 0; j < A.outerSize(); ++j)
+      for (SparseMatrix::InnerIterator it(A, j); it; ++it) {
+        const std::size_t b = std::size_t(2 * part(it.row()) + part(j));
+        const std::size_t pos = std::size_t(next[b][std::size_t(local(it.row()))]++);
+        bja_[b][pos] = local(j), bva_[b][pos] = it.value();
+      }
+    // The pressure rows: negated where the diagonal is negative; pinned where only the diagonal is set.
+    for (PetscInt k = 0; k < nb; ++k) {
+      double diag = 0;
+      bool coupled = false;
+      for (int b : {2, 3})
+        for (PetscInt q = bia_[std::size_t(b)][std::size_t(k)]; q < bia_[std::size_t(b)][std::size_t(k) + 1]; ++q) {
+          if (b == 3 && bja_[3][std::size_t(q)] == k) diag = bva_[3][std::size_t(q)];
+          else coupled = coupled || bva_[std::size_t(b)][std::size_t(q)] != 0.0;
+        }
+      if (!coupled) pinned_[std::size_t(k)] = 1;
+      if (!(diag < 0)) continue;
+      flip_[std::size_t(nb * d + k)] = -1;
+      for (int b : {2, 3})
+        for (PetscInt q = bia_[std::size_t(b)][std::size_t(k)]; q < bia_[std::size_t(b)][std::size_t(k) + 1]; ++q)
+          bva_[std::size_t(b)][std::size_t(q)] = -bva_[std::size_t(b)][std::size_t(q)];
+    }
+    if (same) {  // new values under the blocks: new object states, the PC is set up again
+      for (int b = 0; b < 4; ++b) {
+        Mat blk;
+        PetscScalar* a;
+        check(MatNestGetSubMat(M_, b / 2, b % 2, &blk), "MatNestGetSubMat");
+        check(MatSeqAIJGetArray(blk, &a), "MatSeqAIJGetArray");
+        check(MatSeqAIJRestoreArray(blk, &a), "MatSeqAIJRestoreArray");
+      }
+      check(MatAssemblyBegin(M_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin (nest)");
+      check(MatAssemblyEnd(M_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd (nest)");
+      return;
+    }
+    Mat blk[4];
+    for (int b = 0; b < 4; ++b)
+      check(MatCreateSeqAIJWithArrays(PETSC_COMM_WORLD, rows[b / 2], rows[b % 2], bia_[std::size_t(b)].data(),
+                                      bja_[std::size_t(b)].data(), bva_[std::size_t(b)].data(), &blk[b]),
+            "MatCreateSeqAIJWithArrays (block)");
+    check(MatSetBlockSize(blk[0], d), "MatSetBlockSize (velocity block)");
+    check(MatCreateNest(PETSC_COMM_WORLD, 2, nullptr, 2, nullptr, blk, &M_), "MatCreateNest");
+    for (Mat& m : blk) MatDestroy(&m);  // the nest holds them
+  }
+  // One rank: A's CSR in arrays that the PETSc matrix uses in place (MatCreateSeqAIJWithArrays, no
+  // copy); a matrix of the pattern already held only overwrites the values.
+  void set_rows_serial(const SparseMatrix& A) {
+    std::vector<PetscInt> ia(std::size_t(n_) + 1, 0);
+    for (Eigen::Index k = 0; k < A.nonZeros(); ++k) ++ia[std::size_t(A.innerIndexPtr()[k]) + 1];
+    for (PetscInt i = 0; i < n_; ++i) ia[std::size_t(i) + 1] += ia[std::size_t(i)];
+    bool same = M_ && ia == ia_;
+    std::vector<PetscInt> next(ia.begin(), ia.end() - 1);
+    for (int j = 0; same && j < A.outerSize(); ++j)  // the same columns in each row
+      for (SparseMatrix::InnerIterator it(A, j); same && it; ++it) same = ja_[std::size_t(next[std::size_t(it.row())]++)] == j;
+    if (!same) {
+      if (M_) MatDestroy(&M_);  // a KSP holding it reads no values of it when it is replaced
+      ia_ = std::move(ia);
+      ja_.assign(std::size_t(ia_.back()), 0);
+      va_.assign(std::size_t(ia_.back()), 0.0);
+    }
+    next.assign(ia_.begin(), ia_.end() - 1);
+    for (int j = 0; j < A.outerSize(); ++j)
+      for (SparseMatrix::InnerIterator it(A, j); it; ++it) {
+        const std::size_t pos = std::size_t(next[std::size_t(it.row())]++);
+        ja_[pos] = j, va_[pos] = it.value();
+      }
+    if (fieldsplit_)
+      for (PetscInt i = bs_ - 1; i < n_; i += bs_) negate_pressure_row(i, ia_, ja_, va_);
+    if (same) {  // the values changed under the matrix: a new object state, so the PC is set up again
+      PetscScalar* a;
+      check(MatSeqAIJGetArray(M_, &a), "MatSeqAIJGetArray");
+      check(MatSeqAIJRestoreArray(M_, &a), "MatSeqAIJRestoreArray");
+      return;
+    }
+    check(MatCreateSeqAIJWithArrays(PETSC_COMM_WORLD, n_, n_, ia_.data(), ja_.data(), va_.data(), &M_),
+          "MatCreateSeqAIJWithArrays");
     check(MatSetBlockSize(M_, bs_), "MatSetBlockSize");
   }
   // This rank's rows (PETSc numbering) as sorted CSR, preallocated exactly: its own entries of them
@@ -180,6 +304,7 @@ class PetscSolver : public LinearSolver {
       for (std::size_t k = 0; k < rval.size(); ++k) rorder[fill[std::size_t(ridx[2 * k] - rstart_)]++] = k;
     }
     std::vector<PetscInt> ia(std::size_t(nloc_) + 1, 0), ja;
+    if (fieldsplit_) flip_.assign(std::size_t(nloc_), 1), pinned_.assign(std::size_t(nloc_ / bs_), 0);
     std::vector<PetscScalar> va;
     ja.reserve(std::size_t(double(R.nonZeros()) / std::max(1, size) * 1.1));
     va.reserve(ja.capacity());
@@ -195,6 +320,7 @@ class PetscSolver : public LinearSolver {
         else ja.push_back(row[k].first), va.push_back(row[k].second);
       }
       ia[std::size_t(i) + 1] = PetscInt(ja.size());
+      if (fieldsplit_ && (rstart_ + i) % bs_ == bs_ - 1) negate_pressure_row(i, ia, ja, va);
     }
     R = {};  // before PETSc's copy of the rows: one matrix fewer at the peak
     if (M_) MatDestroy(&M_);  // the vectors and the gather keep the layout
@@ -206,15 +332,46 @@ class PetscSolver : public LinearSolver {
   // first matrix) and the preconditioner.
   void setup(const SparseMatrix& A, bool partial) {
     la_detail::Stopwatch sw;
-    la_detail::check_matrix(A, "petsc");
+    la_detail::check_matrix(A, fieldsplit_ ? "fieldsplit" : "petsc");
+    if (fieldsplit_ && (opt_.block_size < 2 || A.rows() % opt_.block_size != 0))
+      throw SolverError("fieldsplit: needs the velocity-pressure layout of block_size = d + 1 unknowns per node (" +
+                        std::to_string(A.rows()) + " rows, block_size " + std::to_string(opt_.block_size) + ")");
     petsc_initialize();
     layout(A.rows());
-    const bool spd = !ksp_ && (partial ? partial_looks_spd(A) : la_detail::looks_spd(A));
-    set_rows(A, partial);
+    const bool spd = !fieldsplit_ && !ksp_ && (partial ? partial_looks_spd(A) : la_detail::looks_spd(A));
+    if (fieldsplit_) {  // the old S_p and KSP (with the AMG hierarchies) go before the new matrix comes
+      if (ksp_) KSPDestroy(&ksp_);
+      if (Sp_) MatDestroy(&Sp_);
+    }
+    if (mpi_size() == 1) {
+      if (fieldsplit_) flip_.assign(std::size_t(nloc_), 1), pinned_.assign(std::size_t(nloc_ / bs_), 0);
+      if (nest_) set_blocks_serial(A);
+      else set_rows_serial(A);
+    } else {
+      set_rows(A, partial);
+    }
+    if (!b_ && nest_) {  // plain vectors in the nest's numbering (MatMult_Nest takes their sub-vectors)
+      check(VecCreate(PETSC_COMM_WORLD, &x_), "VecCreate");
+      check(VecSetSizes(x_, nloc_, n_), "VecSetSizes");
+      check(VecSetType(x_, VECSTANDARD), "VecSetType");
+      check(VecDuplicate(x_, &b_), "VecDuplicate");
+      check(VecDuplicate(b_, &r_), "VecDuplicate");
+      check(VecScatterCreateToAll(x_, &gather_, &xall_), "VecScatterCreateToAll");
+    }
     if (!b_) {
       check(MatCreateVecs(M_, &x_, &b_), "MatCreateVecs");
       check(VecDuplicate(b_, &r_), "VecDuplicate");
       check(VecScatterCreateToAll(x_, &gather_, &xall_), "VecScatterCreateToAll");
+    }
+    if (fieldsplit_) {  // a new KSP for the new operator and S_p (the AMG hierarchies are rebuilt anyway)
+      build_schur_preconditioner();
+      check(KSPCreate(PETSC_COMM_WORLD, &ksp_), "KSPCreate");
+      check(KSPSetOperators(ksp_, M_, M_), "KSPSetOperators");
+      const PetscInt maxit = opt_.max_iterations > 0 ? opt_.max_iterations : 10000;
+      KSPSetTolerances(ksp_, opt_.tolerance, 1e-300, PETSC_DEFAULT, maxit);
+      IS is[2] = {nullptr, nullptr};
+      if (nest_) check(MatNestGetISs(M_, is, nullptr), "MatNestGetISs");
+      check(la_detail::configure_fieldsplit(ksp_, bs_, Sp_, opt_.gmres_restart, is[0], is[1]), "configuring PCFIELDSPLIT");
     }
     if (!ksp_) create_ksp(spd);
     check(KSPSetOperators(ksp_, M_, M_), "KSPSetOperators");
@@ -228,8 +385,67 @@ class PetscSolver : public LinearSolver {
     PCGetType(pc, &pt);
     const int size = mpi_size();
     info_ = SolveInfo{};
-    info_.method = std::string("petsc(") + kt + "+" + pt + (size > 1 ? ", " + std::to_string(size) + " ranks" : "") + ")";
+    info_.method = std::string(fieldsplit_ ? "fieldsplit(" : "petsc(") + kt + "+" + pt +
+                   (fieldsplit_ ? " schur" : "") + (size > 1 ? ", " + std::to_string(size) + " ranks" : "") + ")";
     info_.setup_seconds = sw.seconds();
+  }
+  // fieldsplit: the pressure row (local row i, entries ia[i] .. ia[i+1]) negated where its diagonal
+  // is negative (the continuity equation written as -div v - C p: the Schur complement is then
+  // SPD); a row holding only its diagonal (a pinned or constrained pressure) is recorded in pinned_.
+  void negate_pressure_row(PetscInt i, const std::vector<PetscInt>& ia, const std::vector<PetscInt>& ja,
+                           std::vector<PetscScalar>& va) {
+    const PetscInt g = rstart_ + i;
+    bool coupled = false;
+    double diag = 0;
+    for (PetscInt k = ia[std::size_t(i)]; k < ia[std::size_t(i) + 1]; ++k) {
+      if (ja[std::size_t(k)] == g) diag = va[std::size_t(k)];
+      else coupled = coupled || va[std::size_t(k)] != 0.0;
+    }
+    if (!coupled) pinned_[std::size_t(i / bs_)] = 1;
+    if (!(diag < 0)) return;
+    flip_[std::size_t(i)] = -1;
+    for (PetscInt k = ia[std::size_t(i)]; k < ia[std::size_t(i) + 1]; ++k) va[std::size_t(k)] = -va[std::size_t(k)];
+  }
+  // S_p = A_11 (the PSPG block C, made positive by negate_pressure_row) + the nodal schur_mass on the unpinned pressure nodes,
+  // in the layout of the pressure rows (PETSc node numbering).
+  void build_schur_preconditioner() {
+    if (Sp_) MatDestroy(&Sp_);
+    if (nest_) {  // a copy of the pressure block (the nest's own is the operator's)
+      Mat A11;
+      check(MatNestGetSubMat(M_, 1, 1, &A11), "MatNestGetSubMat");
+      check(MatDuplicate(A11, MAT_COPY_VALUES, &Sp_), "MatDuplicate (A_11)");
+    } else {
+      IS isp;
+      check(ISCreateStride(PETSC_COMM_WORLD, nloc_ / bs_, rstart_ + bs_ - 1, bs_, &isp), "ISCreateStride");
+      check(MatCreateSubMatrix(M_, isp, isp, MAT_INITIAL_MATRIX, &Sp_), "MatCreateSubMatrix (A_11)");
+      ISDestroy(&isp);
+    }
+    if (!opt_.schur_mass) return;
+    const PetscInt nb = n_ / bs_, first = rstart_ / bs_;
+    if (mass_.rows() == 0) {
+      mass_ = opt_.schur_mass();
+      if (mass_.rows() != nb || mass_.cols() != nb)
+        throw SolverError("fieldsplit: the Schur mass matrix has " + std::to_string(mass_.rows()) + " rows for " +
+                          std::to_string(nb) + " nodes");
+    }
+    std::vector<double> pinned(std::size_t(nb), 0.0);  // by PETSc node, every rank
+    for (std::size_t k = 0; k < pinned_.size(); ++k) pinned[std::size_t(first) + k] = pinned_[k];
+    if (mpi_size() > 1) mpi_sum(pinned.data(), pinned.size());
+    std::vector<PetscInt> cols;
+    std::vector<PetscScalar> vals;
+    for (PetscInt r = 0; r < nloc_ / bs_; ++r) {
+      const PetscInt g = first + r;
+      if (pinned[std::size_t(g)] != 0) continue;
+      const Eigen::Index k = permuted_ ? Eigen::Index(iperm_[std::size_t(g)]) : Eigen::Index(g);
+      cols.clear(), vals.clear();
+      for (SparseMatrix::InnerIterator it(mass_, k); it; ++it) {  // symmetric: column k = row k
+        const PetscInt c = permuted_ ? perm_[std::size_t(it.row())] : PetscInt(it.row());
+        if (pinned[std::size_t(c)] == 0) cols.push_back(c), vals.push_back(it.value());
+      }
+      check(MatSetValues(Sp_, 1, &g, PetscInt(cols.size()), cols.data(), vals.data(), ADD_VALUES), "MatSetValues (S_p)");
+    }
+    check(MatAssemblyBegin(Sp_, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin (S_p)");
+    check(MatAssemblyEnd(Sp_, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd (S_p)");
   }
   // ILU(0) of the block-Jacobi blocks: PETSc's zero-pivot test is absolute (2.2e-14), and the PSPG
   // pressure rows of the fluid inside a solid are about 1e-14 in SI units (DIVERGED_PC_FAILED on the
@@ -279,13 +495,26 @@ class PetscSolver : public LinearSolver {
     if (b_) VecDestroy(&b_);
     if (r_) VecDestroy(&r_);
     if (M_) MatDestroy(&M_);
+    if (Sp_) MatDestroy(&Sp_);
+    ia_ = {}, ja_ = {}, va_ = {};
+    for (int b = 0; b < 4; ++b) bia_[std::size_t(b)] = {}, bja_[std::size_t(b)] = {}, bva_[std::size_t(b)] = {};
   }
   void destroy() {
-    destroy_matrix();
     if (ksp_ && petsc_initialized()) KSPDestroy(&ksp_);
+    destroy_matrix();
   }
 
   SolverOptions opt_;
+  bool fieldsplit_ = false;
+  std::vector<PetscScalar> flip_;  // fieldsplit: the sign each local row was given (-1: a negated pressure row)
+  std::vector<char> pinned_;       // fieldsplit: local nodes whose pressure row holds only its diagonal
+  SparseMatrix mass_;              // fieldsplit: opt_.schur_mass(), nodal numbering
+  Mat Sp_ = nullptr;               // fieldsplit: the Schur complement's preconditioning matrix
+  std::vector<PetscInt> ia_, ja_;  // one rank: the CSR arrays M_ uses in place
+  std::vector<PetscScalar> va_;
+  bool nest_ = false;  // fieldsplit on one rank: M_ is a MATNEST of the CSR blocks below
+  std::array<std::vector<PetscInt>, 4> bia_, bja_;  // blocks uu, up, pu, pp
+  std::array<std::vector<PetscScalar>, 4> bva_;
   Mat M_ = nullptr;
   Vec x_ = nullptr, b_ = nullptr, r_ = nullptr, xall_ = nullptr;
   VecScatter gather_ = nullptr;
@@ -299,13 +528,23 @@ class PetscSolver : public LinearSolver {
 }  // namespace
 
 bool have_petsc_solver() { return true; }
-std::unique_ptr<LinearSolver> make_petsc_solver(const SolverOptions& opt) { return std::make_unique<PetscSolver>(opt); }
+std::unique_ptr<LinearSolver> make_petsc_solver(const SolverOptions& opt) {
+  return std::make_unique<PetscSolver>(opt, false);
+}
+std::unique_ptr<LinearSolver> make_petsc_fieldsplit_solver(const SolverOptions& opt) {
+  return std::make_unique<PetscSolver>(opt, true);
+}
+std::string fieldsplit_options() { return la_detail::fieldsplit_options_text(); }
 
 #else
 
 bool have_petsc_solver() { return false; }
 std::unique_ptr<LinearSolver> make_petsc_solver(const SolverOptions&) {
   throw SolverError("solver kind 'petsc': this fracfsi was built without PETSc (cmake -DFRACFSI_WITH_PETSC=ON)");
+}
+std::string fieldsplit_options() { return ""; }
+std::unique_ptr<LinearSolver> make_petsc_fieldsplit_solver(const SolverOptions&) {
+  throw SolverError("solver kind 'fieldsplit': this fracfsi was built without PETSc (cmake -DFRACFSI_WITH_PETSC=ON)");
 }
 
 #endif
