@@ -7,7 +7,8 @@
 #   solid.h5 + channels.h5   surf2solid --scene $(SCENE) --fluid-mesh   (solid; body-fitted channels)
 #   coarse.h5                box-mesh, the fluid box
 #   fluid.h5                 refine-by-indicator coarse.h5 solid.h5     (refined where the solid is not)
-#   transfer.h5              assemble-transfer solid.h5 fluid.h5        (T_fsi, indicator T.1)
+#   transfer.h5              assemble-transfer solid.h5 fluid.h5        (T_fsi, indicator T.1;
+#                            not made with COUPLING=cut)
 #   fd.h5                    solve-fluid fluid.h5 --solid ... (FD run: rigid solid at rest)
 #   bf.h5                    solve-fluid channels.h5 (body-fitted run)
 #   fd_on_channels.h5        assemble-transfer fd.h5 channels.h5 --field velocity --multiplier l2
@@ -35,8 +36,13 @@ P_OUT ?= 0
 # Selective refinement of the fluid box (docs/refinement.md).
 REFINE_THRESHOLD ?= 0.99
 INDICATOR        ?= coverage
-# Fictitious-domain coupling (docs/fluid.md): multiplier = exact v = 0 on the indicated nodes.
+# Fictitious-domain coupling (docs/fluid.md): multiplier = exact v = 0 on the indicated nodes;
+# cut = the fluid on the exact fluid part of the cut cells, Nitsche walls, ghost penalty (no
+# transfer.h5: solve-fluid cuts the cells itself; the volume-coupling variables below are unused).
 COUPLING            ?= multiplier
+# COUPLING=cut: solve-fluid's --nitsche-penalty and --ghost-penalty GU[,GP]; empty = its defaults.
+NITSCHE_PENALTY     ?=
+GHOST_PENALTY       ?=
 # reaction: tau_M inside the solid with the penalty's reaction, no PSPG mass flux through the solid
 SOLID_STABILIZATION ?= reaction
 PENALTY             ?= 1e-4
@@ -50,8 +56,22 @@ SCENE_OPTS = --scene $(SCENE) --size $(SIZE_ARG) --aperture $(APERTURE) --inters
 FLUID_EXTRA ?=
 FLUID_OPTS = --density $(DENSITY) --viscosity $(VISCOSITY) --linear-solver $(LINEAR_SOLVER) \
              $(foreach p,$(FLUX_PLANES),--flux-plane $(p)) $(FLUID_EXTRA)
-FD_OPTS    = --coupling $(COUPLING) --solid-stabilization $(SOLID_STABILIZATION) --relative-penalty $(PENALTY) --coupling-threshold $(COUPLING_THRESHOLD) \
-             --pressure left=$(P_IN) --pressure right=$(P_OUT) --no-slip $(FD_NO_SLIP)
+ifeq ($(COUPLING),cut)
+FD_COUPLING_OPTS = --coupling cut $(if $(NITSCHE_PENALTY),--nitsche-penalty $(NITSCHE_PENALTY)) \
+                   $(if $(GHOST_PENALTY),--ghost-penalty $(GHOST_PENALTY))
+FD_TRANSFER      =
+FD_TRANSFER_OPT  =
+conv_transfer    =
+NOTES_COUPLING   = nitsche_penalty=$(or $(NITSCHE_PENALTY),default) ghost_penalty=$(or $(GHOST_PENALTY),default)
+else
+FD_COUPLING_OPTS = --coupling $(COUPLING) --solid-stabilization $(SOLID_STABILIZATION) --relative-penalty $(PENALTY) \
+                   --coupling-threshold $(COUPLING_THRESHOLD)
+FD_TRANSFER      = $(OUT)/transfer.h5
+FD_TRANSFER_OPT  = --transfer $(OUT)/transfer.h5
+conv_transfer    = $(OUT)/conv/$(1)/transfer.h5
+NOTES_COUPLING   = solid_stabilization=$(SOLID_STABILIZATION) penalty=$(PENALTY) coupling_threshold=$(COUPLING_THRESHOLD)
+endif
+FD_OPTS    = $(FD_COUPLING_OPTS) --pressure left=$(P_IN) --pressure right=$(P_OUT) --no-slip $(FD_NO_SLIP)
 BF_OPTS    = --pressure inlet=$(P_IN) --pressure outlet=$(P_OUT) --no-slip $(BF_NO_SLIP)
 
 CONV_FILES = $(foreach r,$(CONV_RUNS),$(OUT)/conv/$(r)/fd.h5)
@@ -82,8 +102,8 @@ $(OUT)/transfer.h5: $(OUT)/solid.h5 $(OUT)/fluid.h5
 
 # FD run: the rigid solid at rest (zero velocity on the overlap), pressure drop left -> right,
 # no-slip on the lateral box sides.
-$(OUT)/fd.h5: $(OUT)/fluid.h5 $(OUT)/solid.h5 $(OUT)/transfer.h5
-	$(MPIRUN) $(BIN)/solve-fluid $(OUT)/fluid.h5 --solid $(OUT)/solid.h5 --transfer $(OUT)/transfer.h5 \
+$(OUT)/fd.h5: $(OUT)/fluid.h5 $(OUT)/solid.h5 $(FD_TRANSFER)
+	$(MPIRUN) $(BIN)/solve-fluid $(OUT)/fluid.h5 --solid $(OUT)/solid.h5 $(FD_TRANSFER_OPT) \
 	  $(FD_OPTS) $(FLUID_OPTS) $(QUIET) -o $@
 
 # Body-fitted run on the channels alone, same pressures, no-slip walls.
@@ -118,15 +138,15 @@ $(OUT)/conv/%/fluid.h5: $(OUT)/conv/%/coarse.h5 $(OUT)/solid.h5
 	  --indicator $(INDICATOR) $(QUIET) -o $@
 $(OUT)/conv/%/transfer.h5: $(OUT)/solid.h5 $(OUT)/conv/%/fluid.h5
 	$(MPIRUN) $(BIN)/assemble-transfer $^ $(QUIET) -o $@
-$(OUT)/conv/%/fd.h5: $(OUT)/conv/%/fluid.h5 $(OUT)/solid.h5 $(OUT)/conv/%/transfer.h5
-	$(MPIRUN) $(BIN)/solve-fluid $< --solid $(OUT)/solid.h5 --transfer $(OUT)/conv/$*/transfer.h5 \
+$(OUT)/conv/%/fd.h5: $(OUT)/conv/%/fluid.h5 $(OUT)/solid.h5 $(call conv_transfer,%)
+	$(MPIRUN) $(BIN)/solve-fluid $< --solid $(OUT)/solid.h5 $(if $(FD_TRANSFER),--transfer $(OUT)/conv/$*/transfer.h5) \
 	  $(FD_OPTS) $(FLUID_OPTS) $(QUIET) -o $@
 .PRECIOUS: $(OUT)/conv/%/coarse.h5 $(OUT)/conv/%/fluid.h5 $(OUT)/conv/%/transfer.h5 $(OUT)/conv/%/fd.h5
 
 $(OUT)/summary.json: $(SRC)/scripts/compare_benchmark.py $(OUT)/solid.h5 $(OUT)/channels.h5 $(OUT)/fluid.h5 \
-                     $(OUT)/transfer.h5 $(OUT)/fd.h5 $(OUT)/bf.h5 $(OUT)/fd_on_channels.h5 $(BF_COARSE) $(CONV_FILES)
+                     $(FD_TRANSFER) $(OUT)/fd.h5 $(OUT)/bf.h5 $(OUT)/fd_on_channels.h5 $(BF_COARSE) $(CONV_FILES)
 	$(PYTHON) $(SRC)/scripts/compare_benchmark.py --scene $(SCENE) --dir $(OUT) --size $(SIZE) \
-	  --notes "coupling=$(COUPLING) solid_stabilization=$(SOLID_STABILIZATION) penalty=$(PENALTY) coupling_threshold=$(COUPLING_THRESHOLD) refine_threshold=$(REFINE_THRESHOLD) coarse=$(COARSE_CELLS) levels=$(LEVELS) h_fluid=$(H_FLUID) rho=$(DENSITY) mu=$(VISCOSITY) p_in=$(P_IN) p_out=$(P_OUT)" \
+	  --notes "coupling=$(COUPLING) $(NOTES_COUPLING) refine_threshold=$(REFINE_THRESHOLD) coarse=$(COARSE_CELLS) levels=$(LEVELS) h_fluid=$(H_FLUID) rho=$(DENSITY) mu=$(VISCOSITY) p_in=$(P_IN) p_out=$(P_OUT)" \
 	  $(foreach f,$(CONV_FILES),--conv $(f)) -o $@
 
 $(OUT)/figures.stamp: $(SRC)/scripts/plot_benchmark.py $(OUT)/summary.json
