@@ -186,6 +186,30 @@ def section_profile(fd, ufd, bf, ubf, point, normal, half_width, dim, width=None
     return q, s, a, b
 
 
+def section_flow_rate(fd, ufd, bf, point, normal, dim, width=None, half=None, n=4001, ny=81):
+    """The FD flow rate through the part of a cross-section inside the channel mesh (the exact
+    channel): midpoint rule on n samples across (|s| < half) times ny across the width in 3D, the
+    samples outside the body-fitted mesh dropped. With COUPLING=cut the FD field's Q1 extension
+    into the solid part of the cut cells is not zero, so solve-fluid's infinite-plane flow rate
+    (which integrates it too) is not the channel's."""
+    if dim == 2:
+        t = np.array([-normal[1], normal[0]])
+        s = (np.arange(n) + 0.5) / n * 2 * half - half
+        q = point[None, :] + s[:, None] * t[None, :]
+        w = np.full(n, 2 * half / n)
+    else:
+        t = np.array([-normal[2], 0.0, normal[0]])
+        s = (np.arange(n) + 0.5) / n * 2 * half - half
+        y = (np.arange(ny) + 0.5) / ny * width
+        S, Y = np.meshgrid(s, y, indexing="ij")
+        q = point[None, :] + S.reshape(-1)[:, None] * t[None, :]
+        q[:, 1] = Y.reshape(-1)
+        w = np.full(len(q), 2 * half / n * width / ny)
+    inside = bf.locate(q)[0] >= 0
+    vn = np.nan_to_num(fd.evaluate(ufd, q[inside]) @ normal)
+    return float(np.sum(w[inside] * vn))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[1])
     ap.add_argument("--scene", required=True)
@@ -250,6 +274,17 @@ def main():
             v["bf_extrapolated"] = v["bf"] + (v["bf"] - c) / 3.0
             v["rel_diff_bf_coarse_vs_bf"] = rel(c, v["bf"])
             v["rel_diff_vs_extrapolated"] = rel(v["fd"], v["bf_extrapolated"])
+    # The FD flow rate of each cross-section restricted to the channel (section_flow_rate).
+    width_3d = float(scene.get("width", 0)) if dim == 3 else None
+    for name, (pt, n) in planes.items():
+        c = pt.copy()
+        if name == "main":  # the section's point on the main channel's centre line
+            c[dim - 1] = float(scene["height"]) / 2
+        v = flow[name]
+        v["fd_in_channel"] = section_flow_rate(fd_mesh, ufd, bf_mesh, c, n, dim, width_3d, 0.75 * aperture)
+        v["rel_diff_in_channel"] = rel(v["fd_in_channel"], v["bf"])
+        if "bf_extrapolated" in v:
+            v["rel_diff_in_channel_vs_extrapolated"] = rel(v["fd_in_channel"], v["bf_extrapolated"])
     max_rel = max(abs(v["rel_diff"]) for k, v in flow.items() if isinstance(v, dict))
 
     # Relative L2 difference in the channels (body-fitted mesh and its mass matrix).
@@ -319,6 +354,9 @@ def main():
         "max_abs_flow_rate_rel_diff_vs_extrapolated": max(
             [abs(v["rel_diff_vs_extrapolated"]) for v in flow.values() if isinstance(v, dict)
              and "rel_diff_vs_extrapolated" in v] or [float("nan")]),
+        "max_abs_flow_rate_rel_diff_in_channel_vs_extrapolated": max(
+            [abs(v.get("rel_diff_in_channel_vs_extrapolated", v.get("rel_diff_vs_extrapolated")))
+             for v in flow.values() if isinstance(v, dict) and "rel_diff_vs_extrapolated" in v] or [float("nan")]),
         "velocity_l2": {"rel_diff_projected": l2_diff / l2_bf, "rel_diff_interpolated": l2_int / l2_bf,
                         "norm_bf": l2_bf, "units": "m/s m^(d/2)",
                         "meaning": "||P u_FD - u_BF||_M / ||u_BF||_M over the channel mesh, P the L2 projection "
