@@ -2,6 +2,9 @@
 (data/meshes/contact/patch2d.geo, gmsh) immersed in a box of Q1 cells refined where they are not
 (refine-by-indicator), T_fsi (assemble-transfer), solve-fluid with the pressure drop DP left -> right.
 Error: the flow rate through x = L/2 against the cubic law Q = a^3 DP / (12 mu L) per unit width.
+With coupling cut (solve-fluid --coupling cut: no transfer) the flow rate is the outlet's, taken on
+the fluid part of the boundary facets (the plane x = L/2 would also integrate the Q1 extension of
+the velocity into the rock part of the cut cells).
 
 Two geometries on 0.2 mm coarse cells: `aligned` (walls y = 0.8, 1.2 mm on grid lines of every level)
 and `offgrid` (walls y = 0.83, 1.17 mm, a = 0.34 mm: between grid lines at every level, where the FD
@@ -22,8 +25,10 @@ BASE = {"geometry": "aligned", "levels": "3", "coupling": "multiplier", "penalty
 
 def sweep(quick=False):
     if quick:
-        return [{"levels": "2"}, {"levels": "3"}, {"geometry": "offgrid", "levels": "3"}]
-    s = [{"geometry": g, "levels": str(l)} for g in GEOMETRY for l in range(1, 6)]
+        return [{"levels": "2"}, {"levels": "3"}, {"geometry": "offgrid", "levels": "3"},
+                {"levels": "2", "coupling": "cut"}, {"geometry": "offgrid", "levels": "3", "coupling": "cut"}]
+    s = [{"geometry": g, "levels": str(l), **c} for g in GEOMETRY for l in range(1, 6)
+         for c in ({}, {"coupling": "cut"})]
     for g in GEOMETRY:
         one = [{"coupling": "penalty", "penalty": e} for e in ("1e-2", "1e-4", "1e-8")]
         one += [{"coupling": "augmented", "solid_stabilization": "fluid"}]
@@ -67,28 +72,32 @@ def run(bin_dir, out, cfg):
     if not os.path.exists(fluid) and not tool([b("refine-by-indicator"), "--quiet", coarse, plates, "--levels", cfg["levels"],
                                                "--indicator-threshold", "0.99", "-o", fluid]):
         return None
-    if not os.path.exists(transfer) and not tool([b("assemble-transfer"), "--quiet", plates, fluid, "-o", transfer]):
+    cut = cfg["coupling"] == "cut"
+    if not cut and not os.path.exists(transfer) and not tool(
+            [b("assemble-transfer"), "--quiet", plates, fluid, "-o", transfer]):
         return None
     res = os.path.join(d, "fd_%s.h5" % tag({k: v for k, v in cfg.items() if k != "geometry"}))
+    coupling = ["--coupling", "cut"] if cut else [
+        "--transfer", transfer, "--coupling", cfg["coupling"], "--penalty", cfg["penalty"],
+        "--indicator-threshold", cfg["threshold"], "--solid-stabilization", cfg["solid_stabilization"]]
     if not os.path.exists(res) and not tool(
-            [b("solve-fluid"), "--quiet", fluid, "--solid", plates, "--transfer", transfer, "-o", res,
+            [b("solve-fluid"), "--quiet", fluid, "--solid", plates, "-o", res, *coupling,
              "--density", RHO, "--viscosity", MU, "--pressure", "left=%g" % DP, "--pressure", "right=0",
-             "--no-slip", "top,bottom", "--flux-plane", "mid=%g,%g,1,0" % (L / 2, H / 2),
-             "--coupling", cfg["coupling"], "--penalty", cfg["penalty"], "--indicator-threshold", cfg["threshold"],
-             "--solid-stabilization", cfg["solid_stabilization"], "--quadrature-order", cfg["quadrature"],
+             "--no-slip", "top,bottom", "--flux-plane", "mid=%g,%g,1,0" % (L / 2, H / 2), "--quadrature-order", cfg["quadrature"],
              "--flow", cfg["flow"], "--tolerance", cfg["tolerance"], "--linear-solver", cfg["linear_solver"],
              "--linear-tolerance", cfg["linear_tolerance"]]):
         return None
     a = GEOMETRY[cfg["geometry"]][1]
     exact = a ** 3 * DP / (12 * MU * L)
     with h5py.File(res, "r") as f:
-        q = float(f["results/flow_rate/mid"][0])
+        q = float(f["results/flow_rate/" + ("right" if cut else "mid")][0])
         nodes = int(f["mesh/points"].shape[0])
-    wall, mib = cost([fluid, transfer, res])
+    wall, mib = cost([fluid, res] if cut else [fluid, transfer, res])
     knobs = dict(cfg)
     knobs["cells_across"] = "%.1f" % (a / (COARSE / 2 ** int(cfg["levels"])))
     knobs["q_rel_diff"] = "%+.4g" % (q / exact - 1)
-    return row("channel-" + cfg["geometry"], label(cfg, {**BASE, "geometry": cfg["geometry"]}), knobs, abs(q / exact - 1), "|Q/Q_cubic - 1| at x = L/2", wall, mib, nodes)
+    return row("channel-" + cfg["geometry"], label(cfg, {**BASE, "geometry": cfg["geometry"]}), knobs, abs(q / exact - 1),
+               "|Q/Q_cubic - 1| at x = L/2 (cut: at the outlet)", wall, mib, nodes)
 
 
 def rows(bin_dir, out, quick=False):
