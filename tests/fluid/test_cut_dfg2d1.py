@@ -32,24 +32,25 @@ def coefficients(cells_per_diameter):
     return f[0] / scale, f[1] / scale
 
 
+def check_coefficients(cells_per_diameter, lift):
+    """c_D within 1 % of the reference, and with lift=True c_L within 10 %."""
+    cd, cl = coefficients(cells_per_diameter)
+    ref = REF["reference"]
+    print(f"D/h = {cells_per_diameter}: c_D = {cd:.6f} ({100 * (cd / ref['c_D'] - 1):+.3f} %), "
+          f"c_L = {cl:.6f} ({100 * (cl / ref['c_L'] - 1):+.2f} %)")
+    check(abs(cd / ref["c_D"] - 1) < 0.01, f"c_D {cd:.6f} within 1 % of {ref['c_D']}")
+    if lift:
+        check(abs(cl / ref["c_L"] - 1) < 0.10, f"c_L {cl:.6f} within 10 % of {ref['c_L']}")
+    finish()
+
+
 class CutDfg2d1(unittest.TestCase):
     def test_drag_at_20_cells_per_diameter(self):
-        cd, cl = coefficients(20)
-        ref = REF["reference"]
-        print(f"D/h = 20: c_D = {cd:.6f} ({100 * (cd / ref['c_D'] - 1):+.3f} %), "
-              f"c_L = {cl:.6f} ({100 * (cl / ref['c_L'] - 1):+.2f} %)")
-        check(abs(cd / ref["c_D"] - 1) < 0.01, f"c_D {cd:.6f} within 1 % of {ref['c_D']}")
-        finish()
+        check_coefficients(20, lift=False)
 
     @unittest.skipUnless(os.environ.get("FRACFSI_DFG_FINE") == "1", "opt-in: FRACFSI_DFG_FINE=1 (D/h = 40, ~3 min)")
     def test_lift_at_40_cells_per_diameter(self):
-        cd, cl = coefficients(40)
-        ref = REF["reference"]
-        print(f"D/h = 40: c_D = {cd:.6f} ({100 * (cd / ref['c_D'] - 1):+.3f} %), "
-              f"c_L = {cl:.6f} ({100 * (cl / ref['c_L'] - 1):+.2f} %)")
-        check(abs(cd / ref["c_D"] - 1) < 0.01, f"c_D {cd:.6f} within 1 % of {ref['c_D']}")
-        check(abs(cl / ref["c_L"] - 1) < 0.10, f"c_L {cl:.6f} within 10 % of {ref['c_L']}")
-        finish()
+        check_coefficients(40, lift=True)
 
 
 if __name__ == "__main__":
