@@ -6,9 +6,11 @@
   D/h = 40: c_L within 10 % (and c_D within 1 %), opt-in: FRACFSI_DFG_FINE=1 (~3 min, 1.6 GiB)."""
 import json
 import os
+import sys
 import unittest
 
-from fracfsi_test import SRC, check, datasets, finish, main, run, scratch
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from fracfsi_test import SRC, check, datasets, finish, main, run, scratch  # noqa: E402
 
 REF = json.load(open(os.path.join(SRC, "data", "reference", "dfg2d1.json")))
 CYLINDER = os.path.join(SRC, "data", "meshes", "dfg_cylinder.msh")
