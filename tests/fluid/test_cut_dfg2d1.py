@@ -2,8 +2,9 @@
 256-gon disc (data/meshes/dfg_cylinder.geo) in a structured quad box; drag and lift coefficients from
 /results/force against data/reference/dfg2d1.json (issue 18, acceptance 3; docs/fluid.md "DFG").
 
-  D/h = 20: c_D within 1 % of the reference (always run, ~15 s).
-  D/h = 40: c_L within 10 % (and c_D within 1 %), opt-in: FRACFSI_DFG_FINE=1 (~3 min, 1.6 GiB)."""
+  D/h = 20: c_D within 1 % of the reference (always run, 9 s CPU).
+  D/h = 40: c_L within 10 % (and c_D within 1 %), opt-in: FRACFSI_DFG_FINE=1 (145 365 nodes; not
+  finished after 12 min of CPU on the loaded machine, docs/fluid.md "DFG")."""
 import json
 import os
 import sys
@@ -50,7 +51,7 @@ class CutDfg2d1(unittest.TestCase):
     def test_drag_at_20_cells_per_diameter(self):
         check_coefficients(20, lift=False)
 
-    @unittest.skipUnless(os.environ.get("FRACFSI_DFG_FINE") == "1", "opt-in: FRACFSI_DFG_FINE=1 (D/h = 40, ~3 min)")
+    @unittest.skipUnless(os.environ.get("FRACFSI_DFG_FINE") == "1", "opt-in: FRACFSI_DFG_FINE=1 (D/h = 40, > 12 min)")
     def test_lift_at_40_cells_per_diameter(self):
         check_coefficients(40, lift=True)
 
