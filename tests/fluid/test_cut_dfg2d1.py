@@ -3,8 +3,8 @@
 /results/force against data/reference/dfg2d1.json (issue 18, acceptance 3; docs/fluid.md "DFG").
 
   D/h = 20: c_D within 1 % of the reference (always run, 9 s CPU).
-  D/h = 40: c_L within 10 % (and c_D within 1 %), opt-in: FRACFSI_DFG_FINE=1 (145 365 nodes; not
-  finished after 12 min of CPU on the loaded machine, docs/fluid.md "DFG")."""
+  D/h = 40: c_L within 10 % (and c_D within 1 %), opt-in: FRACFSI_DFG_FINE=1 (145 365 nodes; failed
+  here after 759 s CPU in GMRES+BILU0, docs/fluid.md "DFG")."""
 import json
 import os
 import sys
