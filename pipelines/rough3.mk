@@ -10,7 +10,8 @@
 #                                                    # fractures, unloaded scene only (docs/reynolds.md)
 #
 # Each step's state depends on the previous one (pattern rule, secondary expansion), so any step
-# can be re-run or restarted. Outputs in $(OUT): step_NNN.h5 (+ .xdmf, _fluid.xdmf), the series
+# can be re-run or restarted. Outputs in $(OUT): step_NNN.h5 (+ .xdmf, _fluid.xdmf), fsi_reynolds_NNN.h5
+# (Reynolds on each state's geometry, compared in summary.json), the series
 # solid_series.xdmf / fluid_series.xdmf (ParaView: one time series over the load), summary.json and
 # the figures (scripts/rough3_report.py). docs/fsi.md lists every variable.
 
@@ -141,6 +142,14 @@ $(OUT)/reynolds_%.h5: $(OUT)/contact_%.h5 $(OUT)/contact_000.h5 $(FRACTURES)
 	$(BIN)/solve-reynolds --scene rough3 --size $(BOX) $(FRACTURES) --viscosity $(VISCOSITY) \
 	  --pressure left=$(DP) --pressure right=0 --no-slip front,back $(REYNOLDS_PAIRS) \
 	  --closure $< --closure-reference $(OUT)/contact_000.h5 -o $@ > $(@:.h5=.log) 2>&1
+# The default (fsi) path: Reynolds on each fsi-step state's deformed geometry (the grids minus the
+# state's closure from step 0), one pressure boundary per plane so the flow per plane is reported;
+# summary.json compares it with the Navier-Stokes flow per plane and in total (docs/reynolds.md).
+FSI_REYNOLDS := $(foreach n,$(STEP_IDS),$(OUT)/fsi_reynolds_$(n).h5)
+$(OUT)/fsi_reynolds_%.h5: $(OUT)/step_%.h5 $(OUT)/step_000.h5 $(FRACTURES)
+	$(BIN)/solve-reynolds --scene rough3 --size $(BOX) $(FRACTURES) --viscosity $(VISCOSITY) \
+	  --pressure upper_left=$(DP) --pressure lower_left=$(DP) --pressure main_right=0 --no-slip front,back \
+	  $(REYNOLDS_PAIRS) --closure $< --closure-reference $(OUT)/step_000.h5 -o $@ > $(@:.h5=.log) 2>&1
 $(OUT)/reynolds_curve.csv: $(foreach n,$(STEP_IDS),$(OUT)/reynolds_$(n).h5)
 	$(PYTHON) -c 'import sys, h5py; print("step,closure_per_side_m,flow_m3_s,hydraulic_aperture_m,contact_fraction"); \
 	  [print("%d,%.6g,%.6g,%.6g,%.6g" % (int(p[-6:-3]), $(CLOSURE) * int(p[-6:-3]) / $(STEPS), \
@@ -177,7 +186,7 @@ $(OUT)/solid_series.xdmf: $(STATES)
 	$(BIN)/xdmf-series --quiet $^ --time load -o $@
 $(OUT)/fluid_series.xdmf: $(STATES)
 	$(BIN)/xdmf-series --quiet $^ --time load --root /fluid -o $@
-$(OUT)/summary.json: $(STATES) $(OUT)/solid_series.xdmf $(OUT)/fluid_series.xdmf scripts/rough3_report.py
+$(OUT)/summary.json: $(STATES) $(FSI_REYNOLDS) $(OUT)/solid_series.xdmf $(OUT)/fluid_series.xdmf scripts/rough3_report.py
 	$(PYTHON) scripts/rough3_report.py $(OUT) --steps $(STEPS) -o $@
 
 $(OUT):

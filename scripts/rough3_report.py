@@ -5,7 +5,9 @@
 
 Reads OUT_DIR/step_000.h5 ... step_N.h5 (fsi-step state files, docs/fsi.md) and writes
   summary.json      per load step: load, mean aperture and contact-area fraction per fracture plane,
-                    total flow rate, coupling iterations, maximal penetration, time; node counts
+                    total flow rate, coupling iterations, maximal penetration, time; node counts;
+                    with OUT_DIR/fsi_reynolds_NNN.h5 (solve-reynolds on the state's geometry) the
+                    Reynolds flow per plane and in total and its ratio to Navier-Stokes ("reynolds")
   closure.png       mean aperture, contact area and flow rate against the load (closure curves)
   planes_NNN.png    per step, the paper's three-plane figure: flow rate per unit width summed over z
                     and the aperture field of each fracture plane (contact in black)
@@ -67,6 +69,65 @@ def step_record(path):
         rec["flow_rate_m3_s"] = float(f["fluid/results/flow_rate/right"][0]) if "fluid/results/flow_rate/right" in f else 0.0
         rec["solid_nodes"] = int(f["mesh/points"].shape[0])
         rec["fluid_nodes"] = int(f["fluid/mesh/points"].shape[0])
+    return rec
+
+
+# The Reynolds solve of each state (rough3.mk: fsi_reynolds_NNN.h5, one pressure boundary per plane):
+# the flow into each plane's inlet (branches) or out of its outlet (main), as PLANES labels them.
+REYNOLDS_BOUNDARY = {"1 upper branch": ("upper_left", -1.0), "2 lower branch": ("lower_left", -1.0),
+                     "3 main": ("main_right", 1.0)}
+
+
+def navier_stokes_plane_flow(f, lz):
+    """Navier-Stokes flow per plane: the inflow through the fluid's left face above (upper branch) and
+    below (lower branch) z = LZ/2, the outflow through the right face (main). Each facet's flow is its
+    area times the mean of its corners' v.n (exact for bilinear v on a planar quadrilateral)."""
+    x, v = f["fluid/mesh/points"][:], f["fluid/fields/velocity"][:]
+    flows = {}
+    for side, sign in (("left", 1.0), ("right", -1.0)):  # sign: inflow positive along +x at left
+        ids = f["fluid/mesh/boundaries/" + side][:]
+        part = []
+        for g in f["fluid/mesh/facets"].values():
+            off, c = g.attrs["offset"], g["connectivity"][:]
+            sel = ids[(ids >= off) & (ids < off + len(c))] - off
+            part.append(c[sel])
+        q = np.concatenate(part)
+        p = x[q]
+        if q.shape[1] == 4:
+            area = 0.5 * np.linalg.norm(np.cross(p[:, 2] - p[:, 0], p[:, 3] - p[:, 1]), axis=1)
+        else:
+            area = 0.5 * np.linalg.norm(np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), axis=1)
+        qn = sign * v[q, 0].mean(axis=1) * area
+        zc = p[:, :, 2].mean(axis=1)
+        if side == "left":
+            flows["1 upper branch"] = float(qn[zc > lz / 2].sum())
+            flows["2 lower branch"] = float(qn[zc <= lz / 2].sum())
+        else:
+            flows["3 main"] = float(-qn.sum())
+    return flows
+
+
+def reynolds_record(state, path):
+    """Reynolds against Navier-Stokes on the same deformed geometry: flow per plane and in total, ratios."""
+    with h5py.File(state, "r") as f:
+        lz = float(f["mesh/points"][:, 2].max() - f["mesh/points"][:, 2].min())
+        ns = navier_stokes_plane_flow(f, lz)
+        ns_total = float(-f["fluid/results/flow_rate/left"][0])
+    with h5py.File(path, "r") as g:
+        rey = {k: s * float(g["results/flow_rate/" + b][0]) for k, (b, s) in REYNOLDS_BOUNDARY.items()}
+        rec = {"file": os.path.basename(path), "contact_fraction": float(g["results/contact_fraction"][0]),
+               "flow_imbalance": float(g["results/flow_imbalance"][0]), "islands": int(g["results/islands"][0])}
+        p = g["fields/pressure"][:]
+        scale = float(g["fields/transmissivity"][:].max()) * float(p.max() - p.min())
+    total = rey["1 upper branch"] + rey["2 lower branch"]
+    # open from inlet to outlet: the flow is more than round-off of the flow through a square of the
+    # largest transmissivity (closed, it is ~1e-15 of that: the imbalance's scale)
+    rec["connected"] = bool(total > 1e-8 * scale)
+    ratio = lambda a, b: a / b if b != 0 else float("nan")  # noqa: E731
+    rec.update({"flow_rate_m3_s": total, "navier_stokes_flow_rate_m3_s": ns_total,
+                "flow_ratio": ratio(total, ns_total),
+                "planes": {k: {"flow_rate_m3_s": rey[k], "navier_stokes_flow_rate_m3_s": ns[k],
+                               "flow_ratio": ratio(rey[k], ns[k])} for k in rey}})
     return rec
 
 
@@ -178,6 +239,10 @@ def main(argv):
             print("rough3_report.py: error: %s: missing step file" % p, file=sys.stderr)
             return 2
     steps = [step_record(p) for p in paths]
+    for p, rec in zip(paths, steps):
+        rp = p.replace("step_", "fsi_reynolds_")
+        if os.path.exists(rp):
+            rec["reynolds"] = reynolds_record(p, rp)
     figures = []
     if not a.no_figures:
         closure = os.path.join(a.out_dir, "closure.png")
@@ -198,6 +263,10 @@ def main(argv):
         print("rough3: step %d load %.3g mm: mean aperture %.4g mm, contact %.3f, Q %.4g m^3/s, %d coupling iterations, %.1f s"
               % (s["step"], s["load"] * 1e3, s["mean_aperture_m"] * 1e3, s["contact_fraction"], s["flow_rate_m3_s"],
                  s["coupling_iterations"], s["time_s"]))
+        if "reynolds" in s:
+            r = s["reynolds"]
+            print("rough3: step %d Reynolds/Navier-Stokes flow: total %.4g, %s" % (s["step"], r["flow_ratio"], ", ".join(
+                "%s %.4g" % (k, v["flow_ratio"]) for k, v in r["planes"].items())))
     print("rough3: wrote %s and %d figures in %s" % (a.output, len(figures), a.out_dir))
     return 0
 

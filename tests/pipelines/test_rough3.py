@@ -5,10 +5,12 @@ surf2solid, refine-by-indicator, fsi-step per load step, xdmf-series, rough3_rep
 Asserts what the paper shows under increasing load: the mean aperture decreases, the contact area
 grows (non-decreasing, and in contact at the last step), the total flow rate decreases, nothing
 penetrates (1e-10 of the mesh size at the fracture), every coupling step converged; every step's
-files have their XDMF sidecars and the load series opens as one time series (meshio).
+files have their XDMF sidecars; Reynolds (solve-reynolds on each state's geometry) against Navier-Stokes
+per plane and in total; and the load series opens as one time series (meshio).
 
 Env: FRACFSI_BIN, FRACFSI_SOURCE, FRACFSI_TMP. Prints the closure figures."""
 import json
+import math
 import os
 import subprocess
 import sys
@@ -48,6 +50,23 @@ def main():
     check(all(b >= a for a, b in zip(cf, cf[1:])) and cf[-1] > cf[0], "contact area grows with the load")
     check(all(b < a for a, b in zip(q, q[1:])) and q[0] > 0, "total flow rate decreases with the load")
     check(pen <= 1e-10 * H_FRACTURE, "no penetration: max %.3g m <= 1e-10 h" % pen)
+    # Reynolds on each state's geometry against Navier-Stokes (docs/reynolds.md, "against Navier-Stokes"):
+    # present and finite at every step; where the fracture is open from inlet to outlet the ratio, in
+    # total and per plane, lies in [0.1, 1.5] (the lower bound: the CI fictitious domain widens each
+    # channel by up to a fluid cell; the upper: the local cubic law's overestimate in the literature).
+    connected = 0
+    for x in steps:
+        r = x["reynolds"]
+        ratios = [r["flow_ratio"]] + [p["flow_ratio"] for p in r["planes"].values()]
+        print("step %d: Reynolds/Navier-Stokes flow %s (connected %s)" % (x["step"], ratios, r["connected"]))
+        check(len(r["planes"]) == 3 and all(math.isfinite(v) for v in ratios), "step %d: Reynolds ratios finite" % x["step"])
+        check(r["flow_imbalance"] < 1e-12, "step %d: Reynolds flow conserved" % x["step"])
+        if r["connected"]:
+            connected += 1
+            check(all(0.1 <= v <= 1.5 for v in ratios), "step %d: Reynolds/NS in [0.1, 1.5]: %s" % (x["step"], ratios))
+            check(abs(r["planes"]["3 main"]["flow_rate_m3_s"] / r["flow_rate_m3_s"] - 1) < 1e-10,
+                  "step %d: Reynolds inflow of the branches = outflow of the main fracture" % x["step"])
+    check(steps[0]["reynolds"]["connected"] and connected >= 2, "open at least at two steps (%d)" % connected)
     for x in steps:
         base = os.path.join(OUT, x["file"][:-3])
         check(all(os.path.exists(base + e) for e in (".xdmf", "_fluid.xdmf")), x["file"] + ": XDMF sidecars (solid, fluid)")
