@@ -1,6 +1,7 @@
 // A surface in space as a flat mesh for the HDF5 layout (docs/reynolds.md, "Output"): the layout's
 // meshes have cells of the mesh's dimension, so a surface triangulation in 3D is written in the
-// coordinates of its best-fit plane (principal axes of its nodes), each triangle oriented
+// coordinates of its best-fit plane (principal axes of its nodes; the plane normal to the middle
+// axis where a triangle is perpendicular to the best-fit one), each triangle oriented
 // counter-clockwise there, with its positions in space kept as a point field.
 #pragma once
 

@@ -87,3 +87,30 @@ TEST(ReynoldsContactGap, PlanarChartKeepsLengthsOfAPlaneAndRefusesANetwork) {
   }
   EXPECT_THROW(planar_chart(merge_fracture_planes(planes, 1e-9).mesh, position, "out.h5"), InputError);
 }
+
+TEST(ReynoldsContactGap, PlanarChartOfANarrowNetworkIsItsGraphPlane) {
+  // benchmark3d's channels: planes along x at 0, +30 and -40 degrees in the x-z plane, only 0.04
+  // wide in y, so the best-fit plane is nearly x-z (the main plane's triangles on their edge); charted
+  // over the plane of the longest axis and y instead: every triangle keeps a positive area and the
+  // width direction y is kept as it is (its extent 0.04).
+  std::vector<std::pair<std::string, FractureSurface>> planes;
+  const double deg[3] = {0.0, 150.0, 220.0};
+  for (int k = 0; k < 3; ++k) {
+    const double r = deg[k] * 3.14159265358979323846 / 180;
+    planes.emplace_back("p" + std::to_string(k),
+                        test::place(test::box_surface(4, 2, 1, 0.04, [](double, double) { return 1.0; }),
+                                    Eigen::Vector3d::Zero(), Eigen::Vector3d(std::cos(r), 0, std::sin(r)),
+                                    Eigen::Vector3d::UnitY()));
+  }
+  const FractureSurface net = merge_fracture_planes(planes, 1e-9);
+  Eigen::MatrixXd position;
+  const Mesh c = planar_chart(net.mesh, position, "out.h5");
+  const CellBlock& t = c.cell_block();
+  for (Index e = 0; e < t.size(); ++e) {
+    const Eigen::Vector3d a = c.points.row(t.conn(e, 0)), b = c.points.row(t.conn(e, 1)), d = c.points.row(t.conn(e, 2));
+    EXPECT_GT(0.5 * (b - a).cross(d - a).z(), 0.1 * 0.25 * 0.02 * 0.5);  // a tenth of the triangle's area
+  }
+  EXPECT_NEAR(c.points.col(1).maxCoeff() - c.points.col(1).minCoeff(), 0.04, 1e-14);
+  for (Index i = 0; i < c.num_points(); ++i)
+    EXPECT_NEAR(std::abs(c.points(i, 1) - c.points(0, 1)), std::abs(position(i, 1) - position(0, 1)), 1e-14);
+}

@@ -87,6 +87,32 @@ class SolveReynolds(cc.ToolTestCase):
             self.assertLess(scalar(f, "results/residual"), 1e-10)
             self.assertIn("model_decisions", f.attrs)
 
+    def test_benchmark3d_channel_network(self):
+        # benchmark3d's CI channels (docs/reynolds.md, "benchmark3d"): constant normal aperture a = 0.3 mm
+        # on the main plane and both branches (30 and 40 degrees, meeting at x = 2 mm), the box 10 x 0.4 x 5
+        # mm: written (the narrow network's chart is x-y) and the closed-form network, to 1e-10.
+        a, w, mu, xi, ang = 3e-4, 4e-4, 1e-3, 2e-3, (30.0, 40.0)
+        grids = []
+        for name, scale in (("main", 1.0), ("upper", np.cos(np.radians(ang[0]))), ("lower", np.cos(np.radians(ang[1])))):
+            g = os.path.join(self.work, "b3_%s.h5" % name)
+            r = cc.run("synth-fracture", "--size", "0.01,%r" % w, "--grid", "101,5", "--roughness-std", "0",
+                       "--mean-aperture", repr(a / scale), "-o", g, "--quiet")
+            self.assert_exit(r, 0)
+            grids.append(g)
+        out = os.path.join(self.work, "b3_net.h5")
+        r = cc.run("solve-reynolds", "--scene", "rough3", "--size", "0.01,%r,0.005" % w, "--intersection-x", repr(xi),
+                   "--branch-angles", "30,40", *grids, "--viscosity", repr(mu), "--pressure", "upper_left=1",
+                   "--pressure", "lower_left=1", "--pressure", "main_right=0", "--no-slip", "front,back", "-o", out)
+        self.assert_exit(r, 0)
+        c = [a ** 3 * w / (12 * mu * length) for length in (xi / np.cos(np.radians(ang[0])), xi / np.cos(np.radians(ang[1])),
+                                                            0.01 - xi)]
+        pj = (c[0] + c[1]) / sum(c)  # the junction pressure
+        with h5py.File(out) as f:
+            q = {k: scalar(f, "results/flow_rate/" + k) for k in ("upper_left", "lower_left", "main_right")}
+        self.assertAlmostEqual(q["main_right"] / (c[2] * pj), 1.0, delta=1e-10)
+        self.assertAlmostEqual(-q["upper_left"] / (c[0] * (1 - pj)), 1.0, delta=1e-10)
+        self.assertAlmostEqual(-q["lower_left"] / (c[1] * (1 - pj)), 1.0, delta=1e-10)
+
     def contact_state(self, name, push):
         geo = os.path.join(cc.SOURCE, "data", "meshes", "contact", "patch3d.geo")
         msh = os.path.join(self.work, "patch.msh")
