@@ -124,6 +124,8 @@ load_of   = $(shell awk 'BEGIN { printf "%.6g", $(CLOSURE) * $(1) / $(STEPS) }')
 # MODEL=reynolds (docs/reynolds.md, "rough3"): the closure curve by the Reynolds equation on the three
 # fractures' aperture grids placed as the scene places them, minus the closure of a contact solve per
 # load step (solve-contact, no fluid); OUT/reynolds_NNN.h5 and the curve OUT/reynolds_curve.csv.
+# --flow reynolds: the rough grids' aperture slopes exceed the model decision's threshold (0.18 rms at
+# the CI size), so solve-reynolds would refuse; the decision is recorded as forced.
 MODEL ?= fsi
 ifeq ($(MODEL),reynolds)
 all: $(OUT)/reynolds_curve.csv
@@ -141,7 +143,7 @@ $(OUT)/contact_%.h5: $(OUT)/solid.h5
 $(OUT)/reynolds_%.h5: $(OUT)/contact_%.h5 $(OUT)/contact_000.h5 $(FRACTURES)
 	$(BIN)/solve-reynolds --scene rough3 --size $(BOX) $(FRACTURES) --viscosity $(VISCOSITY) \
 	  --pressure left=$(DP) --pressure right=0 --no-slip front,back $(REYNOLDS_PAIRS) \
-	  --closure $< --closure-reference $(OUT)/contact_000.h5 -o $@ > $(@:.h5=.log) 2>&1
+	  --closure $< --closure-reference $(OUT)/contact_000.h5 --flow reynolds -o $@ > $(@:.h5=.log) 2>&1
 # The default (fsi) path: Reynolds on each fsi-step state's deformed geometry (the grids minus the
 # state's closure from step 0), one pressure boundary per plane so the flow per plane is reported;
 # summary.json compares it with the Navier-Stokes flow per plane and in total (docs/reynolds.md).
@@ -149,7 +151,7 @@ FSI_REYNOLDS := $(foreach n,$(STEP_IDS),$(OUT)/fsi_reynolds_$(n).h5)
 $(OUT)/fsi_reynolds_%.h5: $(OUT)/step_%.h5 $(OUT)/step_000.h5 $(FRACTURES)
 	$(BIN)/solve-reynolds --scene rough3 --size $(BOX) $(FRACTURES) --viscosity $(VISCOSITY) \
 	  --pressure upper_left=$(DP) --pressure lower_left=$(DP) --pressure main_right=0 --no-slip front,back \
-	  $(REYNOLDS_PAIRS) --closure $< --closure-reference $(OUT)/step_000.h5 -o $@ > $(@:.h5=.log) 2>&1
+	  $(REYNOLDS_PAIRS) --closure $< --closure-reference $(OUT)/step_000.h5 --flow reynolds -o $@ > $(@:.h5=.log) 2>&1
 $(OUT)/reynolds_curve.csv: $(foreach n,$(STEP_IDS),$(OUT)/reynolds_$(n).h5)
 	$(PYTHON) -c 'import sys, h5py; print("step,closure_per_side_m,flow_m3_s,hydraulic_aperture_m,contact_fraction"); \
 	  [print("%d,%.6g,%.6g,%.6g,%.6g" % (int(p[-6:-3]), $(CLOSURE) * int(p[-6:-3]) / $(STEPS), \

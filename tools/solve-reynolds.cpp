@@ -3,18 +3,22 @@
 // The reduced flow model of issue 20 (docs/reynolds.md).
 //   synth-fracture --size 0.1,0.1 --grid 256,256 -o fracture.h5
 //   solve-reynolds fracture.h5 -o flow.h5 --pressure xmin=1 --pressure xmax=0 --no-slip ymin,ymax
+#include "app/model_decisions.hpp"
 #include "app/reynolds_options.hpp"
 #include "app/side_names.hpp"
 #include "app/tool.hpp"
+#include "io/operator_io.hpp"
 #include "io/output_file.hpp"
 #include "reynolds/aperture_field.hpp"
 #include "reynolds/closure_field.hpp"
 #include "reynolds/hydraulic_aperture.hpp"
 #include "reynolds/reynolds_output.hpp"
 #include "reynolds/reynolds_solver.hpp"
+#include "reynolds/reynolds_validity.hpp"
 #include "reynolds/rough3_network.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 using namespace fracfsi;
@@ -32,6 +36,7 @@ int main(int argc, char** argv) {
                    "      boundary, in the deformed configuration); with --scene rough3: main [upper [lower]] grids", 1, 3);
   opts.output(true);
   declare_reynolds_options(opts);
+  declare_reynolds_model_options(opts);
   opts.epilog("Results: /results/flow_rate/<boundary> (outward positive, m^3/s), and with two pressure boundaries\n"
               "/results/hydraulic_aperture (a_h^3 = 12 mu Q L / (dp W)), transmissivity, flow; contact_fraction,\n"
               "unknowns, islands, island_nodes, flow_imbalance, residual. Axis sides xmin, xmax, ymin, ymax (zmin,\n"
@@ -83,9 +88,21 @@ int main(int argc, char** argv) {
                   (long long)sol.islands);
     run.decide("contact", note);
     const HydraulicAperture h = hydraulic_aperture(surface, setup.prm, setup.bc, sol);
+    // 3b. Does the local cubic law hold (docs/scene-file.md "Model decisions")? lambda: the grids'
+    //     mismatch length, else from the field; refused (exit 2) outside unless --flow reynolds.
+    const double lambda = surface.mesh.dim == 2 || rough3_network_from_options(opts, scene) ? read_mismatch_length(path) : 0;
+    ReynoldsValidity validity = reynolds_validity(surface, sol, setup.prm.density, setup.prm.viscosity, lambda);
+    if (lambda > 0 && validity.length_source == "given") validity.length_source = "synth-fracture's mismatch length";
+    const Decision applies = decide_reynolds_model(opts, validity, path);
+    run.decide(applies.first, applies.second);
     // 4. Output.
     OutputFile& out = run.open(opts.output_path());
     write_reynolds_output(out.h5(), surface, sol, h);
+    write_result(out.h5(), "model/reduced_reynolds", {validity.reduced_reynolds}, "1");
+    write_result(out.h5(), "model/reynolds", {validity.reynolds}, "1");
+    if (std::isfinite(validity.correlation_length))  // none for a constant aperture
+      write_result(out.h5(), "model/correlation_length", {validity.correlation_length}, "m");
+    write_result(out.h5(), "model/aperture_slope", {validity.slope}, "1");
     run.commit();
     char buf[512];
     if (h.defined)

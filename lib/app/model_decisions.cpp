@@ -9,6 +9,7 @@
 #include "base/error.hpp"
 #include "base/format.hpp"
 #include "mesh/quality.hpp"
+#include "reynolds/reynolds_validity.hpp"
 #include "solid/bodies.hpp"
 
 namespace fracfsi {
@@ -320,6 +321,27 @@ Decision decide_contact_model(const Options& o, solid::SolidSetup& s, bool rigid
   if (n == 0) return {"contact", "none (auto: no --contact pairs): the elasticity solve alone"};
   return {"contact", "frictionless dual-mortar contact on " + pairs +
                          " (auto), semismooth Newton; override with --model-contact none"};
+}
+
+// --- reynolds -----------------------------------------------------------------------------------
+void declare_reynolds_model_options(Options& o) {
+  o.option("flow", "MODEL", "auto (refuse where the local cubic law does not hold: Re a/lambda or the rms aperture "
+           "slope above 0.1), reynolds (force it)", "auto");
+}
+
+Decision decide_reynolds_model(const Options& o, const ReynoldsValidity& v, const std::string& source) {
+  check_mode(o, "flow", {"auto", "reynolds"});
+  const std::string est = "Re a/lambda = " + num(v.reduced_reynolds) + " (max rho |q| / mu = " + num(v.reynolds) +
+                          ", lambda = " + num(v.correlation_length) + " m, " + v.length_source +
+                          "), rms aperture slope " + num(v.slope) + "; thresholds " + num(kReducedReynoldsMax) + ", " +
+                          num(kApertureSlopeMax);
+  const bool valid = v.reduced_reynolds < kReducedReynoldsMax && v.slope < kApertureSlopeMax;
+  if (o.get("flow") == "reynolds")
+    return {"reynolds", std::string(valid ? "applies" : "outside its validity") + " (forced by --flow reynolds; " + est + ")"};
+  if (!valid)
+    throw InputError(source + ": the local cubic law does not hold here (" + est +
+                     "); --flow reynolds forces it");
+  return {"reynolds", "applies (auto: " + est + "); override with --flow reynolds"};
 }
 
 Decision decide_time_model(double time_step, bool quasi_static_solid) {

@@ -10,6 +10,9 @@
 //          is held by them, no --traction, and the fluid's load moves the solid by less than
 //          --rigid-below (default 1e-6) of the fluid's resolution; override --model-solid
 //          elastic|rigid|auto (--rigid = --model-solid rigid).
+//   reynolds (solve-reynolds) the local cubic law applies when the reduced Reynolds number Re a/lambda
+//          and the rms aperture slope are below 0.1 (literature values); refused (InputError) outside
+//          unless --flow reynolds forces it.
 //   contact  dual-mortar contact when --contact pairs are given, none otherwise (the elasticity solve
 //          alone); override --model-contact none|auto.
 #pragma once
@@ -69,6 +72,15 @@ void declare_solid_model_options(Options& o);  // --model-solid, --rigid-below, 
 bool decide_solid_model(const Options& o, const RigidEstimate& est, Decision& out);
 // Drops s.pairs under --model-contact none (or a rigid solid); returns the decision ("contact", ...).
 Decision decide_contact_model(const Options& o, solid::SolidSetup& s, bool rigid);
+
+// --- reynolds: the local cubic law's validity (solve-reynolds) -----------------------------------
+struct ReynoldsValidity;
+inline constexpr double kReducedReynoldsMax = 0.1;  // Re a / lambda "well below 1"
+inline constexpr double kApertureSlopeMax = 0.1;    // rms |grad a| "small"
+void declare_reynolds_model_options(Options& o);  // --flow auto|reynolds
+// The decision ("reynolds", ...); InputError naming `source` when outside the thresholds under
+// --flow auto.
+Decision decide_reynolds_model(const Options& o, const ReynoldsValidity& v, const std::string& source);
 
 // "time": steady or BDF2 (dt > 0), with the reason.
 Decision decide_time_model(double time_step, bool quasi_static_solid);

@@ -9,6 +9,8 @@ namespace fracfsi {
 void declare_reynolds_options(Options& o) {
   const ReynoldsParameters d;
   o.option("viscosity", "MU", "dynamic viscosity, Pa s", default_text(d.viscosity));
+  o.option("density", "RHO", "fluid density, kg/m^3 (the Reynolds number of the validity decision)",
+           default_text(d.density));
   o.option("pressure", "NAME=P", "pressure on the boundary NAME (Pa); e.g. --pressure xmin=1 --pressure xmax=0", "",
            true);
   o.option("no-slip", "NAME[,NAME...]", "no flow through these boundaries (also every boundary not named)", "", true);
@@ -32,6 +34,7 @@ void declare_reynolds_options(Options& o) {
 ReynoldsSetup reynolds_setup_from_options(const Options& o, const Mesh& surface, const std::string& source) {
   ReynoldsSetup s;
   s.prm.viscosity = o.get_positive("viscosity");
+  s.prm.density = o.get_positive("density");
   s.prm.contact_aperture = o.get_double("closed-aperture");
   if (!(s.prm.contact_aperture >= 0)) throw UsageError("option '--closed-aperture': must be >= 0");
   s.prm.linear_solver = o.get_choice("linear-solver", {"cholmod", "umfpack", "cg", "auto"});

@@ -28,6 +28,13 @@ FractureSurface read_aperture_grid(const std::string& path) {
   return s;
 }
 
+double read_mismatch_length(const std::string& path) {
+  const h5::File f = h5::File::open_read(path);
+  if (!f.exists("/surface") || !f.has_attr("/surface", "mismatch_length")) return 0;
+  const double l = f.attr_double("/surface", "mismatch_length");
+  return std::isfinite(l) && l > 0 ? l : 0;
+}
+
 FractureSurface read_fracture_surface(const std::string& path, const std::vector<std::string>& pairs,
                                       std::string* route) {
   bool aperture = false, gap = false;

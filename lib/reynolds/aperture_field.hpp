@@ -20,4 +20,8 @@ FractureSurface read_aperture_grid(const std::string& path);
 FractureSurface read_fracture_surface(const std::string& path, const std::vector<std::string>& pairs,
                                       std::string* route = nullptr);
 
+// synth-fracture's mismatch length (/surface attribute mismatch_length, m): the walls are mismatched
+// below it, so it is the aperture field's correlation length; 0 when the file has none.
+double read_mismatch_length(const std::string& path);
+
 }  // namespace fracfsi

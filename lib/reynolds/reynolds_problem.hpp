@@ -14,6 +14,7 @@ namespace fracfsi {
 
 struct ReynoldsParameters {
   double viscosity = 1e-3;         // mu, Pa s
+  double density = 1000;           // rho, kg/m^3 (only the validity estimate, reynolds_validity.hpp)
   double contact_aperture = 0;     // a_min, m: nodes with a <= a_min are in contact
   std::string linear_solver = "cholmod";  // la/linear_solver.hpp kind (the matrix is SPD)
 };

@@ -58,7 +58,7 @@ class Rough3Reynolds(cc.ToolTestCase):
         direct = os.path.join(self.work, "direct.h5")
         grids = [os.path.join(out, "fracture_%s.h5" % k) for k in ("main", "upper", "lower")]
         r = cc.run("solve-reynolds", "--scene", "rough3", "--size", "0.012,0.006,0.006", *grids, "--pressure",
-                   "left=0.1", "--pressure", "right=0", "-o", direct)
+                   "left=0.1", "--pressure", "right=0", "--flow", "reynolds", "-o", direct)
         self.assert_exit(r, 0)
         with h5py.File(direct) as f, h5py.File(os.path.join(out, "reynolds_000.h5")) as g:
             self.assertAlmostEqual(scalar(f, "results/flow") / scalar(g, "results/flow"), 1.0, delta=1e-12)

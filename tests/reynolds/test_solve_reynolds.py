@@ -63,7 +63,7 @@ class SolveReynolds(cc.ToolTestCase):
 
     def test_rough_grid_layout_and_conservation(self):
         out = os.path.join(self.work, "flow.h5")
-        r = cc.run("solve-reynolds", self.grid, "-o", out, *BC)
+        r = cc.run("solve-reynolds", self.grid, "-o", out, *BC, "--flow", "reynolds")  # slopes 0.15: forced
         self.assert_summary(r, "solve-reynolds", only_line=False)
         self.assertIn("a_h", r.out)
         self.assertTrue(os.path.exists(os.path.join(self.work, "flow.xdmf")))
@@ -86,6 +86,42 @@ class SolveReynolds(cc.ToolTestCase):
             self.assertTrue(np.all(p[active] >= -1e-9) and np.all(p[active] <= 1000 + 1e-9))  # maximum principle
             self.assertLess(scalar(f, "results/residual"), 1e-10)
             self.assertIn("model_decisions", f.attrs)
+
+    def test_validity_decision(self):
+        # docs/scene-file.md "Model decisions", reynolds: plates at a small pressure apply (no length
+        # scale, no slope), recorded with figures; the rough grid (rms slope ~0.15 > 0.1) is refused
+        # with exit 2 and one line naming the file, nothing written; --flow reynolds forces it.
+        plates = os.path.join(self.work, "plates_v.h5")
+        with h5py.File(self.grid) as f, h5py.File(plates, "w") as g:
+            for k in f:
+                f.copy(k, g)
+            g["fields/aperture"][...] = 3e-4
+        out = os.path.join(self.work, "plates_v_flow.h5")
+        r = cc.run("solve-reynolds", plates, "-o", out, "--pressure", "xmin=1", "--pressure", "xmax=0")
+        self.assert_exit(r, 0)
+        self.assertIn("reynolds: applies (auto: Re a/lambda = 0", r.err)
+        with h5py.File(out) as f:
+            decisions = [d.decode() if isinstance(d, bytes) else str(d) for d in np.ravel(f.attrs["model_decisions"])]
+            self.assertTrue(any(d.startswith("reynolds: applies") for d in decisions), decisions)
+            q = 3e-4 ** 3 * 1 * 0.04 / (12 * 1e-3 * 0.05)  # the cubic law's q = Q / W, rho q / mu
+            self.assertAlmostEqual(scalar(f, "results/model/reynolds") / (1000 * q / 0.04 / 1e-3), 1.0, delta=1e-9)
+            self.assertEqual(scalar(f, "results/model/reduced_reynolds"), 0.0)
+            self.assertNotIn("results/model/correlation_length", f)
+        refused = os.path.join(self.work, "refused.h5")
+        r = cc.run("solve-reynolds", self.grid, "-o", refused, *BC)
+        self.assert_exit(r, 2)
+        self.assertEqual(len(r.err.strip().splitlines()[-1:]), 1)
+        self.assertIn(self.grid + ": the local cubic law does not hold here", r.err)
+        self.assertIn("--flow reynolds forces it", r.err)
+        self.assertFalse(os.path.exists(refused))
+        r = cc.run("solve-reynolds", self.grid, "-o", refused, *BC, "--flow", "reynolds")
+        self.assert_exit(r, 0)
+        self.assertIn("reynolds: outside its validity (forced by --flow reynolds", r.err)
+        with h5py.File(refused) as f, h5py.File(self.grid) as g:
+            self.assertGreater(scalar(f, "results/model/aperture_slope"), 0.1)
+            self.assertEqual(scalar(f, "results/model/correlation_length"), float(g["surface"].attrs["mismatch_length"]))
+        r = cc.run("solve-reynolds", self.grid, "-o", refused, *BC, "--flow", "stokes")
+        self.assert_exit(r, 2)
 
     def test_benchmark3d_channel_network(self):
         # benchmark3d's CI channels (docs/reynolds.md, "benchmark3d"): constant normal aperture a = 0.3 mm
