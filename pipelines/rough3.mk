@@ -6,8 +6,8 @@
 #   make -f pipelines/rough3.mk SIZE=study -j2       # the CI cut at twice the resolution, 4 load steps
 #   make -f pipelines/rough3.mk SIZE=paper -j2       # the paper's sizes (not runnable on 2 cores: docs/fsi.md)
 #   make -f pipelines/rough3.mk OUT=/tmp/r STEPS=5 CLOSURE=4e-4 DP=1
-#   make -f pipelines/rough3.mk MODEL=reynolds       # the Reynolds (local cubic law) network of the three
-#                                                    # fractures, unloaded scene only (docs/reynolds.md)
+#   make -f pipelines/rough3.mk MODEL=reynolds       # the closure curve by the Reynolds (local cubic law)
+#                                                    # network of the three fractures (docs/reynolds.md)
 #
 # Each step's state depends on the previous one (pattern rule, secondary expansion), so any step
 # can be re-run or restarted. Outputs in $(OUT): step_NNN.h5 (+ .xdmf, _fluid.xdmf), fsi_reynolds_NNN.h5

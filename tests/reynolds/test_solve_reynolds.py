@@ -40,6 +40,15 @@ class SolveReynolds(cc.ToolTestCase):
             cls._failed = True
             raise RuntimeError(r.describe())
 
+    def plates(self, name):
+        """The synth grid with the constant aperture 0.3 mm (parallel plates)."""
+        plates = os.path.join(self.work, name)
+        with h5py.File(self.grid) as f, h5py.File(plates, "w") as g:
+            for k in f:
+                f.copy(k, g)
+            g["fields/aperture"][...] = 3e-4
+        return plates
+
     def test_help(self):
         r = cc.run("solve-reynolds", "--help")
         self.assert_exit(r, 0)
@@ -47,11 +56,7 @@ class SolveReynolds(cc.ToolTestCase):
             self.assertIn(opt, r.out)
 
     def test_cubic_law_through_the_tool(self):
-        plates = os.path.join(self.work, "plates.h5")
-        with h5py.File(self.grid) as f, h5py.File(plates, "w") as g:
-            for k in f:
-                f.copy(k, g)
-            g["fields/aperture"][...] = 3e-4
+        plates = self.plates("plates.h5")
         out = os.path.join(self.work, "plates_flow.h5")
         r = cc.run("solve-reynolds", plates, "-o", out, "--viscosity", "2e-3", *BC)
         self.assert_summary(r, "solve-reynolds", only_line=False)
@@ -91,11 +96,7 @@ class SolveReynolds(cc.ToolTestCase):
         # docs/scene-file.md "Model decisions", reynolds: plates at a small pressure apply (no length
         # scale, no slope), recorded with figures; the rough grid (rms slope ~0.15 > 0.1) is refused
         # with exit 2 and one line naming the file, nothing written; --flow reynolds forces it.
-        plates = os.path.join(self.work, "plates_v.h5")
-        with h5py.File(self.grid) as f, h5py.File(plates, "w") as g:
-            for k in f:
-                f.copy(k, g)
-            g["fields/aperture"][...] = 3e-4
+        plates = self.plates("plates_v.h5")
         out = os.path.join(self.work, "plates_v_flow.h5")
         r = cc.run("solve-reynolds", plates, "-o", out, "--pressure", "xmin=1", "--pressure", "xmax=0")
         self.assert_exit(r, 0)
