@@ -3,8 +3,8 @@
 /results/force against data/reference/dfg2d1.json (issue 18, acceptance 3; docs/fluid.md "DFG").
 
   D/h = 20: c_D within 1 % of the reference (always run, 9 s CPU).
-  D/h = 40: c_L within 10 % (and c_D within 1 %), opt-in: FRACFSI_DFG_FINE=1 (145 365 nodes; failed
-  here after 759 s CPU in GMRES+BILU0, docs/fluid.md "DFG")."""
+  D/h = 40: c_L within 10 % (and c_D within 1 %), opt-in: FRACFSI_DFG_FINE=1 (145 365 nodes, 34 s CPU,
+  1.9 GiB with UMFPACK, docs/fluid.md "DFG")."""
 import json
 import os
 import sys
@@ -26,10 +26,11 @@ def coefficients(cells_per_diameter):
     box, out = path(f"box{cells_per_diameter}.h5"), path(f"fd{cells_per_diameter}.h5")
     run("box-mesh", "--size", f"{lx},{ly}", "--cells", f"{round(lx / h)},{round(ly / h)}", "-o", box)
     # Newton stagnates near 3e-5 of the first residual on this case (the cut cells of fraction
-    # ~1e-7 next to the disc), so the reduction asked is 1e-4; 4e-5 moves c_D by < 0.05 %.
+    # ~1e-7 next to the disc), so the reduction asked is 1e-4; 4e-5 moves c_D by < 0.05 %. UMFPACK
+    # explicitly: auto's memory fallback to GMRES+BILU0 on a loaded machine did not converge at D/h = 40.
     run("solve-fluid", box, "--solid", CYLINDER, "--coupling", "cut", "--density", s["density"],
         "--viscosity", s["viscosity"], "--parabolic-inflow", "left=0.3", "--no-slip", "top,bottom",
-        "--flow", "navier-stokes", "--tolerance", "1e-4", "-o", out)
+        "--flow", "navier-stokes", "--tolerance", "1e-4", "--linear-solver", "umfpack", "-o", out)
     (f,) = datasets(out, "results/force/cylinder")
     scale = 0.5 * s["density"] * s["u_mean"] ** 2 * d
     return f[0] / scale, f[1] / scale
@@ -51,7 +52,7 @@ class CutDfg2d1(unittest.TestCase):
     def test_drag_at_20_cells_per_diameter(self):
         check_coefficients(20, lift=False)
 
-    @unittest.skipUnless(os.environ.get("FRACFSI_DFG_FINE") == "1", "opt-in: FRACFSI_DFG_FINE=1 (D/h = 40, > 12 min)")
+    @unittest.skipUnless(os.environ.get("FRACFSI_DFG_FINE") == "1", "opt-in: FRACFSI_DFG_FINE=1 (D/h = 40, about 2 min)")
     def test_lift_at_40_cells_per_diameter(self):
         check_coefficients(40, lift=True)
 
