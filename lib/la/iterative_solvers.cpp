@@ -8,6 +8,7 @@
 #include <string>
 
 #include "base/error.hpp"
+#include "base/format.hpp"
 #include "la/block_ilu0.hpp"
 #include "la/solver_checks.hpp"
 
@@ -119,11 +120,11 @@ class IterativeSolver : public LinearSolver {
     if (backend_.info() != Eigen::Success)
       throw SolverError(info_.method + ": " + status(backend_.info()) + " after " +
                         std::to_string(info_.iterations) + " iterations, relative residual " +
-                        std::to_string(info_.residual) + " (tolerance " + std::to_string(opt_.tolerance) + ")");
+                        format_number(info_.residual) + " (tolerance " + format_number(opt_.tolerance) + ")");
     la_detail::check_finite(x, info_.method);
     if (opt_.residual_check_factor > 0 && !(info_.residual <= opt_.residual_check_factor * opt_.tolerance))
       throw SolverError(info_.method + ": reported convergence but the relative residual is " +
-                        std::to_string(info_.residual) + " (tolerance " + std::to_string(opt_.tolerance) +
+                        format_number(info_.residual) + " (tolerance " + format_number(opt_.tolerance) +
                         "; singular matrix?)");
     return x;
   }
@@ -196,8 +197,8 @@ class BlockIluGmres : public LinearSolver {
     info_.seconds = sw.seconds();
     if (!(info_.residual <= 10 * opt_.tolerance))
       throw SolverError(info_.method + ": no convergence after " + std::to_string(info_.iterations) +
-                        " iterations, relative residual " + std::to_string(info_.residual) + " (tolerance " +
-                        std::to_string(opt_.tolerance) + ")");
+                        " iterations, relative residual " + format_number(info_.residual) + " (tolerance " +
+                        format_number(opt_.tolerance) + ")");
     return x;
   }
 

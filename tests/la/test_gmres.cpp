@@ -135,7 +135,14 @@ TEST(BlockIluGmres, FailuresThrow) {
   o.max_iterations = 3;  // far too few
   auto s = make_block_ilu_gmres_solver(o);
   s->factorize(A);
-  EXPECT_THROW(s->solve(b), SolverError);
+  try {
+    s->solve(b);
+    ADD_FAILURE() << "3 iterations cannot reach 1e-12";
+  } catch (const SolverError& e) {  // the figures keep their digits (std::to_string printed 0.000000)
+    const std::string m = e.what();
+    EXPECT_NE(m.find("(tolerance 1e-12)"), std::string::npos) << m;
+    EXPECT_EQ(m.find("0.000000"), std::string::npos) << m;
+  }
   EXPECT_GT(s->info().residual, 10 * o.tolerance);
   EXPECT_EQ(s->info().iterations, 3);
   auto wrong = make_block_ilu_gmres_solver(options(1e-10, 7));  // 1200 rows are not blocks of 7
