@@ -4,6 +4,8 @@
 # bash run.sh BUILD RESULTS ; writes RESULTS/reynolds.csv and prints the table.
 #   BENCH_QUICK=1                     sizes up to 1e5 nodes only
 #   BENCH_REYNOLDS_SIZES="100 200"    chosen grid sizes n (n x n nodes)
+#   BENCH_REYNOLDS_VALIDITY=1         also the validity sweep (validity_sweep.py: Navier-Stokes in a
+#                                     wavy channel against the cubic law, ~6 min CPU; RESULTS/validity_*)
 # One BLAS/OpenMP thread (single-core throughput, as the other benchmarks); the 1e6-node case peaks
 # near 2.5 GiB, run under a 5 GiB address-space limit.
 set -euo pipefail
@@ -28,3 +30,6 @@ out="$RESULTS/reynolds.csv"
 mv "$out.tmp" "$out"
 echo "# reynolds, P1 on a synth-fracture grid, CHOLMOD (load average $(cut -d' ' -f1 /proc/loadavg))"
 column -s, -t < "$out"
+if [ -n "${BENCH_REYNOLDS_VALIDITY:-}" ]; then
+  /usr/bin/python3 "$(dirname "$0")/validity_sweep.py" --bin "$BUILD/bin" --out "$RESULTS"
+fi

@@ -326,16 +326,28 @@ Decision decide_contact_model(const Options& o, solid::SolidSetup& s, bool rigid
 // --- reynolds -----------------------------------------------------------------------------------
 void declare_reynolds_model_options(Options& o) {
   o.option("flow", "MODEL", "auto (refuse where the local cubic law does not hold: Re a/lambda or the rms aperture "
-           "slope above 0.1), reynolds (force it)", "auto");
+           "slope not below --reduced-reynolds-below, --aperture-slope-below), reynolds (force it)", "auto");
+  o.option("reduced-reynolds-below", "R", "--flow auto: the cubic law needs Re a/lambda below R (measured: " +
+           default_text(kReynoldsTargetError * 100) + " % flow error, docs/reynolds.md)",
+           default_text(kReducedReynoldsBelow));
+  o.option("aperture-slope-below", "S", "--flow auto: the cubic law needs the rms aperture slope below S (measured: " +
+           default_text(kReynoldsTargetError * 100) + " % flow error, docs/reynolds.md)",
+           default_text(kApertureSlopeBelow));
 }
 
 Decision decide_reynolds_model(const Options& o, const ReynoldsValidity& v, const std::string& source) {
   check_mode(o, "flow", {"auto", "reynolds"});
+  const double re_below = o.get_positive("reduced-reynolds-below");
+  const double slope_below = o.get_positive("aperture-slope-below");
+  const bool measured = re_below == kReducedReynoldsBelow && slope_below == kApertureSlopeBelow;
   const std::string est = "Re a/lambda = " + num(v.reduced_reynolds) + " (max rho |q| / mu = " + num(v.reynolds) +
                           ", lambda = " + num(v.correlation_length) + " m, " + v.length_source +
-                          "), rms aperture slope " + num(v.slope) + "; thresholds " + num(kReducedReynoldsMax) + ", " +
-                          num(kApertureSlopeMax);
-  const bool valid = v.reduced_reynolds < kReducedReynoldsMax && v.slope < kApertureSlopeMax;
+                          "), rms aperture slope " + num(v.slope) + "; thresholds " + num(re_below) + ", " +
+                          num(slope_below) +
+                          (measured ? " (measured: " + num(kReynoldsTargetError * 100) +
+                                          " % flow error each against Navier-Stokes, docs/reynolds.md)"
+                                    : " (--reduced-reynolds-below, --aperture-slope-below)");
+  const bool valid = v.reduced_reynolds < re_below && v.slope < slope_below;
   if (o.get("flow") == "reynolds")
     return {"reynolds", std::string(valid ? "applies" : "outside its validity") + " (forced by --flow reynolds; " + est + ")"};
   if (!valid)

@@ -75,9 +75,9 @@ Decision decide_contact_model(const Options& o, solid::SolidSetup& s, bool rigid
 
 // --- reynolds: the local cubic law's validity (solve-reynolds) -----------------------------------
 struct ReynoldsValidity;
-inline constexpr double kReducedReynoldsMax = 0.1;  // Re a / lambda "well below 1"
-inline constexpr double kApertureSlopeMax = 0.1;    // rms |grad a| "small"
-void declare_reynolds_model_options(Options& o);  // --flow auto|reynolds
+// --flow auto|reynolds, --reduced-reynolds-below, --aperture-slope-below (defaults: the measured
+// thresholds of reynolds/reynolds_validity.hpp)
+void declare_reynolds_model_options(Options& o);
 // The decision ("reynolds", ...); InputError naming `source` when outside the thresholds under
 // --flow auto.
 Decision decide_reynolds_model(const Options& o, const ReynoldsValidity& v, const std::string& source);
