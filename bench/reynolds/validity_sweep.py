@@ -23,9 +23,10 @@ Figures as solve-reynolds' reynolds_validity defines them: rms aperture slope s 
 sqrt(2) pi eps a0 / lam; correlation length of the field 2 pi sigma_a / s = lam; reduced Reynolds
 number max rho |q| a / (mu lam) = rho Q_R a_max / (mu lam) (from the Reynolds flow, what the tool sees).
 
-Sweeps: (i) Stokes (--flow stokes), eps in {0.2, 0.5, 0.8} x a0/lam in {0.05, 0.1, 0.2, 0.3, 0.5, 0.7};
-(ii) the same eps at a0/lam = 0.05 (s = 0.044 ... 0.18), Navier-Stokes, DP raised so that
-Re a/lambda spans 1e-3 ... 30.  Writes OUT/validity_stokes.csv, OUT/validity_inertia.csv, OUT/validity.png.
+Sweeps: (i) Stokes (--flow stokes), eps in {0.2, 0.5, 0.8} x a0/lam in {0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1};
+(ii) the same eps at a0/lam = 0.05 (s = 0.044 ... 0.18) and eps = 0.5 at a0/lam = 0.2,
+Navier-Stokes (steady), DP raised so that Re a/lambda spans 1e-3 ... 30; the inertial part
+Q_NS(Re) / Q_NS(Stokes) - 1 is the error inertia adds.  Writes OUT/validity_stokes.csv, OUT/validity_inertia.csv, OUT/validity.png.
 
 usage: validity_sweep.py [--bin BUILD/bin] [--out DIR] [--quick]
 """
@@ -135,16 +136,29 @@ def write_csv(path, rows):
             w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
 
 
+def read_csv(path):
+    with open(path) as f:
+        return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--bin", default="build/bin")
     ap.add_argument("--out", default="build/bench/results")
     ap.add_argument("--ny", type=int, default=16, help="cells across the coarse mesh (the fine: 2 NY)")
     ap.add_argument("--quick", action="store_true", help="a few points only")
+    ap.add_argument("--replot", action="store_true", help="only redraw OUT/validity.png from the CSV files")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
+    if args.replot:
+        stokes, inertia = read_csv(os.path.join(args.out, "validity_stokes.csv")), \
+            read_csv(os.path.join(args.out, "validity_inertia.csv"))
+        eps_list = sorted({r["eps"] for r in stokes})
+        series = sorted({(r["eps"], r["a0_over_lambda"]) for r in inertia}, key=lambda k: (k[1], k[0]))
+        plot(args.out, stokes, inertia, eps_list, series)
+        return 0
     tmp = tempfile.mkdtemp(prefix="validity_", dir=args.out)
-    eps_list, delta_list = ([0.5], [0.1, 0.3]) if args.quick else ([0.2, 0.5, 0.8], [0.05, 0.1, 0.2, 0.3, 0.5, 0.7])
+    eps_list, delta_list = ([0.5], [0.1, 0.3]) if args.quick else ([0.2, 0.5, 0.8], [0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0])
     stokes = []
     for eps in eps_list:
         for delta in delta_list:
@@ -155,11 +169,11 @@ def main():
                   flush=True)
     write_csv(os.path.join(args.out, "validity_stokes.csv"), stokes)
 
-    delta = 0.05
-    lam = A0 / delta
-    targets = [1e-2, 1, 10] if args.quick else [1e-3, 1e-2, 0.1, 0.3, 1, 3, 10, 30]
+    series = [(0.5, 0.05)] if args.quick else [(0.2, 0.05), (0.5, 0.05), (0.8, 0.05), (0.5, 0.2)]
+    targets = [1e-2, 1, 10] if args.quick else [1e-3, 1e-2, 0.1, 0.3, 1, 3, 10, 15, 20, 30]
     inertia = []
-    for eps in eps_list:
+    for eps, delta in series:
+        lam = A0 / delta
         ref = measure(eps, lam, args.ny, 1e-6, True, args.bin, tmp)
         q_unit = channel_reynolds_flow(eps, lam, 3, 1.0)  # Q_R per Pa on the N = 3 channel
         for t in targets:
@@ -167,32 +181,35 @@ def main():
             try:
                 m = measure(eps, lam, args.ny, dp, False, args.bin, tmp)
             except subprocess.CalledProcessError as e:
-                print(f"navier-stokes eps {eps} Re a/lam {t}: solve-fluid failed ({e.returncode})", flush=True)
+                print(f"navier-stokes eps {eps} a0/lam {delta} Re a/lam {t}: solve-fluid failed ({e.returncode})",
+                      flush=True)
                 break
             m["reduced_reynolds"] = t
             m["reynolds"] = t * lam / (A0 * (1 + eps))
             m["inertial_error"] = m["ratio"] / ref["ratio"] - 1
             inertia.append(m)
-            print(f"navier-stokes eps {eps} Re a/lam {t:g} (Re {m['reynolds']:.3g}): Q_NS/Q_R-1 {m['error']:+.4e} "
-                  f"(inertial part {m['inertial_error']:+.4e}, discretisation {m['discretisation']:.1e}, "
-                  f"{m['cpu_s']:.1f} s CPU)", flush=True)
+            print(f"navier-stokes eps {eps} a0/lam {delta} Re a/lam {t:g} (Re {m['reynolds']:.3g}): Q_NS/Q_R-1 "
+                  f"{m['error']:+.4e} (inertial part {m['inertial_error']:+.4e}, discretisation "
+                  f"{m['discretisation']:.1e}, {m['cpu_s']:.1f} s CPU)", flush=True)
     write_csv(os.path.join(args.out, "validity_inertia.csv"), inertia)
 
-    # Thresholds: where each mechanism's flow error first reaches 5 % and 10 %, per eps.
+    # Thresholds: where each mechanism's flow error first reaches 5 % and 10 %, per series.
     for target in (0.05, TARGET):
         for e in eps_list:
             rows = sorted([r for r in stokes if r["eps"] == e], key=lambda r: r["slope"])
             rs = first_crossing([r["slope"] for r in rows], [r["error"] for r in rows], target)
-            rows = [r for r in inertia if r["eps"] == e]
+            print(f"|error| = {target:g}, Stokes, eps {e}: rms slope {rs:.3g}")
+        for e, d in series:
+            rows = [r for r in inertia if r["eps"] == e and math.isclose(r["a0_over_lambda"], d)]
             ri = first_crossing([r["reduced_reynolds"] for r in rows], [r["inertial_error"] for r in rows], target)
-            print(f"|error| = {target:g}, eps {e}: rms slope {rs:.3g}, Re a/lambda (inertial part) {ri:.3g}")
-    plot(args.out, stokes, inertia, eps_list)
+            print(f"|error| = {target:g}, inertial part, eps {e}, a0/lam {d}: Re a/lambda {ri:.3g}")
+    plot(args.out, stokes, inertia, eps_list, series)
     for f in os.listdir(tmp):
         os.remove(os.path.join(tmp, f))
     os.rmdir(tmp)
 
 
-def plot(out, stokes, inertia, eps_list):
+def plot(out, stokes, inertia, eps_list, series):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -203,23 +220,26 @@ def plot(out, stokes, inertia, eps_list):
         ax[0].loglog(s, [abs(r["error"]) for r in rows], mk + "-", label=f"Navier-Stokes (Stokes), eps = {e}")
         ax[0].loglog(s, [abs(r["theory"]) for r in rows], mk + ":", color="grey", mfc="none",
                      label=f"2nd-order lubrication, eps = {e}")
-    ax[0].axhline(TARGET, color="k", lw=0.8, ls="--")
+    for y, ls in ((0.05, "--"), (TARGET, ":")):
+        ax[0].axhline(y, color="k", lw=0.8, ls=ls)
+        ax[0].annotate(f"{y:.0%}", (0.01, y), xycoords=("axes fraction", "data"), va="bottom", fontsize=7)
     ax[0].set_xlabel("rms aperture slope |da/dx| (1)")
     ax[0].set_ylabel("|Q_NS / Q_Reynolds - 1| (1)")
     ax[0].set_title("(i) Stokes: aperture slope", fontsize=10)
-    ax[0].legend(fontsize=7)
+    ax[0].legend(fontsize=7, loc="lower right")
     if inertia:
-        for e, mk in zip(eps_list, "osd^"):
-            rows = [r for r in inertia if r["eps"] == e]
+        for (e, d), mk in zip(series, "osd^"):
+            rows = [r for r in inertia if r["eps"] == e and math.isclose(r["a0_over_lambda"], d)]
             x = [r["reduced_reynolds"] for r in rows]
-            ax[1].loglog(x, [abs(r["error"]) for r in rows], mk + "-", label=f"|Q_NS / Q_Reynolds - 1|, eps = {e}")
-            ax[1].loglog(x, [max(abs(r["inertial_error"]), 1e-12) for r in rows], mk + ":", mfc="none",
-                         label=f"inertial part |Q_NS(Re) / Q_NS(Stokes) - 1|, eps = {e}")
-    ax[1].axhline(TARGET, color="k", lw=0.8, ls="--")
+            ax[1].loglog(x, [max(abs(r["inertial_error"]), 1e-12) for r in rows], mk + "-",
+                         label=f"inertial part, eps = {e}, a0/lambda = {d}")
+    for y, ls in ((0.05, "--"), (TARGET, ":")):
+        ax[1].axhline(y, color="k", lw=0.8, ls=ls)
+        ax[1].annotate(f"{y:.0%}", (0.01, y), xycoords=("axes fraction", "data"), va="bottom", fontsize=7)
     ax[1].set_xlabel("reduced Reynolds number Re a / lambda (1)")
-    ax[1].set_ylabel("flow-rate error (1)")
-    ax[1].set_title("(ii) Navier-Stokes: a0/lambda = 0.05", fontsize=10)
-    ax[1].legend(fontsize=7)
+    ax[1].set_ylabel("|Q_NS(Re) / Q_NS(Stokes) - 1| (1)")
+    ax[1].set_title("(ii) steady Navier-Stokes: inertia", fontsize=10)
+    ax[1].legend(fontsize=7, loc="lower right")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "validity.png"), dpi=120)
 
