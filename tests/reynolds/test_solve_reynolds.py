@@ -8,6 +8,7 @@ the cubic law holds), and pushed into contact (closed everywhere: exit 1).
 Env: FRACFSI_BIN, FRACFSI_SOURCE, FRACFSI_TMP."""
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -68,7 +69,7 @@ class SolveReynolds(cc.ToolTestCase):
 
     def test_rough_grid_layout_and_conservation(self):
         out = os.path.join(self.work, "flow.h5")
-        r = cc.run("solve-reynolds", self.grid, "-o", out, *BC, "--flow", "reynolds")  # slopes 0.15: forced
+        r = cc.run("solve-reynolds", self.grid, "-o", out, *BC, "--flow", "reynolds")  # Re a/lambda 18: forced
         self.assert_summary(r, "solve-reynolds", only_line=False)
         self.assertIn("a_h", r.out)
         self.assertTrue(os.path.exists(os.path.join(self.work, "flow.xdmf")))
@@ -94,8 +95,9 @@ class SolveReynolds(cc.ToolTestCase):
 
     def test_validity_decision(self):
         # docs/scene-file.md "Model decisions", reynolds: plates at a small pressure apply (no length
-        # scale, no slope), recorded with figures; the rough grid (rms slope ~0.15 > 0.1) is refused
-        # with exit 2 and one line naming the file, nothing written; --flow reynolds forces it.
+        # scale, no slope), recorded with figures; the rough grid at 1000 Pa (Re a/lambda 18, above the
+        # measured threshold; its rms slope 0.15 is below that one) is refused with exit 2 and one line
+        # naming the file, nothing written; --flow reynolds forces it.
         plates = self.plates("plates_v.h5")
         out = os.path.join(self.work, "plates_v_flow.h5")
         r = cc.run("solve-reynolds", plates, "-o", out, "--pressure", "xmin=1", "--pressure", "xmax=0")
@@ -119,7 +121,9 @@ class SolveReynolds(cc.ToolTestCase):
         self.assert_exit(r, 0)
         self.assertIn("reynolds: outside its validity (forced by --flow reynolds", r.err)
         with h5py.File(refused) as f, h5py.File(self.grid) as g:
-            self.assertGreater(scalar(f, "results/model/aperture_slope"), 0.1)
+            below = re.search(r"--reduced-reynolds-below R\n.*?\(default: ([0-9.eE+-]+)\)",
+                              cc.run("solve-reynolds", "--help").out, re.S)
+            self.assertGreater(scalar(f, "results/model/reduced_reynolds"), float(below.group(1)))
             self.assertEqual(scalar(f, "results/model/correlation_length"), float(g["surface"].attrs["mismatch_length"]))
         r = cc.run("solve-reynolds", self.grid, "-o", refused, *BC, "--flow", "stokes")
         self.assert_exit(r, 2)
