@@ -209,6 +209,17 @@ def main():
     os.rmdir(tmp)
 
 
+def decorate(axis, xlabel, ylabel, title):
+    """The 5 % (per mechanism) and 10 % (the decision's) lines, labels, legend."""
+    for y, ls in ((0.05, "--"), (TARGET, ":")):
+        axis.axhline(y, color="k", lw=0.8, ls=ls)
+        axis.annotate(f"{y:.0%}", (0.01, y), xycoords=("axes fraction", "data"), va="bottom", fontsize=7)
+    axis.set_xlabel(xlabel)
+    axis.set_ylabel(ylabel)
+    axis.set_title(title, fontsize=10)
+    axis.legend(fontsize=7, loc="lower right")
+
+
 def plot(out, stokes, inertia, eps_list, series):
     import matplotlib
     matplotlib.use("Agg")
@@ -220,26 +231,15 @@ def plot(out, stokes, inertia, eps_list, series):
         ax[0].loglog(s, [abs(r["error"]) for r in rows], mk + "-", label=f"Navier-Stokes (Stokes), eps = {e}")
         ax[0].loglog(s, [abs(r["theory"]) for r in rows], mk + ":", color="grey", mfc="none",
                      label=f"2nd-order lubrication, eps = {e}")
-    for y, ls in ((0.05, "--"), (TARGET, ":")):
-        ax[0].axhline(y, color="k", lw=0.8, ls=ls)
-        ax[0].annotate(f"{y:.0%}", (0.01, y), xycoords=("axes fraction", "data"), va="bottom", fontsize=7)
-    ax[0].set_xlabel("rms aperture slope |da/dx| (1)")
-    ax[0].set_ylabel("|Q_NS / Q_Reynolds - 1| (1)")
-    ax[0].set_title("(i) Stokes: aperture slope", fontsize=10)
-    ax[0].legend(fontsize=7, loc="lower right")
+    decorate(ax[0], "rms aperture slope |da/dx| (1)", "|Q_NS / Q_Reynolds - 1| (1)", "(i) Stokes: aperture slope")
     if inertia:
         for (e, d), mk in zip(series, "osd^"):
             rows = [r for r in inertia if r["eps"] == e and math.isclose(r["a0_over_lambda"], d)]
             x = [r["reduced_reynolds"] for r in rows]
             ax[1].loglog(x, [max(abs(r["inertial_error"]), 1e-12) for r in rows], mk + "-",
                          label=f"inertial part, eps = {e}, a0/lambda = {d}")
-    for y, ls in ((0.05, "--"), (TARGET, ":")):
-        ax[1].axhline(y, color="k", lw=0.8, ls=ls)
-        ax[1].annotate(f"{y:.0%}", (0.01, y), xycoords=("axes fraction", "data"), va="bottom", fontsize=7)
-    ax[1].set_xlabel("reduced Reynolds number Re a / lambda (1)")
-    ax[1].set_ylabel("|Q_NS(Re) / Q_NS(Stokes) - 1| (1)")
-    ax[1].set_title("(ii) steady Navier-Stokes: inertia", fontsize=10)
-    ax[1].legend(fontsize=7, loc="lower right")
+    decorate(ax[1], "reduced Reynolds number Re a / lambda (1)", "|Q_NS(Re) / Q_NS(Stokes) - 1| (1)",
+             "(ii) steady Navier-Stokes: inertia")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "validity.png"), dpi=120)
 
