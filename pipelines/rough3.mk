@@ -124,8 +124,9 @@ load_of   = $(shell awk 'BEGIN { printf "%.6g", $(CLOSURE) * $(1) / $(STEPS) }')
 # MODEL=reynolds (docs/reynolds.md, "rough3"): the closure curve by the Reynolds equation on the three
 # fractures' aperture grids placed as the scene places them, minus the closure of a contact solve per
 # load step (solve-contact, no fluid); OUT/reynolds_NNN.h5 and the curve OUT/reynolds_curve.csv.
-# --flow reynolds: the rough grids' aperture slopes exceed the model decision's threshold (0.18 rms at
-# the CI size), so solve-reynolds would refuse; the decision is recorded as forced.
+# --flow reynolds: forced, so that the curve runs at every size and load step whatever the model
+# decision says (at the CI size steps 0 and 1 pass it, rms slopes 0.18 and 0.30 below the measured
+# 0.4; step 2, closed at the outlet, has 0.44; docs/reynolds.md "Validity"); recorded as forced.
 MODEL ?= fsi
 ifeq ($(MODEL),reynolds)
 all: $(OUT)/reynolds_curve.csv

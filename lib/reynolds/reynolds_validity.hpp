@@ -15,9 +15,9 @@ namespace fracfsi {
 // --aperture-slope-below), measured, not guessed: each is where its mechanism's flow-rate error
 // |Q_NS / Q_Reynolds - 1| reaches kReynoldsTargetError in a 2D wavy channel, the worst over the
 // amplitudes measured (bench/reynolds/validity_sweep.py; docs/reynolds.md, "Validity").
-inline constexpr double kReynoldsTargetError = 0.05;  // per mechanism: both lower the flow, 10 % together
-inline constexpr double kApertureSlopeBelow = 0.4;    // rms |grad a|: Stokes, slope sweep
-inline constexpr double kReducedReynoldsBelow = 0.1;  // Re a / lambda: inertial part, Navier-Stokes sweep
+inline constexpr double kReynoldsTargetError = 0.05;  // per mechanism: 10 % for both together
+inline constexpr double kApertureSlopeBelow = 0.4;    // rms |grad a|: Stokes sweep
+inline constexpr double kReducedReynoldsBelow = 10;   // Re a / lambda: inertial part, Navier-Stokes sweep
 
 struct ReynoldsValidity {
   double reynolds = 0;            // max over open triangles of rho |q| / mu (= rho U a / mu, U = |q| / a)
