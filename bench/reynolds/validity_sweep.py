@@ -8,8 +8,9 @@ straight entrance segments of aperture a0 (1 - eps) and length a0 (the joins are
 Body-fitted Q1 mesh: box-mesh's rectangle [0, L] x [-1/2, 1/2] with y scaled by a(x).
 --pressure left=DP --pressure right=0 --no-slip top,bottom.
 
-The resistance of one periodic wavelength, free of the ends: R_lam = (DP/Q(N2) - DP/Q(N1)) / (N2 - N1)
-(Q the flow per unit depth, m^2/s), on two meshes (h, h/2) and Richardson-extrapolated (order 2; the
+The resistance of one periodic wavelength, free of the ends: R_lam = (DP2/Q(N2) - DP1/Q(N1)) / (N2 - N1)
+(N = 3 and 1; Q the flow per unit depth, m^2/s; DP1/DP2 the ratio of the channels' Reynolds
+resistances, so that both carry the same flow to the lubrication error: with inertia R depends on Q), on two meshes (h, h/2) and Richardson-extrapolated (order 2; the
 change is reported as the discretisation error). Lubrication (the 2D Reynolds equation, what
 solve-reynolds gives on this aperture field): R_R = 12 mu int_0^lam dx / a^3
 = 12 mu lam (2 + eps^2) / (2 a0^3 (1 - eps^2)^(5/2)).  Error: Q_NS / Q_R - 1 = R_R / R_lam - 1.
@@ -25,10 +26,10 @@ number max rho |q| a / (mu lam) = rho Q_R a_max / (mu lam) (from the Reynolds fl
 
 Sweeps: (i) Stokes (--flow stokes), eps in {0.2, 0.5, 0.8} x a0/lam in {0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1};
 (ii) the same eps at a0/lam = 0.05 (s = 0.044 ... 0.18) and eps = 0.5 at a0/lam = 0.2,
-Navier-Stokes (steady), DP raised so that Re a/lambda spans 1e-3 ... 30; the inertial part
+Navier-Stokes (steady), DP raised so that Re a/lambda spans 1e-2 ... 30; the inertial part
 Q_NS(Re) / Q_NS(Stokes) - 1 is the error inertia adds.  Writes OUT/validity_stokes.csv, OUT/validity_inertia.csv, OUT/validity.png.
 
-usage: validity_sweep.py [--bin BUILD/bin] [--out DIR] [--quick]
+usage: validity_sweep.py [--bin BUILD/bin] [--out DIR] [--quick] [--sweeps stokes,inertia] [--replot]
 """
 import argparse
 import csv
@@ -87,13 +88,16 @@ def second_order_error(eps, lam):
 
 
 def period_resistance(eps, lam, ny, dp, stokes, bindir, tmp, waves=(1, 3)):
-    """R_lam = (DP/Q(N2) - DP/Q(N1)) / (N2 - N1) on the mesh of ny cells across; with the cells and Q(N2)."""
+    """R_lam = (DP2/Q(N2) - DP1/Q(N1)) / (N2 - N1) on the mesh of ny cells across; with the cells and Q(N2).
+    DP2 = dp; DP1 scaled by the channels' Reynolds resistances, so that both carry (nearly) the same
+    flow: with inertia the resistance depends on Q, and the difference is one wavelength's at that Q."""
     r, cells = [], 0
     for n in waves:
         mesh, out = os.path.join(tmp, f"m{n}.h5"), os.path.join(tmp, f"f{n}.h5")
         cells += make_mesh(mesh, eps, lam, n, ny, bindir)
-        q = flow_rate(mesh, out, dp, stokes, bindir)
-        r.append((dp / q, q))
+        dpn = dp * channel_reynolds_flow(eps, lam, waves[1], 1.0) / channel_reynolds_flow(eps, lam, n, 1.0)
+        q = flow_rate(mesh, out, dpn, stokes, bindir)
+        r.append((dpn / q, q))
     return (r[1][0] - r[0][0]) / (waves[1] - waves[0]), cells, r[1][1]
 
 
@@ -148,6 +152,7 @@ def main():
     ap.add_argument("--ny", type=int, default=16, help="cells across the coarse mesh (the fine: 2 NY)")
     ap.add_argument("--quick", action="store_true", help="a few points only")
     ap.add_argument("--replot", action="store_true", help="only redraw OUT/validity.png from the CSV files")
+    ap.add_argument("--sweeps", default="stokes,inertia", help="which sweeps to run (the other read from OUT's CSV)")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     if args.replot:
@@ -159,20 +164,21 @@ def main():
         return 0
     tmp = tempfile.mkdtemp(prefix="validity_", dir=args.out)
     eps_list, delta_list = ([0.5], [0.1, 0.3]) if args.quick else ([0.2, 0.5, 0.8], [0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0])
-    stokes = []
-    for eps in eps_list:
+    stokes = [] if "stokes" in args.sweeps else read_csv(os.path.join(args.out, "validity_stokes.csv"))
+    for eps in eps_list if "stokes" in args.sweeps else []:
         for delta in delta_list:
             m = measure(eps, A0 / delta, args.ny, 1e-6, True, args.bin, tmp)
             stokes.append(m)
             print(f"stokes eps {eps} a0/lam {delta}: slope {m['slope']:.4g} Q_NS/Q_R-1 {m['error']:+.4e} "
                   f"(theory {m['theory']:+.4e}, discretisation {m['discretisation']:.1e}, {m['cpu_s']:.1f} s CPU)",
                   flush=True)
-    write_csv(os.path.join(args.out, "validity_stokes.csv"), stokes)
+    if "stokes" in args.sweeps:
+        write_csv(os.path.join(args.out, "validity_stokes.csv"), stokes)
 
     series = [(0.5, 0.05)] if args.quick else [(0.2, 0.05), (0.5, 0.05), (0.8, 0.05), (0.5, 0.2)]
-    targets = [1e-2, 1, 10] if args.quick else [1e-3, 1e-2, 0.1, 0.3, 1, 3, 10, 15, 20, 30]
+    targets = [1e-2, 1, 10] if args.quick else [1e-2, 0.1, 1, 3, 10, 15, 20, 30]
     inertia = []
-    for eps, delta in series:
+    for eps, delta in series if "inertia" in args.sweeps else []:
         lam = A0 / delta
         ref = measure(eps, lam, args.ny, 1e-6, True, args.bin, tmp)
         q_unit = channel_reynolds_flow(eps, lam, 3, 1.0)  # Q_R per Pa on the N = 3 channel
@@ -191,7 +197,10 @@ def main():
             print(f"navier-stokes eps {eps} a0/lam {delta} Re a/lam {t:g} (Re {m['reynolds']:.3g}): Q_NS/Q_R-1 "
                   f"{m['error']:+.4e} (inertial part {m['inertial_error']:+.4e}, discretisation "
                   f"{m['discretisation']:.1e}, {m['cpu_s']:.1f} s CPU)", flush=True)
-    write_csv(os.path.join(args.out, "validity_inertia.csv"), inertia)
+    if "inertia" in args.sweeps:
+        write_csv(os.path.join(args.out, "validity_inertia.csv"), inertia)
+    else:
+        inertia = read_csv(os.path.join(args.out, "validity_inertia.csv"))
 
     # Thresholds: where each mechanism's flow error first reaches 5 % and 10 %, per series.
     for target in (0.05, TARGET):

@@ -17,7 +17,7 @@ namespace fracfsi {
 // amplitudes measured (bench/reynolds/validity_sweep.py; docs/reynolds.md, "Validity").
 inline constexpr double kReynoldsTargetError = 0.05;  // per mechanism: 10 % for both together
 inline constexpr double kApertureSlopeBelow = 0.4;    // rms |grad a|: Stokes sweep
-inline constexpr double kReducedReynoldsBelow = 10;   // Re a / lambda: inertial part, Navier-Stokes sweep
+inline constexpr double kReducedReynoldsBelow = 9;    // Re a / lambda: inertial part, Navier-Stokes sweep
 
 struct ReynoldsValidity {
   double reynolds = 0;            // max over open triangles of rho |q| / mu (= rho U a / mu, U = |q| / a)
