@@ -9,11 +9,13 @@
 #include "io/h5file.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/lookup.hpp"
+#include "reynolds/gap_extension.hpp"
 
 namespace fracfsi {
 
 ClosureSampler::ClosureSampler(const Mesh& solid, const Eigen::VectorXd& gap_ref, const Eigen::VectorXd& gap,
-                               const std::string& nonmortar, const std::string& source) {
+                               const std::string& nonmortar, const std::string& source,
+                               const Eigen::VectorXd& constrained) {
   std::map<Index, Index> local;
   auto node = [&](Index n) {
     auto [it, added] = local.emplace(n, Index(xy_.size()));
@@ -32,6 +34,11 @@ ClosureSampler::ClosureSampler(const Mesh& solid, const Eigen::VectorXd& gap_ref
     if (b.type == CellType::Quadrilateral) tri_.push_back({node(b.conn(r, 0)), node(b.conn(r, 2)), node(b.conn(r, 3))});
   }
   if (tri_.empty()) throw InputError(source + ": boundary '" + nonmortar + "' is empty");
+  if (constrained.size() > 0) {
+    std::vector<char> defined(value_.size(), 0);
+    for (const auto& [n, l] : local) defined[size_t(l)] = constrained[n] > 0.5;
+    extend_from_defined(value_, tri_, defined, source + ": boundary '" + nonmortar + "'");
+  }
   Eigen::Vector2d hi = xy_[0];
   lo_ = xy_[0];
   for (const auto& p : xy_) lo_ = lo_.cwiseMin(p), hi = hi.cwiseMax(p);
@@ -114,12 +121,18 @@ std::vector<ClosureSampler> read_closure(const std::string& state, const std::st
     return Eigen::VectorXd(g.values.col(0));
   };
   const Eigen::VectorXd g = gap_of(state), g0 = gap_of(reference);
+  // nodes with a contact row in both states (reynolds/gap_extension.hpp)
+  Eigen::VectorXd constrained;
+  for (const auto& [path, gap] : {std::make_pair(state, g), std::make_pair(reference, g0)}) {
+    const Eigen::VectorXd c = read_constrained(h5::File::open_read(path), solid, gap);
+    if (c.size()) constrained = constrained.size() ? Eigen::VectorXd(constrained.cwiseMin(c)) : c;
+  }
   std::vector<ClosureSampler> out;
   for (const std::string& pair : pairs) {
     const auto colon = pair.find(':');
     if (colon == std::string::npos || colon == 0 || colon + 1 == pair.size())
       throw InputError(state + ": contact pair '" + pair + "' is not MORTAR:NONMORTAR");
-    out.emplace_back(solid, g0, g, pair.substr(colon + 1), state);
+    out.emplace_back(solid, g0, g, pair.substr(colon + 1), state, constrained);
   }
   return out;
 }

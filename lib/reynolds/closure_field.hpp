@@ -16,8 +16,10 @@ namespace fracfsi {
 class ClosureSampler {
  public:
   // InputError naming `source` for an unknown or empty boundary.
+  // With `constrained` (1 where the node carries a contact row in both states), the other nodes' closure
+  // is their defined neighbours' (reynolds/gap_extension.hpp): gap 0 there is not contact.
   ClosureSampler(const Mesh& solid, const Eigen::VectorXd& gap_ref, const Eigen::VectorXd& gap,
-                 const std::string& nonmortar, const std::string& source);
+                 const std::string& nonmortar, const std::string& source, const Eigen::VectorXd& constrained = {});
   // The closure at (x, y): linear in the projected facet that holds the point, else the value of
   // the nearest non-mortar node (points beyond the surface, e.g. the intersection zone).
   double operator()(double x, double y) const;

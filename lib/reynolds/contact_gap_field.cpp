@@ -8,11 +8,13 @@
 #include "io/mesh_io.hpp"
 #include "mesh/lookup.hpp"
 #include "reynolds/fracture_network.hpp"
+#include "reynolds/gap_extension.hpp"
 
 namespace fracfsi {
 
 FractureSurface gap_surface(const Mesh& solid, const Eigen::VectorXd& gap, const Eigen::MatrixXd& displacement,
-                            const std::string& nonmortar, const std::string& source) {
+                            const std::string& nonmortar, const std::string& source,
+                            const Eigen::VectorXd& constrained) {
   if (solid.dim != 3)
     throw InputError(source + ": the Reynolds surface of a contact state needs a 3D mesh (2D: a channel network)");
   // 1. The facets' triangles, in the solid's node numbers.
@@ -70,6 +72,16 @@ FractureSurface gap_surface(const Mesh& solid, const Eigen::VectorXd& gap, const
   auto& ids = s.mesh.boundaries["rim"];
   for (Index i = 0; i < rim.size(); ++i) ids.push_back(i);
   s.plane.assign(tris.size(), 0);
+  if (constrained.size() > 0) {  // nodes without a contact row: the gap of their neighbours
+    std::vector<char> defined(local.size(), 0);
+    for (const auto& [node, l] : local) defined[std::size_t(l)] = constrained[node] > 0.5;
+    std::vector<std::array<Index, 3>> local_tris(tris.size());
+    for (size_t t = 0; t < tris.size(); ++t)
+      for (int c = 0; c < 3; ++c) local_tris[t][size_t(c)] = tb.conn(Index(t), c);
+    std::vector<double> a(s.aperture.data(), s.aperture.data() + s.aperture.size());
+    extend_from_defined(a, local_tris, defined, source + ": boundary '" + nonmortar + "'");
+    for (size_t k = 0; k < a.size(); ++k) s.aperture[Index(k)] = a[k];
+  }
   return s;
 }
 
@@ -87,6 +99,7 @@ FractureSurface read_contact_gap(const std::string& path, const std::vector<std:
   for (const char* name : {"gap", "displacement"})
     if (!has_field(f, name)) throw InputError(path + ": /fields/" + name + " missing (a solve-contact output has it)");
   const Field gap = read_field(f, "gap", solid), u = read_field(f, "displacement", solid);
+  const Eigen::VectorXd constrained = read_constrained(f, solid, gap.values.col(0));
   if (gap.location != Location::Point || gap.components() != 1)
     throw InputError(path + ": /fields/gap must be a scalar point field");
   if (u.location != Location::Point || u.components() != solid.dim)
@@ -98,7 +111,7 @@ FractureSurface read_contact_gap(const std::string& path, const std::vector<std:
     if (colon == std::string::npos || colon == 0 || colon + 1 == pair.size())
       throw InputError(path + ": contact pair '" + pair + "' is not MORTAR:NONMORTAR");
     const std::string nonmortar = pair.substr(colon + 1);
-    planes.emplace_back(nonmortar, gap_surface(solid, gap.values.col(0), u.values, nonmortar, path));
+    planes.emplace_back(nonmortar, gap_surface(solid, gap.values.col(0), u.values, nonmortar, path, constrained));
   }
   if (planes.empty()) throw InputError(path + ": no contact pair");
   const double size = (solid.points.colwise().maxCoeff() - solid.points.colwise().minCoeff()).maxCoeff();

@@ -14,9 +14,13 @@ namespace fracfsi {
 
 // The non-mortar boundary `nonmortar` of `solid` (triangle or quadrilateral facets, split) as a
 // surface of its own nodes at x + u, aperture max(gap, 0); its rim edges (edges of one facet) are
-// the boundary "rim". InputError naming `source` for a 2D mesh or an unknown boundary.
+// the boundary "rim". With `constrained` (the state's point field: 1 where the node carries a contact
+// row), the other nodes (rim nodes projecting only partly, nodes without a projection: gap 0 there is
+// not contact) take the mean aperture of their defined neighbours, front by front. InputError naming
+// `source` for a 2D mesh, an unknown boundary or a surface without a defined node.
 FractureSurface gap_surface(const Mesh& solid, const Eigen::VectorXd& gap, const Eigen::MatrixXd& displacement,
-                            const std::string& nonmortar, const std::string& source);
+                            const std::string& nonmortar, const std::string& source,
+                            const Eigen::VectorXd& constrained = {});
 
 // The contact pairs "MORTAR:NONMORTAR" of a solve-contact/fsi-step file: the names under
 // /results/contact_force. InputError naming the file when there are none.

@@ -141,6 +141,12 @@ Eigen::VectorXd ContactProblem::active_indicator() const {
   return v;
 }
 
+Eigen::VectorXd ContactProblem::constrained_indicator() const {
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(mesh_.num_points());
+  for (const ContactNode& c : contact_.nodes) v[c.node] = 1;
+  return v;
+}
+
 Eigen::VectorXd ContactProblem::deformed_gap() const {
   Eigen::VectorXd v = Eigen::VectorXd::Zero(mesh_.num_points());
   for (std::size_t k = 0; k < contact_.nodes.size(); ++k)
@@ -165,6 +171,7 @@ void ContactProblem::output(h5::File& f) const {
   point_field("contact_pressure", contact_pressure(), "Pa");
   point_field("active", active_indicator(), "1");
   point_field("gap", deformed_gap(), "m");
+  point_field("constrained", constrained_indicator(), "1");
   Field vm;
   vm.name = "von_mises";
   vm.location = Location::Cell;

@@ -68,6 +68,7 @@ class ContactProblem {
   Eigen::VectorXd contact_pressure() const;        // mu_k / D_kk, 0 off contact
   Eigen::VectorXd active_indicator() const;        // 1 at active nodes
   Eigen::VectorXd deformed_gap() const;            // g_k - n_k . [u]_k at contact nodes, 0 elsewhere
+  Eigen::VectorXd constrained_indicator() const;   // 1 at non-mortar nodes with a contact row (gap defined)
   Eigen::VectorXd von_mises_stress() const;        // per cell
 
  private:

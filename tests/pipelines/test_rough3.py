@@ -52,8 +52,11 @@ def main():
     check(pen <= 1e-10 * H_FRACTURE, "no penetration: max %.3g m <= 1e-10 h" % pen)
     # Reynolds on each state's geometry against Navier-Stokes (docs/reynolds.md, "against Navier-Stokes"):
     # present and finite at every step; where the fracture is open from inlet to outlet the ratio, in
-    # total and per plane, lies in [0.1, 1.5] (the lower bound: the CI fictitious domain widens each
-    # channel by up to a fluid cell; the upper: the local cubic law's overestimate in the literature).
+    # total and per plane, lies in [0.04, 1.5]. Lower bound: each wall of a channel may sit up to one CI
+    # fluid cell h = 0.375 mm inside the rock (the fictitious domain frees the nodes below the indicator
+    # threshold), so Navier-Stokes sees up to a + 2h: (a / (a + 2h))^3 = 0.042 at the smallest open mean
+    # aperture of the CI states, a = 0.40 mm (step 1). Upper: the local cubic law's overestimate in the
+    # literature (up to about 50 %, Nicholl et al. 1999).
     connected = 0
     for x in steps:
         r = x["reynolds"]
@@ -63,7 +66,7 @@ def main():
         check(r["flow_imbalance"] < 1e-12, "step %d: Reynolds flow conserved" % x["step"])
         if r["connected"]:
             connected += 1
-            check(all(0.1 <= v <= 1.5 for v in ratios), "step %d: Reynolds/NS in [0.1, 1.5]: %s" % (x["step"], ratios))
+            check(all(0.04 <= v <= 1.5 for v in ratios), "step %d: Reynolds/NS in [0.04, 1.5]: %s" % (x["step"], ratios))
             check(abs(r["planes"]["3 main"]["flow_rate_m3_s"] / r["flow_rate_m3_s"] - 1) < 1e-10,
                   "step %d: Reynolds inflow of the branches = outflow of the main fracture" % x["step"])
     check(steps[0]["reynolds"]["connected"] and connected >= 2, "open at least at two steps (%d)" % connected)

@@ -57,3 +57,21 @@ TEST(ReynoldsClosure, SuperposedApertureClipsToContact) {
   const std::vector<ClosureSampler> none;
   EXPECT_THROW(superpose_closure(s, none), InputError);
 }
+
+TEST(ReynoldsClosure, NodesWithoutAContactRowTakeTheirNeighboursClosure) {
+  // Nodes of x = 0 carry no contact row (gap 0 in both states, constrained 0): their closure is not
+  // 0 - 0 but their defined neighbours' (at x = h, closure 2e-4 + 5e-4 h there as y does not enter).
+  const Mesh m = block();
+  const double h = 0.2 / 6;
+  Eigen::VectorXd g0(m.num_points()), g(m.num_points()), constrained = Eigen::VectorXd::Ones(m.num_points());
+  for (Index i = 0; i < m.num_points(); ++i) {
+    const double x = m.points(i, 0);
+    g0[i] = 3e-4 + 1e-3 * x;
+    g[i] = 1e-4 + 5e-4 * x;  // closure 2e-4 + 5e-4 x
+    if (x < 1e-12) g0[i] = g[i] = 0, constrained[i] = 0;
+  }
+  const ClosureSampler plain(m, g0, g, "back", "s"), filled(m, g0, g, "back", "s", constrained);
+  EXPECT_NEAR(plain(0.0, 0.05), 0.0, 1e-18);  // the old reading: no closure at the rim
+  EXPECT_NEAR(filled(0.0, 0.05), 2e-4 + 5e-4 * h, 1e-16);
+  EXPECT_NEAR(filled(0.1, 0.05), 2e-4 + 5e-4 * 0.1, 1e-16);  // defined nodes unchanged
+}

@@ -114,3 +114,39 @@ TEST(ReynoldsContactGap, PlanarChartOfANarrowNetworkIsItsGraphPlane) {
   for (Index i = 0; i < c.num_points(); ++i)
     EXPECT_NEAR(std::abs(c.points(i, 1) - c.points(0, 1)), std::abs(position(i, 1) - position(0, 1)), 1e-14);
 }
+
+TEST(ReynoldsContactGap, NodesWithoutAContactRowTakeTheirNeighboursGap) {
+  // solve-contact writes gap 0 at non-mortar nodes that carry no contact row (rim nodes projecting only
+  // partly, nodes without a projection: /fields/constrained = 0). That 0 is not contact: such nodes take
+  // the mean gap of their defined neighbours (reynolds/gap_extension). Top face (y = 0.1) 0.2 x 0.1 in x-z, h =
+  // 0.025, gap linear in x; the rows x = 0 and z = 0.1 undefined. A node of x = 0 (below the corner) has its defined
+  // neighbours at x = h: gap exactly 1e-4 (1 + 10 h). A node of z = 0.1 has them at x and x -/+ h: within
+  // 1e-4 * 10 h of its own value. The corner has none and takes the next front's value (> 0).
+  const int n = 4;
+  const double h = 0.025;
+  const Mesh m = block(n);
+  Eigen::VectorXd gap(m.num_points()), constrained = Eigen::VectorXd::Ones(m.num_points());
+  const Eigen::MatrixXd u = Eigen::MatrixXd::Zero(m.num_points(), 3);
+  auto undefined = [](double x, double z) { return x < 1e-12 || z > 0.1 - 1e-12; };
+  for (Index i = 0; i < m.num_points(); ++i) {
+    gap[i] = 1e-4 * (1 + 10 * m.points(i, 0));
+    if (undefined(m.points(i, 0), m.points(i, 2))) gap[i] = 0, constrained[i] = 0;
+  }
+  const FractureSurface plain = gap_surface(m, gap, u, "top", "s");  // without the field: 0 read as contact
+  const FractureSurface filled = gap_surface(m, gap, u, "top", "s", constrained);
+  int rim = 0;
+  for (Index i = 0; i < filled.mesh.num_points(); ++i) {
+    const double x = filled.mesh.points(i, 0), z = filled.mesh.points(i, 2);
+    if (!undefined(x, z)) {
+      EXPECT_EQ(filled.aperture[i], plain.aperture[i]);
+      continue;
+    }
+    ++rim;
+    EXPECT_EQ(plain.aperture[i], 0.0);
+    if (x < 1e-12 && z < 0.1 - 1e-12) EXPECT_NEAR(filled.aperture[i], 1e-4 * (1 + 10 * h), 1e-18);
+    else if (x > 1e-12) EXPECT_NEAR(filled.aperture[i], 1e-4 * (1 + 10 * x), 1e-4 * 10 * h + 1e-18);
+    else EXPECT_GT(filled.aperture[i], 0.0);
+  }
+  EXPECT_EQ(rim, (2 * n + 1) + n);
+  EXPECT_THROW(gap_surface(m, gap, u, "top", "s", Eigen::VectorXd::Zero(m.num_points())), InputError);
+}
