@@ -187,5 +187,64 @@ class SolveReynolds(cc.ToolTestCase):
         self.assertIn("contact", r.err)
 
 
+    @unittest.skipIf(shutil.which("gmsh") is None, "gmsh CLI not installed")
+    def test_contact_state_gap_where_undefined_and_at_round_off(self):
+        """Route (b) reads the gap only where the state defines it (/fields/constrained, docs/contact.md):
+        the open state with its rim nodes' gap zeroed and marked unconstrained still has a_h = 0.5 mm
+        (their neighbours' gap; read as contact the rim would block the inlet); without the field the
+        same from 'gap != 0 or active'. Active nodes with a round-off gap (1e-19 m) are contact, not
+        open triangles of T ~ 1e-57 that make the matrix singular."""
+        state = self.contact_state("open_ext.h5", 5e-4)
+        with h5py.File(state) as f:
+            nonmortar = f["fields/gap"][:] > 0
+            pos = f["mesh/points"][:]
+        lo, hi = pos[nonmortar].min(axis=0), pos[nonmortar].max(axis=0)
+        rim = nonmortar & ((np.abs(pos[:, 0] - lo[0]) < 1e-9) | (np.abs(pos[:, 2] - hi[2]) < 1e-9))
+        self.assertGreater(rim.sum(), 3)
+
+        def variant(name, edit):
+            path = os.path.join(self.work, name)
+            shutil.copy(state, path)
+            with h5py.File(path, "a") as f:
+                edit(f)
+            out = path[:-3] + "_flow.h5"
+            r = cc.run("solve-reynolds", path, "-o", out, "--pressure", "xmin=1", "--pressure", "xmax=0", "--quiet")
+            return r, out
+
+        def unconstrained_rim(f):
+            f["fields/gap"][rim] = 0.0
+            f["fields/constrained"][rim] = 0.0
+
+        def no_field(f):
+            f["fields/gap"][rim] = 0.0
+            del f["fields/constrained"]
+
+        def read_as_contact(f):
+            f["fields/gap"][rim] = 0.0
+
+        for name, edit in (("rim_unconstrained.h5", unconstrained_rim), ("rim_no_field.h5", no_field)):
+            r, out = variant(name, edit)
+            self.assert_exit(r, 0)
+            with h5py.File(out) as f:
+                self.assertAlmostEqual(scalar(f, "results/hydraulic_aperture") / 5e-4, 1.0, delta=1e-10, msg=name)
+                self.assertEqual(scalar(f, "results/contact_fraction"), 0.0)
+        r, out = variant("rim_contact.h5", read_as_contact)  # constrained there, gap 0: contact, the inlet closed
+        self.assert_exit(r, 0)
+        with h5py.File(out) as f:
+            self.assertGreater(scalar(f, "results/contact_fraction"), 0.0)
+            self.assertLess(abs(scalar(f, "results/flow_rate/xmax")), 1e-12 * 5e-4 ** 3 / 12e-3)
+        band = nonmortar & (pos[:, 0] > lo[0] + 0.4 * (hi[0] - lo[0])) & (pos[:, 0] < lo[0] + 0.6 * (hi[0] - lo[0]))
+
+        def round_off_contact(f):
+            f["fields/gap"][band] = 1.0842e-19
+            f["fields/active"][band] = 1.0
+
+        r, out = variant("round_off.h5", round_off_contact)  # a band across the flow in contact: no flow
+        self.assert_exit(r, 0)
+        with h5py.File(out) as f:
+            self.assertGreater(scalar(f, "results/contact_fraction"), 0.0)
+            self.assertLess(abs(scalar(f, "results/flow_rate/xmax")), 1e-12 * 5e-4 ** 3 / 12e-3)
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)
