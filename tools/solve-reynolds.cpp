@@ -10,6 +10,7 @@
 #include "io/operator_io.hpp"
 #include "io/output_file.hpp"
 #include "reynolds/aperture_field.hpp"
+#include "reynolds/benchmark_network.hpp"
 #include "reynolds/closure_field.hpp"
 #include "reynolds/hydraulic_aperture.hpp"
 #include "reynolds/reynolds_output.hpp"
@@ -33,7 +34,8 @@ int main(int argc, char** argv) {
                "m^2/s), transmissivity, open.");
   opts.positionals("APERTURE.h5", "a synth-fracture output (2D grid with the point field aperture, m), or a\n"
                    "      solve-contact output / fsi-step state (3D: the point field gap on each --contact pair's non-mortar\n"
-                   "      boundary, in the deformed configuration); with --scene rough3: main [upper [lower]] grids", 1, 3);
+                   "      boundary, in the deformed configuration); with --scene rough3: main [upper [lower]] grids; none with\n"
+                   "      --scene benchmark2d|benchmark3d (the scene's channels)", 0, 3);
   opts.output(true);
   declare_reynolds_options(opts);
   declare_reynolds_model_options(opts);
@@ -41,17 +43,35 @@ int main(int argc, char** argv) {
               "/results/hydraulic_aperture (a_h^3 = 12 mu Q L / (dp W)), transmissivity, flow; contact_fraction,\n"
               "unknowns, islands, island_nodes, flow_imbalance, residual. Axis sides xmin, xmax, ymin, ymax (zmin,\n"
               "zmax) name the surface's edges on its bounding box (docs/cli.md); a contact surface's whole edge is\n"
-              "<NONMORTAR>_rim.");
+              "<NONMORTAR>_rim. Benchmark scenes: /results/channel_flow/{main,upper,lower} (along each channel towards\n"
+              "the outlet; benchmark2d per unit depth, m^2/s), boundaries inlet, outlet, front, back.");
   return run_tool(argc, argv, opts, [&](Run& run) {
     // 0. The output, checked before any work.
     run.output();
-    // 1. The aperture field on its surface triangles: synth-fracture's grid (route a) or the deformed
-    //    gap of a contact state's non-mortar surfaces (route b).
-    const std::string path = run.input(opts.inputs()[0]);
+    // 1. The aperture field on its surface triangles: synth-fracture's grid (route a), the deformed
+    //    gap of a contact state's non-mortar surfaces (route b), or a scene's network of planes.
     std::string route;
     Rough3NetworkParams scene;
+    BenchmarkNetworkParams bench;
+    const bool rough3 = rough3_network_from_options(opts, scene), benchmark = benchmark_network_from_options(opts, bench);
+    if (benchmark && !opts.inputs().empty())
+      throw UsageError("--scene " + opts.get("scene") + " takes no input file (the scene's channels are built)");
+    if (!benchmark && opts.inputs().empty()) throw UsageError("missing input APERTURE.h5");
+    const std::string path = benchmark ? opts.get("scene") : run.input(opts.inputs()[0]);
     FractureSurface surface;
-    if (rough3_network_from_options(opts, scene)) {  // the three planes of the rough3 scene
+    std::vector<NetworkChannel> channels;
+    if (benchmark) {  // the scene's three channels of constant aperture
+      if (opts.has("closure") || opts.has("contact"))
+        throw UsageError("options '--closure' and '--contact' do not apply to --scene " + path);
+      BenchmarkNetwork net = benchmark_network(bench);
+      surface = std::move(net.surface);
+      channels = std::move(net.channels);
+      char b[256];
+      std::snprintf(b, sizeof b, "%s network: main channel and both branches, constant aperture %g m, joined at x = %g m%s",
+                    path.c_str(), bench.aperture, bench.x_intersection,
+                    bench.dim == 2 ? "; the 1D channels extruded over the unit depth 1 m (one element across)" : "");
+      route = b;
+    } else if (rough3) {  // the three planes of the rough3 scene  // the three planes of the rough3 scene
       std::vector<rough::Heightfield> grids;
       for (const auto& in : opts.inputs()) grids.push_back(read_aperture_heightfield(run.input(in)));
       while (grids.size() < 3) grids.push_back(grids.front());
@@ -90,7 +110,7 @@ int main(int argc, char** argv) {
     const HydraulicAperture h = hydraulic_aperture(surface, setup.prm, setup.bc, sol);
     // 3b. Does the local cubic law hold (docs/scene-file.md "Model decisions")? lambda: the grids'
     //     mismatch length, else from the field; refused (exit 2) outside unless --flow reynolds.
-    const double lambda = surface.mesh.dim == 2 || rough3_network_from_options(opts, scene) ? read_mismatch_length(path) : 0;
+    const double lambda = surface.mesh.dim == 2 || rough3 ? read_mismatch_length(path) : 0;
     ReynoldsValidity validity = reynolds_validity(surface, sol, setup.prm.density, setup.prm.viscosity, lambda);
     if (lambda > 0 && validity.length_source == "given") validity.length_source = "synth-fracture's mismatch length";
     const Decision applies = decide_reynolds_model(opts, validity, path);
@@ -103,6 +123,14 @@ int main(int argc, char** argv) {
     if (std::isfinite(validity.correlation_length))  // none for a constant aperture
       write_result(out.h5(), "model/correlation_length", {validity.correlation_length}, "m");
     write_result(out.h5(), "model/aperture_slope", {validity.slope}, "1");
+    std::string channel_note;
+    for (const auto& c : channels) {
+      const double q = channel_flow_rate(surface, sol, c);
+      write_result(out.h5(), "channel_flow/" + c.name, {q}, c.unit_depth > 0 ? "m^2/s" : "m^3/s");
+      char b[64];
+      std::snprintf(b, sizeof b, "%s%s %.5g", channel_note.empty() ? "; channels " : ", ", c.name.c_str(), q);
+      channel_note += b;
+    }
     run.commit();
     char buf[512];
     if (h.defined)
@@ -116,6 +144,6 @@ int main(int argc, char** argv) {
                     "(solve %.3g s)", opts.output_path().c_str(), (long long)sol.unknowns,
                     100 * sol.contact_fraction, sol.imbalance, sol.solve.residual,
                     sol.solve.setup_seconds + sol.solve.seconds);
-    run.summary = buf;
+    run.summary = buf + channel_note;
   });
 }

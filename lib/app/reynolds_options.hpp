@@ -8,6 +8,7 @@
 
 #include "app/options.hpp"
 #include "reynolds/reynolds_problem.hpp"
+#include "reynolds/benchmark_network.hpp"
 #include "reynolds/rough3_network.hpp"
 
 namespace fracfsi {
@@ -22,8 +23,16 @@ struct ReynoldsSetup {
 // UsageError naming the option; InputError naming an unknown boundary of `surface` (read from `source`).
 ReynoldsSetup reynolds_setup_from_options(const Options& o, const Mesh& surface, const std::string& source);
 
+// --scene: "" (none), rough3, benchmark2d or benchmark3d; UsageError for another name, or a layout
+// option without --scene or for the other scenes.
+std::string reynolds_scene(const Options& o);
+
 // --scene rough3 and its layout (--size LX,LY,LZ, --intersection-x, --branch-angles,
-// --surface-origin; surf2solid's names and defaults); false without --scene.
+// --surface-origin; surf2solid's names and defaults); false for no or another scene.
 bool rough3_network_from_options(const Options& o, Rough3NetworkParams& p);
+
+// --scene benchmark2d|benchmark3d and their layout (--size L,H / L,W,H, --aperture,
+// --intersection-x, --branch-angles; surf2solid's defaults); false for no or another scene.
+bool benchmark_network_from_options(const Options& o, BenchmarkNetworkParams& p);
 
 }  // namespace fracfsi

@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include "base/error.hpp"
-#include "mesh/box.hpp"
 #include "reynolds/aperture_field.hpp"
 #include "reynolds/fracture_network.hpp"
+#include "reynolds/network_plane.hpp"
 
 namespace fracfsi {
 
@@ -18,24 +18,10 @@ constexpr double kPi = 3.14159265358979323846;
 // from `a` at origin + (x, y) times cos(atan(slope)).
 FractureSurface strip(double x0, double x1, double ly, double dx, double dy, double zc, double xi, double slope,
                       const rough::Heightfield& a, const std::array<double, 2>& origin) {
-  BoxSpec b;
-  b.dim = 2;
-  b.lo = {x0, 0, 0};
-  b.hi = {x1, ly, 0};
-  b.n = {std::max(1, int(std::lround((x1 - x0) / dx))), std::max(1, int(std::lround(ly / dy))), 1};
-  b.simplex = true;
-  FractureSurface s;
-  s.mesh = triangulate_surface(make_box(b), a.source);
-  s.mesh.dim = 3;
   const double c = std::cos(std::atan(std::abs(slope)));
-  s.aperture.resize(s.mesh.num_points());
-  for (Index i = 0; i < s.mesh.num_points(); ++i) {
-    const double x = s.mesh.points(i, 0), y = s.mesh.points(i, 1);
-    s.aperture[i] = std::max(a.sample(origin[0] + x, origin[1] + y), 0.0) * c;
-    s.mesh.points(i, 2) = zc + slope * (xi - x);
-  }
-  s.plane.assign(size_t(s.mesh.num_cells()), 0);
-  return s;
+  return network_plane(x0, x1, ly, int(std::lround((x1 - x0) / dx)), int(std::lround(ly / dy)), zc, xi, slope,
+                       [&](double x, double y) { return std::max(a.sample(origin[0] + x, origin[1] + y), 0.0) * c; },
+                       a.source);
 }
 
 }  // namespace
@@ -80,18 +66,10 @@ FractureSurface rough3_network(const Rough3NetworkParams& p, const std::vector<r
   planes.emplace_back("upper", strip(0, xi, p.ly, m.dx, m.dy, zc, xi, tu, apertures[1], origin));
   planes.emplace_back("lower", strip(0, xi, p.ly, m.dx, m.dy, zc, xi, -tl, apertures[2], origin));
   FractureSurface s = merge_fracture_planes(planes, 1e-9 * p.lx);
-  auto join = [&](const std::string& name, std::vector<std::string> parts) {
-    auto& dst = s.mesh.boundaries[name];
-    for (const auto& q : parts) {
-      const auto& ids = s.mesh.boundaries.at(q);
-      dst.insert(dst.end(), ids.begin(), ids.end());
-    }
-    std::sort(dst.begin(), dst.end());
-  };
-  join("left", {"upper_left", "lower_left"});
-  join("right", {"main_right"});
-  join("front", {"main_bottom", "upper_bottom", "lower_bottom"});
-  join("back", {"main_top", "upper_top", "lower_top"});
+  join_boundaries(s, "left", {"upper_left", "lower_left"});
+  join_boundaries(s, "right", {"main_right"});
+  join_boundaries(s, "front", {"main_bottom", "upper_bottom", "lower_bottom"});
+  join_boundaries(s, "back", {"main_top", "upper_top", "lower_top"});
   return s;
 }
 
