@@ -77,8 +77,21 @@ BF_OPTS    = --pressure inlet=$(P_IN) --pressure outlet=$(P_OUT) --no-slip $(BF_
 CONV_FILES = $(foreach r,$(CONV_RUNS),$(OUT)/conv/$(r)/fd.h5)
 FIGURES    = $(OUT)/velocity_fd_vs_bf.png $(OUT)/profiles.png
 
-.PHONY: all summary figures convergence clean
+# MODEL=reynolds (docs/reynolds.md, "benchmark2d", "benchmark3d"): instead of the FD run, the
+# Reynolds (local cubic law) network of the scene's three channels (solve-reynolds --scene, no mesh)
+# against the body-fitted run and its 2h companion: reynolds.h5, reynolds_vs_bf.json.
+MODEL ?= fd
+ifeq ($(MODEL),reynolds)
+BF_EXTRAPOLATE = yes
+endif
+
+.PHONY: all summary figures convergence reynolds clean
+ifeq ($(MODEL),reynolds)
+all: $(OUT)/reynolds_vs_bf.json
+else
 all: $(OUT)/summary.json $(OUT)/figures.stamp
+endif
+reynolds: $(OUT)/reynolds_vs_bf.json
 summary: $(OUT)/summary.json
 figures: $(OUT)/figures.stamp
 convergence: $(CONV_FILES)
@@ -121,6 +134,16 @@ $(OUT)/channels_coarse.h5: | $(OUT)/.dir
 $(OUT)/bf_coarse.h5: $(OUT)/channels_coarse.h5
 	$(BIN)/solve-fluid $< $(BF_OPTS) $(FLUID_OPTS) $(QUIET) -o $@
 endif
+
+# The Reynolds network of the channels (constant aperture: the validity decision applies); front and
+# back are no flow (the Reynolds equation has no side walls; reynolds_vs_bf.json's duct factor in 3D).
+$(OUT)/reynolds.h5: | $(OUT)/.dir
+	$(BIN)/solve-reynolds --scene $(SCENE) --size $(SIZE_ARG) --aperture $(APERTURE) --intersection-x $(XI) \
+	  --branch-angles $(ANGLES) --viscosity $(VISCOSITY) --density $(DENSITY) \
+	  --pressure inlet=$(P_IN) --pressure outlet=$(P_OUT) --no-slip front,back $(QUIET) -o $@
+$(OUT)/reynolds_vs_bf.json: $(SRC)/scripts/compare_reynolds_benchmark.py $(SRC)/scripts/compare_benchmark.py \
+                            $(OUT)/reynolds.h5 $(OUT)/bf.h5 $(BF_COARSE)
+	$(PYTHON) $(SRC)/scripts/compare_reynolds_benchmark.py --scene $(SCENE) --dir $(OUT) -o $@
 
 # L2 projection of the FD velocity onto the body-fitted mesh (D = its mass matrix).
 $(OUT)/fd_on_channels.h5: $(OUT)/fd.h5 $(OUT)/channels.h5
