@@ -13,7 +13,7 @@ import os
 
 import h5py
 
-from sweep_util import cost, label, row, tag, tool
+from sweep_util import cost, fd_model, label, row, tag, tool
 
 L, H_PLATE_SOLID, MU, RHO, DP = 4e-3, 1e-4, 1e-3, 1000.0, 0.1
 GEOMETRY = {"aligned": (0.8e-3, 0.4e-3), "offgrid": (0.83e-3, 0.34e-3)}  # plate thickness, aperture
@@ -97,7 +97,7 @@ def run(bin_dir, out, cfg):
     knobs["cells_across"] = "%.1f" % (a / (COARSE / 2 ** int(cfg["levels"])))
     knobs["q_rel_diff"] = "%+.4g" % (q / exact - 1)
     return row("channel-" + cfg["geometry"], label(cfg, {**BASE, "geometry": cfg["geometry"]}), knobs, abs(q / exact - 1),
-               "|Q/Q_cubic - 1| at x = L/2 (cut: at the outlet)", wall, mib, nodes)
+               "|Q/Q_cubic - 1| at x = L/2 (cut: at the outlet)", wall, mib, nodes, model=fd_model(cfg["coupling"]))
 
 
 def rows(bin_dir, out, quick=False):

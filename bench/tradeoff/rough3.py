@@ -2,13 +2,17 @@
 and STEPS load steps to CLOSURE, one fsi-step each. Error: the largest relative difference from the
 finest run of the sweep (REFERENCE) in the flow rate of every step and in the last step's mean
 aperture. The fractures and the solid are made once (shared/), the fluid mesh once per resolution;
-each setting's directory hard-links them, so make only runs the fsi-steps."""
+each setting's directory hard-links them, so make only runs the fsi-steps.
+
+Model reynolds (one row, quick too): MODEL=reynolds of the pipeline at the same loads (a contact solve
+and solve-reynolds per step on the same fractures and solid), its flow rate of every step against the
+same finest Navier-Stokes run; cost: the contact solves and the Reynolds solves."""
 import os
 import sys
 
 import h5py
 
-from sweep_util import cost, label, row, tag, tool
+from sweep_util import cost, fd_model, label, row, tag, tool
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
@@ -66,8 +70,27 @@ def run(bin_dir, out, cfg):
     return {"cfg": cfg, "records": recs, "wall": wall, "mib": mib, "nodes": nodes}
 
 
+def reynolds_run(bin_dir, out, cfg):
+    """MODEL=reynolds on the shared fractures and solid: the flow rate (m^3/s) of every load step."""
+    shared, d = os.path.join(out, "shared"), os.path.join(out, "reynolds")
+    if not os.path.exists(os.path.join(shared, "solid.h5")) and not make(bin_dir, shared, ["solid.h5"], cfg):
+        return None
+    link(shared, d, SOLID)
+    files = ["contact_%03d.h5" % n for n in range(STEPS + 1)] + ["reynolds_%03d.h5" % n for n in range(STEPS + 1)]
+    if not os.path.exists(os.path.join(d, files[-1])) and not make(bin_dir, d, files, {**cfg, "MODEL": "reynolds"}):
+        return None
+    flows = []
+    for n in range(STEPS + 1):
+        with h5py.File(os.path.join(d, "reynolds_%03d.h5" % n), "r") as f:
+            flows.append(float(f["results/flow"][0]))
+            nodes = int(f["mesh/points"].shape[0])
+    wall, mib = cost([os.path.join(d, p) for p in files])
+    return {"flows": flows, "wall": wall, "mib": mib, "nodes": nodes}
+
+
 def rows(bin_dir, out, quick=False):
     runs = [r for r in (run(bin_dir, out, {**BASE, **c}) for c in sweep(quick)) if r]
+    rey = reynolds_run(bin_dir, out, BASE)
     ref = next((r for r in runs if r["cfg"] == {**BASE, **REFERENCE}), runs[0] if quick and runs else None)
     if ref is None:
         print("tradeoff: rough3: the reference run failed; no errors", file=sys.stderr)
@@ -84,5 +107,11 @@ def rows(bin_dir, out, quick=False):
         lab = "reference: " + label(r["cfg"], BASE) if r is ref else label(r["cfg"], BASE)
         out_rows.append(row("rough3", lab, knobs, max(eq, ea or 0.0),
                             "max |Q/Q_ref - 1| over the steps and |mean aperture/ref - 1| (ref: LEVELS 2)",
-                            r["wall"], r["mib"], r["nodes"], secondary=ea))
+                            r["wall"], r["mib"], r["nodes"], secondary=ea, model=fd_model(r["cfg"]["COUPLING"])))
+    if rey:
+        eq = max(abs(q / b["flow_rate_m3_s"] - 1) for q, b in zip(rey["flows"], ref["records"]))
+        out_rows.append(row("rough3", "Reynolds (grids minus the contact closure)",
+                            {"MODEL": "reynolds", "flow_rates": "/".join("%.4g" % q for q in rey["flows"])}, eq,
+                            "max |Q/Q_ref - 1| over the steps (ref: the finest Navier-Stokes run)", rey["wall"],
+                            rey["mib"], rey["nodes"], model="reynolds"))
     return out_rows

@@ -1,8 +1,10 @@
 #!/usr/bin/python3
-"""make tradeoff (issue 8 point 2): the speed-accuracy trade of the fictitious-domain method on three
-scenes, one factor at a time around a base setting of each:
+"""make tradeoff (issue 8 point 2, issue 20 point 3): the speed-accuracy trade of the flow models
+(column model: reynolds, navier-stokes volume (COUPLING), navier-stokes cut) on four scenes, one
+factor at a time around a base setting of each:
 
   benchmark2d  the 2D benchmark, CI geometry, against its body-fitted run     (benchmark2d.py)
+  benchmark3d  the 3D benchmark, CI size, against the extrapolated body-fitted (benchmark3d.py)
   channel      the FD Poiseuille channel, against the cubic law                (channel.py)
   rough3       the rough scene's CI size, against the finest run of the sweep  (rough3.py)
 
@@ -20,12 +22,14 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import benchmark2d  # noqa: E402
+import benchmark3d  # noqa: E402
 import channel  # noqa: E402
 import rough3  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-MODULES = [("benchmark2d", benchmark2d), ("channel", channel), ("rough3", rough3)]
+MODULES = [("benchmark2d", benchmark2d), ("benchmark3d", benchmark3d), ("channel", channel), ("rough3", rough3)]
 SCENES = [("benchmark2d", benchmark2d.BASE, "2D benchmark (CI geometry), vs body-fitted"),
+          ("benchmark3d", benchmark3d.BASE, "3D benchmark (CI size), vs body-fitted extrapolated"),
           ("channel-aligned", channel.BASE, "FD Poiseuille channel, walls on grid lines, vs cubic law"),
           ("channel-offgrid", {**channel.BASE, "geometry": "offgrid"}, "FD Poiseuille channel, walls off grid lines, vs cubic law"),
           ("rough3", rough3.BASE, "rough3 CI, vs the finest run")]
@@ -82,20 +86,29 @@ def plot(rows, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(2, 2, figsize=(12, 10), constrained_layout=True)
+    fig, axes = plt.subplots(3, 2, figsize=(12, 14), constrained_layout=True)
+    models = sorted({r["model"] for r in rows})
+    colours = dict(zip(models, ("tab:blue", "tab:orange", "tab:green", "tab:purple", "tab:brown", "tab:gray")))
+    for ax in axes.ravel()[len(SCENES):]:
+        ax.set_visible(False)
     for ax, (scene, _, title) in zip(axes.ravel(), SCENES):
         rs = [r for r in rows if r["scene"] == scene and not r["label"].startswith("reference")]
         if not rs:
             continue
-        ax.loglog([r["wall_s"] for r in rs], [max(r["error"], 1e-6) for r in rs], "o", color="0.6")
+        for m in models:  # every run, coloured by model
+            mr = [r for r in rs if r["model"] == m]
+            if mr:
+                ax.loglog([r["wall_s"] for r in mr], [max(r["error"], 1e-6) for r in mr], "o", color=colours[m],
+                          alpha=0.6, label=m)
         fr = pareto(candidates(rs))
-        ax.loglog([r["wall_s"] for r in fr], [max(r["error"], 1e-6) for r in fr], "k-o")
+        ax.loglog([r["wall_s"] for r in fr], [max(r["error"], 1e-6) for r in fr], "k-")
         for r in fr:
-            ax.annotate(r["label"], (r["wall_s"], max(r["error"], 1e-6)), fontsize=7, xytext=(4, 4),
-                        textcoords="offset points")
+            ax.annotate("%s: %s" % (r["model"], r["label"]), (r["wall_s"], max(r["error"], 1e-6)), fontsize=7,
+                        xytext=(4, 4), textcoords="offset points")
         for g in GOALS:
             ax.axhline(g, color="tab:red", lw=0.6, ls="--")
-        ax.set_xlabel("wall time of the FD chain (s)")
+        ax.legend(fontsize=7, loc="lower left")
+        ax.set_xlabel("wall time of the model's chain (s)")
         ax.set_ylabel("relative error")
         ax.set_title(title, fontsize=10)
         ax.grid(alpha=0.3, which="both")
@@ -108,10 +121,12 @@ def pct(x):
 
 
 def tables(rows, total_s):
-    rec = ["| scene | accuracy | cheapest setting | error | time (s) | peak MiB | nodes |", "|---|---|---|---|---|---|---|"]
+    rec = ["| scene | accuracy | model | cheapest setting | error | time (s) | peak MiB | nodes |",
+           "|---|---|---|---|---|---|---|---|"]
     for scene, g, r in recommended(rows):
-        rec.append("| %s | %g %% | %s |" % (scene, 100 * g, "not reached | | | | " if r is None else
-                                            "%s | %s | %.2f | %.0f | %d" % (r["label"], pct(r["error"]), r["wall_s"], r["peak_mib"], r["nodes"])))
+        rec.append("| %s | %g %% | %s |" % (scene, 100 * g, "not reached | | | | | " if r is None else
+                                            "%s | %s | %s | %.2f | %.0f | %d" % (r["model"], r["label"], pct(r["error"]), r["wall_s"],
+                                                                             r["peak_mib"], r["nodes"])))
     out = ["%s; %d runs, %.0f s (%.1f min) of sweep wall time on this machine (load %.1f at the end)." % (
         time.strftime("%Y-%m-%d"), len(rows), total_s, total_s / 60, os.getloadavg()[0]), "",
         "### Recommended settings (the cheapest run reaching each accuracy; within 50 % of the fastest, the "
@@ -120,12 +135,13 @@ def tables(rows, total_s):
         rs = [r for r in rows if r["scene"] == scene]
         out += ["", "### %s" % title, "", "Error: %s. Base: %s." % (
             rs[0]["error_measure"] if rs else "", ", ".join("%s %s" % kv for kv in base.items() if kv[1])), "",
-            "| setting | error | secondary | nodes | time (s) | peak MiB |", "|---|---|---|---|---|---|"]
+            "| model | setting | error | secondary | nodes | time (s) | peak MiB |", "|---|---|---|---|---|---|---|"]
         ok = candidates(rs)
         for r in rs:
             sec = pct(r["secondary_error"]) if r["secondary_error"] != "" else ""
             name = r["label"] + ("" if r in ok or r["label"].startswith("reference") else " (never recommended)")
-            out.append("| %s | %s | %s | %d | %.2f | %.0f |" % (name, pct(r["error"]), sec, r["nodes"], r["wall_s"], r["peak_mib"]))
+            out.append("| %s | %s | %s | %s | %d | %.2f | %.0f |" % (r["model"], name, pct(r["error"]), sec, r["nodes"], r["wall_s"],
+                                                                 r["peak_mib"]))
     return "\n".join(rec) + "\n", "\n".join(out) + "\n"
 
 
@@ -176,8 +192,8 @@ def main(argv):
         update_docs(full)
     print(rec, end="")
     for r in rows:
-        print("%-12s %-55s err %8.3f %%  %7d nodes  %7.2f s  %5.0f MiB" % (
-            r["scene"], r["label"][:55], 100 * r["error"], r["nodes"], r["wall_s"], r["peak_mib"]))
+        print("%-12s %-28s %-50s err %8.3f %%  %7d nodes  %7.2f s  %5.0f MiB" % (
+            r["scene"], r["model"][:28], r["label"][:50], 100 * r["error"], r["nodes"], r["wall_s"], r["peak_mib"]))
     print("tradeoff: %d runs in %.0f s (%.1f min); %s%s" % (len(rows), total, total / 60, out,
                                                          "; docs/tradeoff.md updated" if docs else ""))
     return 0

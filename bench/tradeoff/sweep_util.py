@@ -28,9 +28,15 @@ def cost(paths):
     return t, m
 
 
-def row(scene, label, knobs, error, measure, wall_s, peak_mib, nodes, secondary=None):
-    """One CSV row: error is the relative error of `measure`; knobs the settings as k=v;k=v."""
-    return {"scene": scene, "label": label, "knobs": ";".join("%s=%s" % kv for kv in knobs.items()),
+def fd_model(coupling):
+    """The model column of a Navier-Stokes (fictitious-domain) run: its coupling kind."""
+    return "navier-stokes cut" if coupling == "cut" else "navier-stokes volume (%s)" % coupling
+
+
+def row(scene, label, knobs, error, measure, wall_s, peak_mib, nodes, secondary=None, model=None):
+    """One CSV row: model (reynolds, navier-stokes volume (COUPLING), navier-stokes cut), error the
+    relative error of `measure`; knobs the settings as k=v;k=v; nodes: fluid nodes (Reynolds: surface)."""
+    return {"scene": scene, "model": model, "label": label, "knobs": ";".join("%s=%s" % kv for kv in knobs.items()),
             "error": error, "error_measure": measure, "secondary_error": "" if secondary is None else secondary,
             "nodes": nodes, "wall_s": wall_s, "peak_mib": peak_mib}
 
