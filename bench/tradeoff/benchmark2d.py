@@ -87,4 +87,4 @@ def reynolds_row(bin_dir, out, mk="benchmark2d", scene="benchmark2d", vs="bf"):
 
 
 def rows(bin_dir, out, quick=False):
-    return reynolds_row(bin_dir, out) + [r for r in (run(bin_dir, out, {**BASE, **c}) for c in sweep(quick)) if r]
+    return [r for r in (run(bin_dir, out, {**BASE, **c}) for c in sweep(quick)) if r] + reynolds_row(bin_dir, out)

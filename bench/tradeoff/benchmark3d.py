@@ -49,5 +49,5 @@ def run(bin_dir, out, cfg):
 
 
 def rows(bin_dir, out, quick=False):
-    rey = reynolds_row(bin_dir, out, mk="benchmark3d", scene="benchmark3d", vs="ext")
-    return rey + [r for r in (run(bin_dir, out, {**BASE, **c}) for c in sweep(quick)) if r]
+    rey = reynolds_row(bin_dir, out, mk="benchmark3d", scene="benchmark3d", vs="ext")  # first: its BF runs are shared
+    return [r for r in (run(bin_dir, out, {**BASE, **c}) for c in sweep(quick)) if r] + rey

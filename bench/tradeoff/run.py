@@ -101,13 +101,13 @@ def plot(rows, path):
                 ax.loglog([r["wall_s"] for r in mr], [max(r["error"], 1e-6) for r in mr], "o", color=colours[m],
                           alpha=0.6, label=m)
         fr = pareto(candidates(rs))
-        ax.loglog([r["wall_s"] for r in fr], [max(r["error"], 1e-6) for r in fr], "k-")
+        ax.loglog([r["wall_s"] for r in fr], [max(r["error"], 1e-6) for r in fr], "k-", mfc="none", marker="o")
         for r in fr:
             ax.annotate("%s: %s" % (r["model"], r["label"]), (r["wall_s"], max(r["error"], 1e-6)), fontsize=7,
                         xytext=(4, 4), textcoords="offset points")
         for g in GOALS:
             ax.axhline(g, color="tab:red", lw=0.6, ls="--")
-        ax.legend(fontsize=7, loc="lower left")
+        ax.legend(fontsize=7, loc="best")
         ax.set_xlabel("wall time of the model's chain (s)")
         ax.set_ylabel("relative error")
         ax.set_title(title, fontsize=10)
