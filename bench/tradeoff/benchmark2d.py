@@ -36,15 +36,23 @@ def sweep(quick=False):
                {"SOLID_STABILIZATION": "fluid", "COUPLING": "penalty", "PENALTY": "1e-8"}])
 
 
-def run(bin_dir, out, cfg):
-    d = os.path.join(out, tag({k: v for k, v in cfg.items() if BASE.get(k) != v}))
+def fd_summary(bin_dir, d, mk, cfg):
+    """pipelines/<mk>.mk's summary.json in d for the setting cfg (made unless there) and the FD solve's
+    peak MiB; None if a step failed."""
     if not os.path.exists(os.path.join(d, "summary.json")) and not tool(
-            ["make", "-s", "-f", os.path.join(ROOT, "pipelines/benchmark2d.mk"), "SIZE=ci", "OUT=" + d, "BIN=" + bin_dir]
+            ["make", "-s", "-f", os.path.join(ROOT, "pipelines/%s.mk" % mk), "SIZE=ci", "OUT=" + d, "BIN=" + bin_dir]
             + ["%s=%s" % kv for kv in cfg.items()] + [os.path.join(d, "summary.json")], cwd=ROOT):
         return None
-    s = json.load(open(os.path.join(d, "summary.json")))
     with h5py.File(os.path.join(d, "fd.h5"), "r") as f:
-        mib = float(f.attrs["peak_rss_bytes"]) / 2**20
+        return json.load(open(os.path.join(d, "summary.json"))), float(f.attrs["peak_rss_bytes"]) / 2**20
+
+
+def run(bin_dir, out, cfg):
+    made = fd_summary(bin_dir, os.path.join(out, tag({k: v for k, v in cfg.items() if BASE.get(k) != v})),
+                      "benchmark2d", cfg)
+    if made is None:
+        return None
+    s, mib = made
     t = s["times"]
     fr = s["flow_rate"]
     error = max(abs(v.get("rel_diff_in_channel", v["rel_diff"])) for v in fr.values() if isinstance(v, dict))

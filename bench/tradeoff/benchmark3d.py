@@ -8,15 +8,11 @@ walls; docs/reynolds.md). Navier-Stokes (full sweep only; the FD solve takes min
 base, volume coupling at LEVELS 2, sharing the Reynolds row's body-fitted runs. Error: the largest
 relative flow-rate difference over the outlet, the main channel and both branches (the FD rate of
 each section taken over the channel only)."""
-import json
 import os
 
-import h5py
+from benchmark2d import fd_summary, reynolds_row
+from sweep_util import fd_model, label, row, tag
 
-from benchmark2d import reynolds_row
-from sweep_util import fd_model, label, row, tag, tool
-
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 BASE = {"LEVELS": "2", "COUPLING": "multiplier"}
 SHARED = ["solid.h5", "channels.h5", "bf.h5", "solid_for_coarse_channels.h5", "channels_coarse.h5", "bf_coarse.h5"]
 
@@ -31,13 +27,10 @@ def run(bin_dir, out, cfg):
     for n in SHARED:  # the body-fitted runs of the Reynolds row (hard links keep make's timestamps)
         if os.path.exists(os.path.join(src, n)) and not os.path.exists(os.path.join(d, n)):
             os.link(os.path.join(src, n), os.path.join(d, n))
-    if not os.path.exists(os.path.join(d, "summary.json")) and not tool(
-            ["make", "-s", "-f", os.path.join(ROOT, "pipelines/benchmark3d.mk"), "SIZE=ci", "OUT=" + d, "BIN=" + bin_dir]
-            + ["%s=%s" % kv for kv in cfg.items()] + [os.path.join(d, "summary.json")], cwd=ROOT):
+    made = fd_summary(bin_dir, d, "benchmark3d", cfg)
+    if made is None:
         return None
-    s = json.load(open(os.path.join(d, "summary.json")))
-    with h5py.File(os.path.join(d, "fd.h5"), "r") as f:
-        mib = float(f.attrs["peak_rss_bytes"]) / 2**20
+    s, mib = made
     t, fr = s["times"], s["flow_rate"]
     error = max(abs(fr[k].get("rel_diff_in_channel_vs_extrapolated", fr[k]["rel_diff_vs_extrapolated"]))
                 for k in ("outlet", "main", "upper", "lower"))

@@ -1,14 +1,14 @@
 // solve-reynolds's options (docs/reynolds.md, docs/cli.md): the fluid's viscosity, the boundary
 // conditions in solve-fluid's vocabulary (--pressure NAME=P; --no-slip NAME[,NAME...] is no flow,
-// as is every boundary not named), the contact aperture and the linear solver, mapped to the plain
-// structs of reynolds/reynolds_problem.hpp.
+// as is every boundary not named), the contact aperture, the linear solver and the scenes' layouts
+// (rough3, benchmark2d, benchmark3d), mapped to the plain structs of reynolds/.
 #pragma once
 
 #include <string>
 
 #include "app/options.hpp"
-#include "reynolds/reynolds_problem.hpp"
 #include "reynolds/benchmark_network.hpp"
+#include "reynolds/reynolds_problem.hpp"
 #include "reynolds/rough3_network.hpp"
 
 namespace fracfsi {
