@@ -4,6 +4,8 @@
 
 #include "app/fluid_options.hpp"
 #include "app/model_decisions.hpp"
+#include "app/reynolds_options.hpp"
+#include "app/side_names.hpp"
 #include "app/scene_file.hpp"
 #include "app/solid_options.hpp"
 #include "base/error.hpp"
@@ -32,7 +34,9 @@ void declare_fsi_step_options(Options& o) {
   solid::declare_solid_options(o, "contact-");
   declare_solid_model_options(o);
   declare_fluid_options(o, "fluid-");
-  declare_flow_model_options(o);
+  declare_flow_model_options(o, /*with_reynolds=*/true);
+  o.option("closed-aperture", "A_MIN", "--flow reynolds: nodes with aperture <= A_MIN (m) are contact: their "
+           "triangles are impermeable", "0");
 }
 
 StaggeredParameters staggered_parameters_from_options(const Options& o) {
@@ -55,6 +59,24 @@ StaggeredParameters staggered_parameters_from_options(const Options& o) {
   if (prm.max_iterations < 1) throw UsageError("option '--max-iterations': must be >= 1");
   if (o.has("time-step") && !(prm.time_step > 0)) throw UsageError("option '--time-step': must be positive");
   return prm;
+}
+
+std::unique_ptr<ReynoldsCoupling> reynolds_coupling_from_options(const Options& o, const Mesh& solid,
+                                                                  const solid::SolidSetup& s, bool rigid,
+                                                                  const std::string& source) {
+  if (o.has("fluid-mesh"))
+    throw UsageError("option '--fluid-mesh': --flow reynolds has no fluid mesh (its fluid lives on the fracture surfaces)");
+  if (o.has("time-step")) throw UsageError("option '--time-step': --flow reynolds is steady (quasi-static steps only)");
+  if (o.has("dry")) throw UsageError("option '--dry' contradicts '--flow reynolds'");
+  if (rigid) throw UsageError("--flow reynolds needs an elastic solid (the fracture's aperture is the contact solution)");
+  if (s.pairs.empty())
+    throw UsageError("--flow reynolds needs the fractures: give --contact MORTAR:NONMORTAR pairs");
+  auto r = std::make_unique<ReynoldsCoupling>(solid, s.pairs, source);
+  add_axis_sides(r->surface().mesh, o);
+  const ReynoldsSetup rs = reynolds_setup_from_options(o, r->surface().mesh, source + ": the fracture surface", "fluid-");
+  r->conditions.prm = rs.prm;
+  r->conditions.bc = rs.bc;
+  return r;
 }
 
 std::string unconverged_path(const std::string& out) {
@@ -89,6 +111,16 @@ std::string fsi_step_summary(const StaggeredSolver& step, bool with_fluid) {
   for (const PlaneStats& p : step.plane_stats()) {
     std::snprintf(buf, sizeof buf, ", %s: aperture %.4g m, contact %.3g", p.name.c_str(), p.mean_aperture,
                   p.contact_fraction);
+    s += buf;
+  }
+  if (const ReynoldsCoupling* r = step.reynolds()) {
+    const HydraulicAperture h = r->hydraulic();
+    if (h.defined) {
+      std::snprintf(buf, sizeof buf, ", Reynolds Q %.4g m^3/s %s->%s, a_h %.4g m", h.flow, h.inlet.c_str(),
+                    h.outlet.c_str(), h.aperture);
+      s += buf;
+    }
+    std::snprintf(buf, sizeof buf, ", Reynolds contact %.3g", r->solution().contact_fraction);
     s += buf;
   }
   if (!with_fluid) return s;

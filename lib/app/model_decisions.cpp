@@ -135,9 +135,10 @@ ReynoldsEstimate estimate_reynolds(const Mesh& fluid, const FluidParameters& prm
   return e;
 }
 
-void declare_flow_model_options(Options& o) {
-  o.option("flow", "MODEL", "auto (Stokes when the Reynolds estimate is below --stokes-below), stokes, navier-stokes",
-           "auto");
+void declare_flow_model_options(Options& o, bool with_reynolds) {
+  o.option("flow", "MODEL", std::string("auto (Stokes when the Reynolds estimate is below --stokes-below), stokes, "
+           "navier-stokes") + (with_reynolds ? ", reynolds (the Reynolds equation on the --contact pairs' fractures, "
+           "no fluid mesh; never chosen by auto)" : ""), "auto");
   o.option("stokes-below", "RE", "--flow auto: Stokes below this Reynolds estimate rho U w / mu", "1");
   o.option("channel-width", "W", "width (m) for the Reynolds estimate, e.g. the mean aperture; default: from the mesh");
 }
@@ -147,6 +148,17 @@ double channel_width_option(const Options& o) {
   const double w = o.get_double("channel-width");
   if (!(w > 0)) throw UsageError("option '--channel-width': must be positive (m)");
   return w;
+}
+
+bool reynolds_flow(const Options& o) {
+  if (o.get("flow") != "reynolds") return false;
+  if (o.has("stokes")) throw UsageError("option '--stokes' contradicts '--flow reynolds'");
+  return true;
+}
+
+Decision reynolds_flow_decision() {
+  return {"flow", "reynolds (forced by --flow reynolds): the Reynolds equation (local cubic law) on the contact "
+                  "pairs' fractures, its pressure on both faces of each; --flow auto never chooses it in fsi-step"};
 }
 
 Decision decide_flow_model(const Options& o, FluidSetup& setup, const ReynoldsEstimate& re) {

@@ -3,7 +3,8 @@
 // and every one overridable by a flag.
 //   flow   Stokes when the Reynolds estimate Re = rho U w / mu is below --stokes-below (default 1),
 //          U from the cubic law U = w^2 dp / (12 mu L), prescribed velocities or the body force;
-//          override --flow stokes|navier-stokes|auto (--stokes = --flow stokes).
+//          override --flow stokes|navier-stokes|auto (--stokes = --flow stokes); fsi-step's --flow
+//          reynolds (the Reynolds pressure on the fractures' faces) is never chosen by auto.
 //   time   steady when every boundary condition is constant in time (all the CLI's are) and no
 //          --time-step is given; override --time-step DT.
 //   solid  rigid (no solid solve, no contact) when every --displace is 0 in all components, every body
@@ -50,7 +51,12 @@ struct ReynoldsEstimate {
 ReynoldsEstimate estimate_reynolds(const Mesh& fluid, const FluidParameters& prm, const FluidBoundaryConditions& bc,
                                    double channel_width, const Mesh* solid = nullptr, double solid_speed = 0);
 
-void declare_flow_model_options(Options& o);  // --flow, --stokes-below, --channel-width
+// --flow, --stokes-below, --channel-width; with_reynolds (fsi-step): --flow reynolds too.
+void declare_flow_model_options(Options& o, bool with_reynolds = false);
+// fsi-step --flow reynolds: the Reynolds equation on the contact pairs' fractures (opt-in: --flow auto
+// keeps choosing Stokes or Navier-Stokes). UsageError with --stokes.
+bool reynolds_flow(const Options& o);
+Decision reynolds_flow_decision();  // ("flow", "reynolds (forced by --flow reynolds): ...")
 double channel_width_option(const Options& o);  // --channel-width (0: from the mesh)
 // Sets setup.prm.stokes from --flow / --stokes / the estimate; returns the decision ("flow", ...).
 Decision decide_flow_model(const Options& o, FluidSetup& setup, const ReynoldsEstimate& re);

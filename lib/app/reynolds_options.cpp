@@ -31,13 +31,14 @@ void declare_reynolds_options(Options& o) {
            d.linear_solver);
 }
 
-ReynoldsSetup reynolds_setup_from_options(const Options& o, const Mesh& surface, const std::string& source) {
+ReynoldsSetup reynolds_setup_from_options(const Options& o, const Mesh& surface, const std::string& source,
+                                          const std::string& prefix) {
   ReynoldsSetup s;
   s.prm.viscosity = o.get_positive("viscosity");
   s.prm.density = o.get_positive("density");
   s.prm.contact_aperture = o.get_double("closed-aperture");
   if (!(s.prm.contact_aperture >= 0)) throw UsageError("option '--closed-aperture': must be >= 0");
-  s.prm.linear_solver = o.get_choice("linear-solver", {"cholmod", "umfpack", "cg", "auto"});
+  s.prm.linear_solver = o.get_choice(prefix + "linear-solver", {"cholmod", "umfpack", "cg", "auto"});
   for (const auto& v : o.get_all("pressure")) {
     auto [n, p] = name_numbers("pressure", v);
     if (p.size() != 1) throw UsageError("option '--pressure': expected NAME=P, got '" + v + "'");

@@ -20,7 +20,9 @@ struct ReynoldsSetup {
 };
 
 // UsageError naming the option; InputError naming an unknown boundary of `surface` (read from `source`).
-ReynoldsSetup reynolds_setup_from_options(const Options& o, const Mesh& surface, const std::string& source);
+// `prefix` names the linear solver's option (fsi-step: "fluid-", --fluid-linear-solver).
+ReynoldsSetup reynolds_setup_from_options(const Options& o, const Mesh& surface, const std::string& source,
+                                          const std::string& prefix = "");
 
 // --scene rough3 and its layout (--size LX,LY,LZ, --intersection-x, --branch-angles,
 // --surface-origin; surf2solid's names and defaults); false without --scene.

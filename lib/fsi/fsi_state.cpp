@@ -64,7 +64,8 @@ void read_solid_state(const h5::File& f, FsiState& s, bool state_file) {
 
 }  // namespace
 
-FsiState read_fsi_state(const std::string& path, const std::string& fluid_path, bool accept_unconverged) {
+FsiState read_fsi_state(const std::string& path, const std::string& fluid_path, bool accept_unconverged,
+                        bool need_fluid) {
   FsiState s;
   // 1. The solid: a state file, any fracfsi solid file, or (first step) a gmsh mesh.
   const bool h5 = h5::is_hdf5(path);
@@ -79,10 +80,13 @@ FsiState read_fsi_state(const std::string& path, const std::string& fluid_path, 
   if ((!s.converged || unconverged_name) && !accept_unconverged)
     throw InputError(path + ": the state of a step that did not converge (its last iterate); "
                      "start from the last converged state, or give --accept-unconverged");
-  // 2. The fluid: the state's own, or the first step's --fluid-mesh.
-  if (state_file && !f->is_group("/fluid/mesh"))
+  // 2. The fluid: the state's own, or the first step's --fluid-mesh (also after steps without a fluid
+  //    mesh: a state of --flow reynolds has no /fluid); none when not needed and not given.
+  const bool own_fluid = state_file && f->is_group("/fluid");
+  if (own_fluid && !f->is_group("/fluid/mesh"))
     throw InputError(f->where("/fluid/mesh") + "missing: a state file holds its fluid mesh there");
-  if (state_file) {
+  if (!need_fluid && !own_fluid && fluid_path.empty()) return s;
+  if (own_fluid) {
     if (!fluid_path.empty())
       throw UsageError("option '--fluid-mesh': " + path + " is a state file with its own fluid (/fluid); "
                        "give --fluid-mesh only on the first step");
@@ -95,7 +99,8 @@ FsiState read_fsi_state(const std::string& path, const std::string& fluid_path, 
     if (has_field(*f, "pressure", "/fluid")) s.pressure = read_field(*f, "pressure", s.fluid, "/fluid").values.col(0);
   } else {
     if (fluid_path.empty())
-      throw UsageError(path + " has no fluid (/fluid): give the fluid mesh with --fluid-mesh on the first step");
+      throw UsageError(path + " has no fluid (/fluid): give the fluid mesh with --fluid-mesh on the first step "
+                       "(or after steps of --flow reynolds)");
     s.fluid = read_mesh(fluid_path);
   }
   if (s.fluid.dim != s.solid.dim)
@@ -108,7 +113,7 @@ void write_fsi_state(h5::File& f, const FsiState& s, bool displacement) {
   write_mesh(f, s.solid);
   if (displacement) write_field(f, point_field("displacement", s.displacement, "m"));
   write_field(f, point_field("fluid_force", s.fluid_force, "N"));
-  write_mesh(f, s.fluid, "/fluid");
+  if (s.fluid.num_points() > 0) write_mesh(f, s.fluid, "/fluid");  // none under --flow reynolds
   f.make_groups("/state");
   f.set_attr("/state", "step", std::int64_t(s.step));
   f.set_attr("/state", "load", s.load);

@@ -2,7 +2,8 @@
 //   /            the solid (the HDF5 contract's mesh and fields): displacement, displacement_old,
 //                fluid_force, contact results; attributes of /state: step, load, time
 //   /fluid       the fluid under the same layout (/fluid/mesh, /fluid/fields: velocity,
-//                velocity_old = the BDF2 history, pressure, ...)
+//                velocity_old = the BDF2 history, pressure, ...); none under --flow reynolds, whose
+//                fracture surfaces are /reynolds (fsi/reynolds_coupling.hpp)
 // A first step may start from a plain solid mesh (any solid file, displacement 0) and a fluid mesh.
 #pragma once
 
@@ -33,8 +34,10 @@ struct FsiState {
 // validated like any input: /state with step >= 0 (an integer), time >= 0, time_step >= 0, finite
 // load; the point fields displacement, fluid_force and /fluid velocity with exactly dim components;
 // and it must be converged (/state converged = 1) unless accept_unconverged. InputError naming the
-// file and dataset.
-FsiState read_fsi_state(const std::string& path, const std::string& fluid_path, bool accept_unconverged = false);
+// file and dataset. need_fluid = false (--flow reynolds): a state or solid file without a fluid and no
+// fluid_path leave s.fluid empty.
+FsiState read_fsi_state(const std::string& path, const std::string& fluid_path, bool accept_unconverged = false,
+                        bool need_fluid = true);
 
 // Writes the mesh parts, the state fields and /state (the tool adds results and provenance);
 // displacement = false when another writer (the contact problem's output) wrote it.

@@ -111,6 +111,12 @@ void StaggeredSolver::solve_fluid() {
   fluid_solver_ = std::move(solver);
 }
 
+// --- one Reynolds solve (--flow reynolds): the fracture of the current contact solution, its force --------
+void StaggeredSolver::solve_reynolds_flow() {
+  reynolds_->solve(contact_->contact(), contact_->solution().active, state_.displacement);
+  state_.fluid_force = reynolds_->solid_force(state_.solid, contact_->contact());
+}
+
 // --- the coupling iteration -------------------------------------------------------------------
 bool StaggeredSolver::solve(const std::function<void(const CouplingIterate&)>& log) {
   // The step starts from the previous step's fluid (history kept for BDF2).
@@ -158,7 +164,11 @@ bool StaggeredSolver::solve(const std::function<void(const CouplingIterate&)>& l
       return true;
     }
     // 3.-4. Solid velocity and configuration to the fluid; constrained fluid problem.
-    if (prm_.fluid) {
+    Eigen::VectorXd p_reynolds_prev;
+    if (reynolds_) {
+      p_reynolds_prev = reynolds_->solution().pressure;
+      solve_reynolds_flow();
+    } else if (prm_.fluid) {
       if (prm_.time_step > 0) {  // every iteration restarts the BDF2 step from its history
         state_.velocity = v_step;
         state_.velocity_old = v_old_step;
@@ -171,9 +181,14 @@ bool StaggeredSolver::solve(const std::function<void(const CouplingIterate&)>& l
       if (prm_.time_step > 0) state_.velocity_old = v_step;
     }
     // 5. Relative step lengths.
-    it.step_fluid = prm_.fluid && v_prev.rows() == state_.velocity.rows() ? relative_step(state_.velocity, v_prev)
-                    : prm_.fluid                                         ? 1.0
-                                                                         : 0.0;
+    if (reynolds_)
+      it.step_fluid = p_reynolds_prev.size() == reynolds_->solution().pressure.size()
+                          ? relative_step(reynolds_->solution().pressure, p_reynolds_prev)
+                          : 1.0;
+    else
+      it.step_fluid = prm_.fluid && v_prev.rows() == state_.velocity.rows() ? relative_step(state_.velocity, v_prev)
+                      : prm_.fluid                                         ? 1.0
+                                                                           : 0.0;
     it.seconds = seconds_since(t0);
     history_.push_back(it);
     if (log) log(it);
@@ -232,6 +247,7 @@ void StaggeredSolver::output(h5::File& f) const {
   write_fsi_state(f, state_, /*displacement=*/!contact_);
   write_field(f, point_field("displacement_old", u_start_, "m"));
   if (fluid_solver_) write_fluid_output(f, *fluid_solver_, fluid_log_, fluid_summary_, "/fluid");
+  if (reynolds_ && reynolds_->solution().pressure.size()) reynolds_->output(f);
   // the coupling iteration
   std::vector<double> ss, sf, sn, fn, act, secs, om;
   for (const auto& it : history_) {

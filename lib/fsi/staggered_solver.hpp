@@ -6,7 +6,8 @@
 //        its displacement relaxed (Aitken) against the previous iterate;
 //     3. the solid's velocity (u - u_n)/dt (0 when quasi-static) and its deformed configuration
 //        x + u, onto which T_fsi is assembled anew (transfer/);
-//     4. the constrained fluid problem (rows F and C) by Newton with the augmented Lagrangian (fluid/);
+//     4. the constrained fluid problem (rows F and C) by Newton with the augmented Lagrangian (fluid/),
+//        or under --flow reynolds the Reynolds equation on the fracture surfaces (fsi/reynolds_coupling);
 //     5. stop when the relative step length max(|u_l - u_l-1| / |u_l|, |v_l - v_l-1| / |v_l|) <= tol
 //        (or, before step 3, when the solid moved by <= tol after a fluid step <= tol: the fluid would
 //        be solved around the same solid again).
@@ -24,6 +25,7 @@
 #include "fluid/fluid_problem.hpp"
 #include "fluid/fluid_solver.hpp"
 #include "fsi/fsi_state.hpp"
+#include "fsi/reynolds_coupling.hpp"
 #include "io/h5file.hpp"
 #include "solid/contact_problem.hpp"
 #include "solid/solid_setup.hpp"
@@ -67,6 +69,10 @@ class StaggeredSolver {
  public:
   StaggeredSolver(const FsiState& initial, solid::SolidSetup solid, FluidSetup fluid, StaggeredParameters prm);
 
+  // --flow reynolds: the fluid is the Reynolds equation on the contact pairs' fractures (before setup()).
+  void use_reynolds(std::unique_ptr<ReynoldsCoupling> r) { reynolds_ = std::move(r); }
+  const ReynoldsCoupling* reynolds() const { return reynolds_.get(); }
+
   void setup();  // mortar operators (reference configuration: linearised contact), fluid checks
   // Returns true when converged; `log` sees every iteration. Throws SolverError from the sub-solvers.
   bool solve(const std::function<void(const CouplingIterate&)>& log = {});
@@ -86,6 +92,7 @@ class StaggeredSolver {
  private:
   void solve_solid();
   void solve_fluid();
+  void solve_reynolds_flow();
   void finish_step();
 
   FsiState state_;  // step start: displacement_old, fluid history; updated in place
@@ -97,6 +104,7 @@ class StaggeredSolver {
   Mesh deformed_;                            // solid at x + u (the fluid's immersed body)
   Mesh fluid_mesh_;                          // the fluid mesh of the current fluid solve
   std::unique_ptr<FluidSolver> fluid_solver_;
+  std::unique_ptr<ReynoldsCoupling> reynolds_;  // --flow reynolds
   FluidRunLog fluid_log_;
   FluidSummary fluid_summary_;
   Eigen::MatrixXd u_start_;                  // displacement at the step start

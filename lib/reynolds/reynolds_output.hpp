@@ -9,8 +9,9 @@
 
 namespace fracfsi {
 
-// InputError (nothing written) for a network that no single plane charts.
+// InputError (nothing written) for a network that no single plane charts. `root`: under that group
+// (fsi-step --flow reynolds writes /reynolds/mesh, /reynolds/fields/..., /reynolds/results/...).
 void write_reynolds_output(h5::File& f, const FractureSurface& s, const ReynoldsSolution& sol,
-                           const HydraulicAperture& h);
+                           const HydraulicAperture& h, const std::string& root = "");
 
 }  // namespace fracfsi

@@ -133,6 +133,14 @@ std::vector<std::pair<std::string, std::string>> contact_decisions(const Contact
   return d;
 }
 
+Eigen::VectorXd mortar_reaction(const ContactSystem& cs, int dim, const Eigen::VectorXd& f) {
+  Eigen::VectorXd F = Eigen::VectorXd::Zero(f.size());
+  for (const ContactNode& c : cs.nodes)
+    for (std::size_t j = 0; j < c.mortar_nodes.size(); ++j)
+      for (int comp = 0; comp < dim; ++comp) F[c.mortar_nodes[j] * dim + comp] -= c.T[j] * f[c.node * dim + comp];
+  return F;
+}
+
 MortarOperator matching_mortar(const Mesh& mesh, const std::string& mortar, const std::string& nonmortar,
                                double tolerance) {
   const int d = mesh.dim;

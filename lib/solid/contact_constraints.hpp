@@ -56,6 +56,11 @@ ContactSystem make_contact_system(const Mesh& mesh, const std::vector<ContactPai
 // nodes with a prescribed normal displacement, rim nodes, rows merged across pairs.
 std::vector<std::pair<std::string, std::string>> contact_decisions(const ContactSystem& cs);
 
+// The force on the mortar side that balances forces f on the non-mortar nodes of the contact rows,
+// spread by each row of T_C as the contact force is (ContactProblem's F_c): F(i) = -sum_k T_ki f(k).
+// f and the result are dof-ordered (node * dim + comp); entries of nodes without a row are not spread.
+Eigen::VectorXd mortar_reaction(const ContactSystem& cs, int dim, const Eigen::VectorXd& f);
+
 // Mortar operator of a conforming interface: nonmortar node k coincides with a mortar node, T = I
 // (a permutation), D_kk = nodal area, normals = area-weighted outward facet normals of the non-mortar
 // side, gap = 0. For tests and matching meshes; assemble_mortar (transfer/mortar.hpp) does the general case.

@@ -85,6 +85,7 @@ void ContactProblem::solve(const NewtonOptions& opt, const StepLog& log) {
 void ContactProblem::postprocess() {
   const ContactSolution& s = solution_;
   // contact force vector F_c: -mu_k n_k on non-mortar node k, +T_ki mu_k n_k on mortar node i
+  // (mortar_reaction, which fsi/reynolds_coupling also spreads the Reynolds pressure with)
   Vector Fc = Vector::Zero(f_.size());
   pairs_.assign(contact_.pairs.size(), PairResult{});
   for (std::size_t p = 0; p < contact_.pairs.size(); ++p) pairs_[p].name = contact_.pairs[p].name();
@@ -99,12 +100,9 @@ void ContactProblem::postprocess() {
     pr.area += c.weight;
     pr.force -= mu * c.normal;
     pr.max_pressure = std::max(pr.max_pressure, mu / c.weight);
-    for (int comp = 0; comp < dim_; ++comp) {
-      Fc[c.node * dim_ + comp] -= mu * c.normal[comp];
-      for (std::size_t j = 0; j < c.mortar_nodes.size(); ++j)
-        Fc[c.mortar_nodes[j] * dim_ + comp] += c.T[j] * mu * c.normal[comp];
-    }
+    for (int comp = 0; comp < dim_; ++comp) Fc[c.node * dim_ + comp] -= mu * c.normal[comp];
   }
+  Fc += mortar_reaction(contact_, dim_, Fc);
   // reactions: K u - f - F_c summed over the prescribed dofs of each Dirichlet boundary
   const Vector support = -s.residual - Fc;
   reactions_.clear();

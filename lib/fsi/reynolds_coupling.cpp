@@ -1,0 +1,125 @@
+#include "fsi/reynolds_coupling.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "base/error.hpp"
+#include "fe/assembly.hpp"
+#include "io/operator_io.hpp"
+#include "reynolds/contact_gap_field.hpp"
+#include "reynolds/fracture_network.hpp"
+#include "reynolds/reynolds_output.hpp"
+#include "reynolds/reynolds_solver.hpp"
+
+namespace fracfsi {
+
+ReynoldsCoupling::ReynoldsCoupling(const Mesh& solid, const std::vector<solid::ContactPair>& pairs,
+                                   const std::string& source)
+    : pairs_(pairs), source_(source) {
+  if (pairs.empty()) throw InputError(source + ": --flow reynolds needs the fractures: --contact MORTAR:NONMORTAR pairs");
+  // Each non-mortar boundary as route (b) builds it (reynolds/contact_gap_field), its "aperture" the solid
+  // node numbers: the merged surface's corner apertures then name each triangle corner's solid node.
+  Eigen::VectorXd ids(solid.num_points());
+  for (Index n = 0; n < solid.num_points(); ++n) ids[n] = double(n);
+  const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(solid.num_points(), solid.dim);
+  std::vector<std::pair<std::string, FractureSurface>> planes;
+  for (const auto& p : pairs) planes.emplace_back(p.nonmortar, gap_surface(solid, ids, zero, p.nonmortar, source));
+  const double size = (solid.points.colwise().maxCoeff() - solid.points.colwise().minCoeff()).maxCoeff();
+  surface_ = merge_fracture_planes(planes, 1e-9 * std::max(size, 1e-300));
+  const CellBlock& tri = surface_.mesh.cell_block();
+  corner_node_.resize(tri.size(), 3);
+  node_solid_.assign(std::size_t(surface_.mesh.num_points()), {});
+  for (Index t = 0; t < tri.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const Index n = Index(std::llround(surface_.corner_aperture(t, k)));
+      corner_node_(t, k) = int(n);
+      auto& list = node_solid_[std::size_t(tri.conn(t, k))];
+      if (std::find(list.begin(), list.end(), n) == list.end()) list.push_back(n);
+    }
+  reference_ = surface_.mesh.points;
+}
+
+void ReynoldsCoupling::solve(const solid::ContactSystem& cs, const std::vector<char>& active, const Eigen::MatrixXd& u) {
+  // 1. Aperture at the solid nodes: the deformed normal gap g_k - n_k . [u]_k of each contact row, 0 at
+  //    active rows and at non-mortar nodes without a row (no projection: contact, as in route (b)).
+  std::vector<double> a(std::size_t(u.rows()), 0.0);
+  for (std::size_t k = 0; k < cs.nodes.size(); ++k) {
+    const solid::ContactNode& c = cs.nodes[k];
+    if (active[k]) continue;
+    Eigen::Vector3d jump = Eigen::Vector3d::Zero();
+    for (int d = 0; d < u.cols(); ++d) jump[d] = u(c.node, d);
+    for (std::size_t j = 0; j < c.mortar_nodes.size(); ++j)
+      for (int d = 0; d < u.cols(); ++d) jump[d] -= c.T[j] * u(c.mortar_nodes[j], d);
+    a[std::size_t(c.node)] = std::max(c.gap - c.normal.dot(jump), 0.0);
+  }
+  // 2. The surface at x + u (positions of a merged node: its first solid node's).
+  const Index nn = surface_.mesh.num_points();
+  for (Index i = 0; i < nn; ++i) {
+    const auto& list = node_solid_[std::size_t(i)];
+    double sum = 0;
+    for (Index n : list) sum += a[std::size_t(n)];
+    surface_.aperture[i] = sum / double(list.size());
+  }
+  for (Index t = 0; t < corner_node_.rows(); ++t)
+    for (int k = 0; k < 3; ++k) surface_.corner_aperture(t, k) = a[std::size_t(corner_node_(t, k))];
+  for (Index i = 0; i < nn; ++i) {
+    const Index n = node_solid_[std::size_t(i)].front();
+    for (int d = 0; d < 3; ++d) surface_.mesh.points(i, d) = reference_(i, d) + (d < u.cols() ? u(n, d) : 0.0);
+  }
+  // 3. The Reynolds solve.
+  solution_ = solve_reynolds(surface_, conditions.prm, conditions.bc, source_);
+}
+
+HydraulicAperture ReynoldsCoupling::hydraulic() const {
+  return hydraulic_aperture(surface_, conditions.prm, conditions.bc, solution_);
+}
+
+Eigen::MatrixXd ReynoldsCoupling::solid_force(const Mesh& solid, const solid::ContactSystem& cs) {
+  const int dim = solid.dim;
+  // The Reynolds pressure at the solid nodes (0 off the surface, at contact and at dropped islands).
+  Eigen::VectorXd p = Eigen::VectorXd::Zero(solid.num_points());
+  for (std::size_t i = 0; i < node_solid_.size(); ++i)
+    for (Index n : node_solid_[i]) p[n] = solution_.pressure[Index(i)];
+  AssemblyOptions opt;
+  opt.components = dim;
+  Eigen::VectorXd total = Eigen::VectorXd::Zero(solid.num_points() * dim);
+  faces_.clear();
+  for (const auto& pair : pairs_) {
+    FaceForces ff;
+    ff.pair = pair.name();
+    // f_i = -int_{Gamma_nm} p_h phi_i n_out dA, p_h the P1/Q1 interpolant of the nodal pressures
+    const Eigen::VectorXd fn = assemble_boundary_vector(
+        solid, pair.nonmortar,
+        [&p, dim, &ff](const ElementValues& ev, Eigen::VectorXd& Fe) {
+          for (int q = 0; q < ev.num_points(); ++q) {
+            double pq = 0;
+            for (int a = 0; a < ev.num_nodes(); ++a) pq += ev.N(q, a) * p[ev.node(a)];
+            ff.area += ev.JxW(q);
+            for (int a = 0; a < ev.num_nodes(); ++a)
+              for (int c = 0; c < dim; ++c) Fe[a * dim + c] -= pq * ev.normal(q)[c] * ev.N(q, a) * ev.JxW(q);
+          }
+        },
+        opt);
+    const Eigen::VectorXd fm = solid::mortar_reaction(cs, dim, fn);
+    for (Index n = 0; n < solid.num_points(); ++n)
+      for (int c = 0; c < dim; ++c) ff.nonmortar[c] += fn[n * dim + c], ff.mortar[c] += fm[n * dim + c];
+    total += fn + fm;
+    faces_.push_back(ff);
+  }
+  Eigen::MatrixXd F(solid.num_points(), dim);
+  for (Index n = 0; n < solid.num_points(); ++n)
+    for (int c = 0; c < dim; ++c) F(n, c) = total[n * dim + c];
+  return F;
+}
+
+void ReynoldsCoupling::output(h5::File& f) const {
+  const std::string root = "/reynolds";
+  write_reynolds_output(f, surface_, solution_, hydraulic(), root);
+  for (const FaceForces& ff : faces_) {
+    write_result(f, "force_nonmortar/" + ff.pair, {ff.nonmortar[0], ff.nonmortar[1], ff.nonmortar[2]}, "N", root);
+    write_result(f, "force_mortar/" + ff.pair, {ff.mortar[0], ff.mortar[1], ff.mortar[2]}, "N", root);
+    write_result(f, "face_area/" + ff.pair, {ff.area}, "m^2", root);
+  }
+}
+
+}  // namespace fracfsi
