@@ -47,6 +47,14 @@ def blocks():
     return msh
 
 
+def surface_results(f):
+    """The Reynolds pressure, aperture and active flag per surface node; the force on each face and its area."""
+    fn = f["reynolds/results/force_nonmortar/" + PAIR][:]
+    fm = f["reynolds/results/force_mortar/" + PAIR][:]
+    area = float(f["reynolds/results/face_area/" + PAIR][0])
+    return [f["reynolds/fields/" + n][:] for n in ("pressure", "aperture", "active")] + [fn, fm, area]
+
+
 def one_line_error(r, word):
     return word in r.stderr and r.stderr.strip().count("\n") == 0
 
@@ -62,11 +70,7 @@ class FsiStepReynolds(unittest.TestCase):
         run("solve-contact", msh, "-o", ref, "--young", "1e9", *SOLID, "--traction", "upper_bottom=0,%g,0" % P,
             "--traction", "lower_top=0,%g,0" % -P)
         with h5py.File(out, "r") as f, h5py.File(ref, "r") as g:
-            p = f["reynolds/fields/pressure"][:]
-            active = f["reynolds/fields/active"][:]
-            fn = f["reynolds/results/force_nonmortar/" + PAIR][:]
-            fm = f["reynolds/results/force_mortar/" + PAIR][:]
-            area = float(f["reynolds/results/face_area/" + PAIR][0])
+            p, _, active, fn, fm, area = surface_results(f)
             total = f["results/fluid_force_total"][:]
             u, u_ref = f["fields/displacement"][:], g["fields/displacement"][:]
             it = int(f["results/coupling/iterations"][0])
@@ -96,11 +100,7 @@ class FsiStepReynolds(unittest.TestCase):
         print(r.stderr.strip())
         run("solve-contact", msh, "-o", dry, "--young", "1e11", *SOLID)
         with h5py.File(out, "r") as f, h5py.File(dry, "r") as g:
-            p = f["reynolds/fields/pressure"][:]
-            a = f["reynolds/fields/aperture"][:]
-            fn = f["reynolds/results/force_nonmortar/" + PAIR][:]
-            fm = f["reynolds/results/force_mortar/" + PAIR][:]
-            area = float(f["reynolds/results/face_area/" + PAIR][0])
+            p, a, _, fn, fm, area = surface_results(f)
             q_in, q_out = float(f["reynolds/results/flow_rate/xmin"][0]), float(f["reynolds/results/flow_rate/xmax"][0])
             mean = float(f["results/plane/%s/mean_aperture" % PAIR][0])
             steps = f["results/coupling/step_solid"][:], f["results/coupling/step_fluid"][:]
