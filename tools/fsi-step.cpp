@@ -146,6 +146,9 @@ int main(int argc, char** argv) {
       validity = reynolds_validity(r->surface(), r->solution(), r->conditions.prm.density, r->conditions.prm.viscosity, 0);
       const Decision applies = decide_reynolds_model(opts, validity, in_path);
       run.decide(applies.first, applies.second);
+      if (r->rowless() > 0)
+        run.decide("reynolds aperture", std::to_string(r->rowless()) + " fracture node(s) without a contact row (rim "
+                   "nodes projected in part, prescribed normal displacement) take their neighbours' mean aperture");
     }
     // 5. Write the state (a failed step: its last iterate, under a name that says so).
     const std::string out_path = converged ? opts.output_path() : unconverged_path(opts.output_path());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "base/error.hpp"
 #include "fe/assembly.hpp"
@@ -37,14 +38,23 @@ ReynoldsCoupling::ReynoldsCoupling(const Mesh& solid, const std::vector<solid::C
       if (std::find(list.begin(), list.end(), n) == list.end()) list.push_back(n);
     }
   reference_ = surface_.mesh.points;
+  neighbours_.assign(std::size_t(surface_.mesh.num_points()), {});
+  for (Index t = 0; t < tri.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      for (int l = 0; l < 3; ++l) {
+        auto& nb = neighbours_[std::size_t(tri.conn(t, k))];
+        if (l != k && std::find(nb.begin(), nb.end(), tri.conn(t, l)) == nb.end()) nb.push_back(tri.conn(t, l));
+      }
 }
 
 void ReynoldsCoupling::solve(const solid::ContactSystem& cs, const std::vector<char>& active, const Eigen::MatrixXd& u) {
   // 1. Aperture at the solid nodes: the deformed normal gap g_k - n_k . [u]_k of each contact row, 0 at
-  //    active rows and at non-mortar nodes without a row (no projection: contact, as in route (b)).
+  //    active rows.
   std::vector<double> a(std::size_t(u.rows()), 0.0);
+  std::vector<char> has_row(std::size_t(u.rows()), 0);
   for (std::size_t k = 0; k < cs.nodes.size(); ++k) {
     const solid::ContactNode& c = cs.nodes[k];
+    has_row[std::size_t(c.node)] = 1;
     if (active[k]) continue;
     Eigen::Vector3d jump = Eigen::Vector3d::Zero();
     for (int d = 0; d < u.cols(); ++d) jump[d] = u(c.node, d);
@@ -52,14 +62,37 @@ void ReynoldsCoupling::solve(const solid::ContactSystem& cs, const std::vector<c
       for (int d = 0; d < u.cols(); ++d) jump[d] -= c.T[j] * u(c.mortar_nodes[j], d);
     a[std::size_t(c.node)] = std::max(c.gap - c.normal.dot(jump), 0.0);
   }
-  // 2. The surface at x + u (positions of a merged node: its first solid node's).
+  // 2. Per surface node (the mean over its solid nodes with a row). Nodes without a row (the rim nodes
+  //    whose support projects only partly onto the mortar side, nodes with a prescribed normal
+  //    displacement) have no gap of their own: they take the mean of their neighbours', layer by layer
+  //    from the nodes with rows (0 where no row is reached).
   const Index nn = surface_.mesh.num_points();
+  std::vector<char> known(std::size_t(nn), 0);
   for (Index i = 0; i < nn; ++i) {
-    const auto& list = node_solid_[std::size_t(i)];
     double sum = 0;
-    for (Index n : list) sum += a[std::size_t(n)];
-    surface_.aperture[i] = sum / double(list.size());
+    int count = 0;
+    for (Index n : node_solid_[std::size_t(i)])
+      if (has_row[std::size_t(n)]) sum += a[std::size_t(n)], ++count;
+    surface_.aperture[i] = count ? sum / count : 0.0;
+    known[std::size_t(i)] = count > 0;
   }
+  rowless_ = 0;
+  for (bool grew = true; grew;) {
+    grew = false;
+    std::vector<std::pair<Index, double>> layer;
+    for (Index i = 0; i < nn; ++i) {
+      if (known[std::size_t(i)]) continue;
+      double sum = 0;
+      int count = 0;
+      for (Index j : neighbours_[std::size_t(i)])
+        if (known[std::size_t(j)]) sum += surface_.aperture[j], ++count;
+      if (count) layer.emplace_back(i, sum / count);
+    }
+    for (const auto& [i, v] : layer) surface_.aperture[i] = v, known[std::size_t(i)] = 1, ++rowless_, grew = true;
+  }
+  for (Index i = 0; i < nn; ++i)
+    for (Index n : node_solid_[std::size_t(i)])
+      if (!has_row[std::size_t(n)]) a[std::size_t(n)] = surface_.aperture[i];
   for (Index t = 0; t < corner_node_.rows(); ++t)
     for (int k = 0; k < 3; ++k) surface_.corner_aperture(t, k) = a[std::size_t(corner_node_(t, k))];
   for (Index i = 0; i < nn; ++i) {
@@ -74,7 +107,63 @@ HydraulicAperture ReynoldsCoupling::hydraulic() const {
   return hydraulic_aperture(surface_, conditions.prm, conditions.bc, solution_);
 }
 
-Eigen::MatrixXd ReynoldsCoupling::solid_force(const Mesh& solid, const solid::ContactSystem& cs) {
+solid::ContactSystem ReynoldsCoupling::rowless_transfer(const Mesh& solid, const solid::ContactSystem& cs,
+                                                        const std::vector<MortarOperator>& ops) const {
+  using Row = std::pair<std::vector<Index>, std::vector<double>>;  // mortar nodes, weights (sum 1)
+  std::map<Index, Row> rows;
+  for (const solid::ContactNode& c : cs.nodes) rows[c.node] = {c.mortar_nodes, c.T};
+  // 1. Their rows of the mortar operators, scaled to sum 1 (the part of the support that projects).
+  for (const MortarOperator& op : ops)
+    for (Index k = 0; k < Index(op.nonmortar_nodes.size()); ++k) {
+      const Index n = op.nonmortar_nodes[std::size_t(k)];
+      if (rows.count(n)) continue;
+      Row r;
+      double sum = 0;
+      for (CsrMatrix::InnerIterator it(op.T, k); it; ++it)
+        if (it.value() != 0) r.first.push_back(op.mortar_nodes[std::size_t(it.col())]), r.second.push_back(it.value()), sum += it.value();
+      if (!(sum > 0)) continue;
+      for (double& t : r.second) t /= sum;
+      rows[n] = std::move(r);
+    }
+  // 2. Nodes with no image at all: the mean row of their surface neighbours', layer by layer.
+  for (bool grew = true; grew;) {
+    grew = false;
+    std::map<Index, Row> layer;
+    for (std::size_t i = 0; i < node_solid_.size(); ++i)
+      for (Index n : node_solid_[i]) {
+        if (rows.count(n)) continue;
+        std::map<Index, double> mean;
+        int count = 0;
+        for (Index j : neighbours_[i])
+          for (Index m : node_solid_[std::size_t(j)]) {
+            const auto it = rows.find(m);
+            if (it == rows.end()) continue;
+            for (std::size_t a = 0; a < it->second.first.size(); ++a) mean[it->second.first[a]] += it->second.second[a];
+            ++count;
+          }
+        if (!count) continue;
+        Row& r = layer[n];
+        for (const auto& [m, w] : mean) r.first.push_back(m), r.second.push_back(w / count);
+      }
+    for (auto& [n, r] : layer) rows[n] = std::move(r), grew = true;
+  }
+  std::vector<char> contact_row(std::size_t(solid.num_points()), 0);
+  for (const solid::ContactNode& c : cs.nodes) contact_row[std::size_t(c.node)] = 1;
+  solid::ContactSystem rim;
+  for (auto& [n, r] : rows) {
+    if (contact_row[std::size_t(n)]) continue;
+    solid::ContactNode c;
+    c.node = n;
+    c.mortar_nodes = std::move(r.first);
+    c.T = std::move(r.second);
+    rim.nodes.push_back(std::move(c));
+  }
+  return rim;
+}
+
+Eigen::MatrixXd ReynoldsCoupling::solid_force(const Mesh& solid, const solid::ContactSystem& cs,
+                                              const std::vector<MortarOperator>& ops) {
+  const solid::ContactSystem rim = rowless_transfer(solid, cs, ops);
   const int dim = solid.dim;
   // The Reynolds pressure at the solid nodes (0 off the surface, at contact and at dropped islands).
   Eigen::VectorXd p = Eigen::VectorXd::Zero(solid.num_points());
@@ -100,7 +189,7 @@ Eigen::MatrixXd ReynoldsCoupling::solid_force(const Mesh& solid, const solid::Co
           }
         },
         opt);
-    const Eigen::VectorXd fm = solid::mortar_reaction(cs, dim, fn);
+    const Eigen::VectorXd fm = solid::mortar_reaction(cs, dim, fn) + solid::mortar_reaction(rim, dim, fn);
     for (Index n = 0; n < solid.num_points(); ++n)
       for (int c = 0; c < dim; ++c) ff.nonmortar[c] += fn[n * dim + c], ff.mortar[c] += fm[n * dim + c];
     total += fn + fm;

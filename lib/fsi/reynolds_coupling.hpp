@@ -3,10 +3,14 @@
 // and its pressure as the fluid force on the solid.
 //   surface   every contact pair's non-mortar boundary at x + u, aperture max(g_k - n_k . [u]_k, 0),
 //             0 at active nodes (route (b) of docs/reynolds.md, built once: only positions and
-//             apertures change between coupling iterations)
+//             apertures change between coupling iterations); nodes without a contact row (rim nodes
+//             projected in part) take their neighbours' mean aperture
+//             (route (b) of a state file sees 0 there: contact)
 //   force     non-mortar face: f_i = -int p phi_i n_out dA (n_out the non-mortar body's outward normal,
 //             into the gap; reference configuration, as the linearised contact); mortar face: the equal
-//             and opposite force spread by T_C as the contact force is (solid::mortar_reaction).
+//             and opposite force spread by T_C as the contact force is (solid::mortar_reaction); nodes
+//             without a contact row by their mortar-operator row scaled to sum 1 (no image: their
+//             neighbours' mean row), so the two faces' forces are equal and opposite.
 #pragma once
 
 #include <Eigen/Core>
@@ -51,8 +55,12 @@ class ReynoldsCoupling {
   const ReynoldsSolution& solution() const { return solution_; }
   HydraulicAperture hydraulic() const;
 
-  // The fluid force on the solid's nodes (n_solid x 3, N) from the last solve; faces() its totals.
-  Eigen::MatrixXd solid_force(const Mesh& solid, const solid::ContactSystem& cs);
+  // Surface nodes without a contact row whose aperture came from their neighbours (last solve).
+  Index rowless() const { return rowless_; }
+
+  // The fluid force on the solid's nodes (n_solid x dim, N) from the last solve; faces() its totals.
+  // ops: the pairs' mortar operators (for the non-mortar nodes that have no contact row).
+  Eigen::MatrixXd solid_force(const Mesh& solid, const solid::ContactSystem& cs, const std::vector<MortarOperator>& ops);
   const std::vector<FaceForces>& faces() const { return faces_; }
 
   // /reynolds: the surface layout of solve-reynolds (mesh, fields, results) and
@@ -60,12 +68,19 @@ class ReynoldsCoupling {
   void output(h5::File& f) const;
 
  private:
+  // Transfer rows for the non-mortar nodes without a contact row (cs): their mortar-operator rows
+  // scaled to sum 1, else (no image) the mean row of their surface neighbours'.
+  solid::ContactSystem rowless_transfer(const Mesh& solid, const solid::ContactSystem& cs,
+                                        const std::vector<MortarOperator>& ops) const;
+
   std::vector<solid::ContactPair> pairs_;
   std::string source_;
   FractureSurface surface_;
   Eigen::MatrixXd reference_;                  // the surface's node positions at u = 0
   Eigen::MatrixXi corner_node_;                // per triangle corner: its solid node
   std::vector<std::vector<Index>> node_solid_;  // per surface node: its solid nodes (several where merged)
+  std::vector<std::vector<Index>> neighbours_;  // per surface node: the nodes of its triangles
+  Index rowless_ = 0;
   ReynoldsSolution solution_;
   std::vector<FaceForces> faces_;
 };

@@ -114,7 +114,7 @@ void StaggeredSolver::solve_fluid() {
 // --- one Reynolds solve (--flow reynolds): the fracture of the current contact solution, its force --------
 void StaggeredSolver::solve_reynolds_flow() {
   reynolds_->solve(contact_->contact(), contact_->solution().active, state_.displacement);
-  state_.fluid_force = reynolds_->solid_force(state_.solid, contact_->contact());
+  state_.fluid_force = reynolds_->solid_force(state_.solid, contact_->contact(), mortar_);
 }
 
 // --- the coupling iteration -------------------------------------------------------------------

@@ -14,7 +14,8 @@ fracture), the upper one pushed down 0.5 mm, so the fracture stays open (a = 0.5
   below), the gap opens against the dry step (solve-contact, no fluid), the coupling converges to 1e-9
   in a few iterations (reported), the state restarts. Fails for a force of P A (a constant pressure)
   and for a force of the wrong sign (the gap closes; seen).
-* Bad input: no pressure boundary, an unknown boundary, --fluid-mesh, no contact pair: exit 2, one line.
+* Bad input: no pressure boundary, an unknown boundary, --fluid-mesh, no contact pair, a 2D solid: exit
+  2, one line.
 
 Env: FRACFSI_BIN, FRACFSI_SOURCE, FRACFSI_TMP."""
 import os
@@ -145,6 +146,10 @@ class FsiStepReynolds(unittest.TestCase):
         r = run("fsi-step", msh, "-o", tmp("bad.h5"), "--flow", "reynolds", "--pressure", "xmin=1", "--displace",
                 "bottom=0,0,0", expect=2)
         check(one_line_error(r, "--contact"), "no contact pair: exit 2 naming --contact")
+        run("box-mesh", "--size", "1,1", "--cells", "4,4", "-o", tmp("square.h5"))
+        r = run("fsi-step", tmp("square.h5"), "-o", tmp("bad.h5"), "--flow", "reynolds", "--contact", "left:right",
+                "--displace", "bottom=0,0", "--pressure", "xmin=1", expect=2)
+        check(one_line_error(r, "3D"), "a 2D solid: exit 2 (its fractures are lines)")
         check(not os.path.exists(tmp("bad.h5")), "nothing written")
         finish()
 
