@@ -14,6 +14,8 @@ fracture), the upper one pushed down 0.5 mm, so the fracture stays open (a = 0.5
   below), the gap opens against the dry step (solve-contact, no fluid), the coupling converges to 1e-9
   in a few iterations (reported), the state restarts. Fails for a force of P A (a constant pressure)
   and for a force of the wrong sign (the gap closes; seen).
+* The rough3 CI scene (three pairs meeting at the wedge tip, rim nodes without contact rows): the
+  network flows and the faces' forces balance (to 1e-12).
 * Bad input: no pressure boundary, an unknown boundary, --fluid-mesh, no contact pair, a 2D solid: exit
   2, one line.
 
@@ -28,7 +30,7 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from fracfsi_test import SRC, check, decisions, finish, rel, run, scratch  # noqa: E402
+from fracfsi_test import BIN, SRC, check, decisions, finish, rel, run, scratch  # noqa: E402
 
 tmp = scratch("fsi_step_reynolds")
 P = 1000.0  # Pa
@@ -131,6 +133,36 @@ class FsiStepReynolds(unittest.TestCase):
             step = int(f["state"].attrs["step"])
         check(rel(u2, u) <= 1e-8 and it2 <= 3 and step == 2,
               "restart: same displacement (%.1e), %d iterations, step 2" % (rel(u2, u), it2))
+        finish()
+
+    def test_rough3_fracture_network(self):
+        """The rough3 CI scene (pipelines/rough3.mk's solid, three contact pairs meeting at the wedge tip):
+        140 of its 377 fracture nodes are rim nodes without a contact row (their support projects only in
+        part). Fails with them closed (no flow: Q = 0, seen) and with their force left on the non-mortar
+        side (the faces' totals apart by 0.36 of the largest component, seen)."""
+        solid = tmp("rough3/solid.h5")
+        subprocess.run(["make", "-s", "-f", os.path.join(SRC, "pipelines", "rough3.mk"), "OUT=" + tmp("rough3"),
+                        "BIN=" + BIN, solid], check=True, cwd=SRC, stdout=subprocess.DEVNULL)
+        out = tmp("rough3/reynolds_000.h5")
+        run("fsi-step", solid, "-o", out, "--flow", "reynolds", "--displace", "left=0,free,free", "--displace",
+            "right=0,free,free", "--displace", "front=free,0,free", "--displace", "back=free,0,free", "--displace",
+            "wedge_left=0,free,0", "--displace", "top=free,free,0", "--displace", "bottom=free,free,0",
+            "--contact", "wedge_upper_fracture:top_body_fracture_branch",
+            "--contact", "bottom_body_fracture_main:top_body_fracture_main",
+            "--contact", "bottom_body_fracture_branch:wedge_lower_fracture",
+            "--young", "1e10", "--poisson", "0.33", "--pressure", "xmin=1e6", "--pressure", "xmax=0",
+            "--no-slip", "ymin,ymax")
+        with h5py.File(out, "r") as f:
+            res = f["reynolds/results"]
+            fn = sum(res["force_nonmortar/" + p][:] for p in res["force_nonmortar"])
+            fm = sum(res["force_mortar/" + p][:] for p in res["force_mortar"])
+            q_in, q_out = float(res["flow_rate/xmin"][0]), float(res["flow_rate/xmax"][0])
+            it = int(f["results/coupling/iterations"][0])
+        print("rough3 CI at 1 MPa: Q %.4g m^3/s, force on the non-mortar faces %s N, imbalance %.1e, %d coupling "
+              "iterations" % (q_out, fn, np.abs(fn + fm).max() / np.abs(fn).max(), it))
+        check(np.abs(fn + fm).max() <= 1e-12 * np.abs(fn).max(), "the faces' forces equal and opposite")
+        check(q_out > 0 and abs(q_in + q_out) <= 1e-10 * q_out, "the fracture network flows, inflow = outflow")
+        check("rim nodes" in decisions(out).get("reynolds aperture", ""), "the rim nodes' aperture rule recorded")
         finish()
 
     def test_bad_input(self):
