@@ -21,7 +21,9 @@ struct ReynoldsSetup {
 };
 
 // UsageError naming the option; InputError naming an unknown boundary of `surface` (read from `source`).
-ReynoldsSetup reynolds_setup_from_options(const Options& o, const Mesh& surface, const std::string& source);
+// `prefix` names the linear solver's option (fsi-step: "fluid-", --fluid-linear-solver).
+ReynoldsSetup reynolds_setup_from_options(const Options& o, const Mesh& surface, const std::string& source,
+                                          const std::string& prefix = "");
 
 // --scene: "" (none), rough3, benchmark2d or benchmark3d; UsageError for another name, or a layout
 // option without --scene or for the other scenes.
