@@ -9,6 +9,7 @@
 #include "io/operator_io.hpp"
 #include "reynolds/contact_gap_field.hpp"
 #include "reynolds/fracture_network.hpp"
+#include "reynolds/gap_extension.hpp"
 #include "reynolds/reynolds_output.hpp"
 #include "reynolds/reynolds_solver.hpp"
 
@@ -76,20 +77,9 @@ void ReynoldsCoupling::solve(const solid::ContactSystem& cs, const std::vector<c
     surface_.aperture[i] = count ? sum / count : 0.0;
     known[std::size_t(i)] = count > 0;
   }
-  rowless_ = 0;
-  for (bool grew = true; grew;) {
-    grew = false;
-    std::vector<std::pair<Index, double>> layer;
-    for (Index i = 0; i < nn; ++i) {
-      if (known[std::size_t(i)]) continue;
-      double sum = 0;
-      int count = 0;
-      for (Index j : neighbours_[std::size_t(i)])
-        if (known[std::size_t(j)]) sum += surface_.aperture[j], ++count;
-      if (count) layer.emplace_back(i, sum / count);
-    }
-    for (const auto& [i, v] : layer) surface_.aperture[i] = v, known[std::size_t(i)] = 1, ++rowless_, grew = true;
-  }
+  std::vector<double> ap(surface_.aperture.data(), surface_.aperture.data() + nn);
+  rowless_ = extend_from_defined(ap, surface_.mesh, known, source_ + ": the fracture surfaces");
+  for (Index i = 0; i < nn; ++i) surface_.aperture[i] = ap[std::size_t(i)];
   for (Index i = 0; i < nn; ++i)
     for (Index n : node_solid_[std::size_t(i)])
       if (!has_row[std::size_t(n)]) a[std::size_t(n)] = surface_.aperture[i];

@@ -76,11 +76,8 @@ FractureSurface gap_surface(const Mesh& solid, const Eigen::VectorXd& gap, const
   if (constrained.size() > 0) {  // nodes without a contact row: the gap of their neighbours
     std::vector<char> defined(local.size(), 0);
     for (const auto& [node, l] : local) defined[std::size_t(l)] = constrained[node] > 0.5;
-    std::vector<std::array<Index, 3>> local_tris(tris.size());
-    for (size_t t = 0; t < tris.size(); ++t)
-      for (int c = 0; c < 3; ++c) local_tris[t][size_t(c)] = tb.conn(Index(t), c);
     std::vector<double> a(s.aperture.data(), s.aperture.data() + s.aperture.size());
-    extend_from_defined(a, local_tris, defined, source + ": boundary '" + nonmortar + "'");
+    extend_from_defined(a, s.mesh, defined, source + ": boundary '" + nonmortar + "'");
     for (size_t k = 0; k < a.size(); ++k) s.aperture[Index(k)] = a[k];
   }
   return s;

@@ -18,9 +18,14 @@
 namespace fracfsi {
 
 // values[i] for the nodes with !defined[i], from the triangles' node graph; nodes not connected to a
-// defined one keep their value. InputError naming `what` when no node is defined.
-void extend_from_defined(std::vector<double>& values, const std::vector<std::array<Index, 3>>& triangles,
+// defined one keep their value. Returns the number of nodes given a value. InputError naming `what`
+// when no node is defined.
+Index extend_from_defined(std::vector<double>& values, const std::vector<std::array<Index, 3>>& triangles,
                          std::vector<char> defined, const std::string& what);
+
+// The same on a surface's triangles (cell block 0 of `surface`).
+Index extend_from_defined(std::vector<double>& values, const Mesh& surface, std::vector<char> defined,
+                          const std::string& what);
 
 // 1 at the nodes of `solid` whose gap is defined: the state's /fields/constrained; a state written
 // before that field existed: the nodes with a non-zero gap or in contact (/fields/active; a free
