@@ -126,9 +126,14 @@ load_of   = $(shell awk 'BEGIN { printf "%.6g", $(CLOSURE) * $(1) / $(STEPS) }')
 # load step (solve-contact, no fluid); OUT/reynolds_NNN.h5 and the curve OUT/reynolds_curve.csv.
 # --flow reynolds: the rough grids' aperture slopes exceed the model decision's threshold (0.18 rms at
 # the CI size), so solve-reynolds would refuse; the decision is recorded as forced.
+# MODEL=reynolds-fsi: the same curve two-way coupled, fsi-step --flow reynolds per load step (docs/fsi.md,
+# "fsi-step --flow reynolds"): the Reynolds pressure on the contact state's own deformed faces (route (b),
+# no grids) pushes both faces apart; OUT/rfsi_NNN.h5 and OUT/rfsi_curve.csv.
 MODEL ?= fsi
 ifeq ($(MODEL),reynolds)
 all: $(OUT)/reynolds_curve.csv
+else ifeq ($(MODEL),reynolds-fsi)
+all: $(OUT)/rfsi_curve.csv
 else
 all: $(OUT)/summary.json
 endif
@@ -156,6 +161,21 @@ $(OUT)/reynolds_curve.csv: $(foreach n,$(STEP_IDS),$(OUT)/reynolds_$(n).h5)
 	$(PYTHON) -c 'import sys, h5py; print("step,closure_per_side_m,flow_m3_s,hydraulic_aperture_m,contact_fraction"); \
 	  [print("%d,%.6g,%.6g,%.6g,%.6g" % (int(p[-6:-3]), $(CLOSURE) * int(p[-6:-3]) / $(STEPS), \
 	   *(float(h5py.File(p)["results/" + k][0]) for k in ("flow", "hydraulic_aperture", "contact_fraction")))) \
+	   for p in sys.argv[1:]]' $^ > $@
+
+RFSI = $(BIN)/fsi-step --quiet --flow reynolds $(SOLID_BC) $(CONTACT) --pressure xmin=$(DP) --pressure xmax=0 \
+       --no-slip ymin,ymax --young $(YOUNG) --poisson $(POISSON) --viscosity $(VISCOSITY) \
+       --tolerance $(TOLERANCE) --max-iterations $(MAX_ITERATIONS)
+$(OUT)/rfsi_000.h5: $(OUT)/solid.h5
+	$(RFSI) $< --displace top=free,free,0 --displace bottom=free,free,0 --load 0 -o $@ > $(@:.h5=.log)
+$(OUT)/rfsi_%.h5: $$(OUT)/rfsi_$$(call prev_step,$$*).h5
+	$(RFSI) $< --load $(call load_of,$*) \
+	  --displace top=free,free,-$(call load_of,$*) --displace bottom=free,free,$(call load_of,$*) -o $@ > $(@:.h5=.log)
+$(OUT)/rfsi_curve.csv: $(foreach n,$(STEP_IDS),$(OUT)/rfsi_$(n).h5)
+	$(PYTHON) -c 'import sys, h5py; print("step,closure_per_side_m,flow_m3_s,hydraulic_aperture_m,contact_fraction,coupling_iterations"); \
+	  [print("%d,%.6g,%.6g,%.6g,%.6g,%d" % (int(p[-6:-3]), $(CLOSURE) * int(p[-6:-3]) / $(STEPS), \
+	   *(float(h5py.File(p)["reynolds/results/" + k][0]) for k in ("flow", "hydraulic_aperture", "contact_fraction")), \
+	   int(h5py.File(p)["results/coupling/iterations"][0]))) \
 	   for p in sys.argv[1:]]' $^ > $@
 
 # 1. Three synthetic fractures sharing their upper surface (matched at long wavelengths).

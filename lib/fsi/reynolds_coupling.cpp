@@ -9,7 +9,6 @@
 #include "io/operator_io.hpp"
 #include "reynolds/contact_gap_field.hpp"
 #include "reynolds/fracture_network.hpp"
-#include "reynolds/gap_extension.hpp"
 #include "reynolds/reynolds_output.hpp"
 #include "reynolds/reynolds_solver.hpp"
 
@@ -17,7 +16,7 @@ namespace fracfsi {
 
 ReynoldsCoupling::ReynoldsCoupling(const Mesh& solid, const std::vector<solid::ContactPair>& pairs,
                                    const std::string& source)
-    : pairs_(pairs), source_(source) {
+    : solid_(&solid), pairs_(pairs), source_(source) {
   if (pairs.empty()) throw InputError(source + ": --flow reynolds needs the fractures: --contact MORTAR:NONMORTAR pairs");
   // Each non-mortar boundary as route (b) builds it (reynolds/contact_gap_field), its "aperture" the solid
   // node numbers: the merged surface's corner apertures then name each triangle corner's solid node.
@@ -38,7 +37,6 @@ ReynoldsCoupling::ReynoldsCoupling(const Mesh& solid, const std::vector<solid::C
       auto& list = node_solid_[std::size_t(tri.conn(t, k))];
       if (std::find(list.begin(), list.end(), n) == list.end()) list.push_back(n);
     }
-  reference_ = surface_.mesh.points;
   neighbours_.assign(std::size_t(surface_.mesh.num_points()), {});
   for (Index t = 0; t < tri.size(); ++t)
     for (int k = 0; k < 3; ++k)
@@ -49,45 +47,38 @@ ReynoldsCoupling::ReynoldsCoupling(const Mesh& solid, const std::vector<solid::C
 }
 
 void ReynoldsCoupling::solve(const solid::ContactSystem& cs, const std::vector<char>& active, const Eigen::MatrixXd& u) {
-  // 1. Aperture at the solid nodes: the deformed normal gap g_k - n_k . [u]_k of each contact row, 0 at
-  //    active rows.
-  std::vector<double> a(std::size_t(u.rows()), 0.0);
-  std::vector<char> has_row(std::size_t(u.rows()), 0);
+  // 1. The solid's nodal fields as solve-contact writes them: the deformed normal gap g_k - n_k . [u]_k
+  //    of each contact row, active, constrained (docs/contact.md).
+  const Index ns = u.rows();
+  Eigen::VectorXd gap = Eigen::VectorXd::Zero(ns), act = Eigen::VectorXd::Zero(ns), row = Eigen::VectorXd::Zero(ns);
   for (std::size_t k = 0; k < cs.nodes.size(); ++k) {
     const solid::ContactNode& c = cs.nodes[k];
-    has_row[std::size_t(c.node)] = 1;
-    if (active[k]) continue;
+    row[c.node] = 1;
+    act[c.node] = active[k] ? 1 : 0;
     Eigen::Vector3d jump = Eigen::Vector3d::Zero();
     for (int d = 0; d < u.cols(); ++d) jump[d] = u(c.node, d);
     for (std::size_t j = 0; j < c.mortar_nodes.size(); ++j)
       for (int d = 0; d < u.cols(); ++d) jump[d] -= c.T[j] * u(c.mortar_nodes[j], d);
-    a[std::size_t(c.node)] = std::max(c.gap - c.normal.dot(jump), 0.0);
+    gap[c.node] = c.gap - c.normal.dot(jump);
   }
-  // 2. Per surface node (the mean over its solid nodes with a row). Nodes without a row (the rim nodes
-  //    whose support projects only partly onto the mortar side, nodes with a prescribed normal
-  //    displacement) have no gap of their own: they take the mean of their neighbours', layer by layer
-  //    from the nodes with rows (0 where no row is reached).
-  const Index nn = surface_.mesh.num_points();
-  std::vector<char> known(std::size_t(nn), 0);
-  for (Index i = 0; i < nn; ++i) {
-    double sum = 0;
-    int count = 0;
-    for (Index n : node_solid_[std::size_t(i)])
-      if (has_row[std::size_t(n)]) sum += a[std::size_t(n)], ++count;
-    surface_.aperture[i] = count ? sum / count : 0.0;
-    known[std::size_t(i)] = count > 0;
-  }
-  std::vector<double> ap(surface_.aperture.data(), surface_.aperture.data() + nn);
-  rowless_ = extend_from_defined(ap, surface_.mesh, known, source_ + ": the fracture surfaces");
-  for (Index i = 0; i < nn; ++i) surface_.aperture[i] = ap[std::size_t(i)];
-  for (Index i = 0; i < nn; ++i)
-    for (Index n : node_solid_[std::size_t(i)])
-      if (!has_row[std::size_t(n)]) a[std::size_t(n)] = surface_.aperture[i];
-  for (Index t = 0; t < corner_node_.rows(); ++t)
-    for (int k = 0; k < 3; ++k) surface_.corner_aperture(t, k) = a[std::size_t(corner_node_(t, k))];
-  for (Index i = 0; i < nn; ++i) {
-    const Index n = node_solid_[std::size_t(i)].front();
-    for (int d = 0; d < 3; ++d) surface_.mesh.points(i, d) = reference_(i, d) + (d < u.cols() ? u(n, d) : 0.0);
+  // 2. The surface at x + u with its apertures by route (b) itself (reynolds/contact_gap_field: nodes
+  //    without a row take their neighbours' aperture, reynolds/gap_extension), so that solve-reynolds on
+  //    the written state sees the same surface; the topology is the constructor's.
+  std::vector<std::string> nonmortars;
+  for (const auto& p : pairs_) nonmortars.push_back(p.nonmortar);
+  const FractureSurface now = contact_gap_surface(*solid_, gap, act, row, u, nonmortars, source_);
+  if (now.mesh.num_points() != surface_.mesh.num_points() || now.corner_aperture.rows() != surface_.corner_aperture.rows())
+    throw SolverError(source_ + ": the fracture surfaces merged differently in the deformed configuration (" +
+                      std::to_string(now.mesh.num_points()) + " nodes against " +
+                      std::to_string(surface_.mesh.num_points()) + " at rest)");
+  surface_.aperture = now.aperture;
+  surface_.corner_aperture = now.corner_aperture;
+  surface_.mesh.points = now.mesh.points;
+  rowless_ = 0;
+  for (Index i = 0; i < surface_.mesh.num_points(); ++i) {
+    bool has = false;
+    for (Index n : node_solid_[std::size_t(i)]) has |= row[n] > 0.5;
+    rowless_ += !has;
   }
   // 3. The Reynolds solve.
   solution_ = solve_reynolds(surface_, conditions.prm, conditions.bc, source_);

@@ -73,10 +73,10 @@ class ReynoldsCoupling {
   solid::ContactSystem rowless_transfer(const Mesh& solid, const solid::ContactSystem& cs,
                                         const std::vector<MortarOperator>& ops) const;
 
+  const Mesh* solid_;  // the solid of the constructor (outlives this)
   std::vector<solid::ContactPair> pairs_;
   std::string source_;
   FractureSurface surface_;
-  Eigen::MatrixXd reference_;                  // the surface's node positions at u = 0
   Eigen::MatrixXi corner_node_;                // per triangle corner: its solid node
   std::vector<std::vector<Index>> node_solid_;  // per surface node: its solid nodes (several where merged)
   std::vector<std::vector<Index>> neighbours_;  // per surface node: the nodes of its triangles

@@ -97,30 +97,37 @@ FractureSurface read_contact_gap(const std::string& path, const std::vector<std:
   for (const char* name : {"gap", "displacement"})
     if (!has_field(f, name)) throw InputError(path + ": /fields/" + name + " missing (a solve-contact output has it)");
   const Field gap = read_field(f, "gap", solid), u = read_field(f, "displacement", solid);
-  const Eigen::VectorXd constrained = read_constrained(f, solid, gap.values.col(0));
-  // Contact: the active nodes, whose deformed gap is 0 only to round-off (|g| ~ 1e-19 m seen), and
-  // gaps within the contact solve's tolerance (1e-9 of the largest, solid/semismooth_newton): an
-  // open triangle of a ~ 1e-19 m has T ~ 1e-57 and makes the Reynolds matrix singular in floating point.
-  Eigen::VectorXd g = gap.values.col(0);
-  const double round_off = 1e-9 * g.cwiseAbs().maxCoeff();
-  const Eigen::VectorXd active =
-      has_field(f, "active") ? Eigen::VectorXd(read_field(f, "active", solid).values.col(0)) : Eigen::VectorXd::Zero(g.size());
-  for (Index i = 0; i < g.size(); ++i)
-    if (active[i] > 0.5 || std::abs(g[i]) <= round_off) g[i] = 0;
   if (gap.location != Location::Point || gap.components() != 1)
     throw InputError(path + ": /fields/gap must be a scalar point field");
   if (u.location != Location::Point || u.components() != solid.dim)
     throw InputError(path + ": /fields/displacement must be a point field with " + std::to_string(solid.dim) +
                      " components");
-  std::vector<std::pair<std::string, FractureSurface>> planes;
+  const Eigen::VectorXd constrained = read_constrained(f, solid, gap.values.col(0));
+  const Eigen::VectorXd active =
+      has_field(f, "active") ? Eigen::VectorXd(read_field(f, "active", solid).values.col(0)) : Eigen::VectorXd();
+  std::vector<std::string> nonmortars;
   for (const std::string& pair : pairs) {
     const auto colon = pair.find(':');
     if (colon == std::string::npos || colon == 0 || colon + 1 == pair.size())
       throw InputError(path + ": contact pair '" + pair + "' is not MORTAR:NONMORTAR");
-    const std::string nonmortar = pair.substr(colon + 1);
-    planes.emplace_back(nonmortar, gap_surface(solid, g, u.values, nonmortar, path, constrained));
+    nonmortars.push_back(pair.substr(colon + 1));
   }
-  if (planes.empty()) throw InputError(path + ": no contact pair");
+  return contact_gap_surface(solid, gap.values.col(0), active, constrained, u.values, nonmortars, path);
+}
+
+FractureSurface contact_gap_surface(const Mesh& solid, Eigen::VectorXd gap, const Eigen::VectorXd& active,
+                                    const Eigen::VectorXd& constrained, const Eigen::MatrixXd& displacement,
+                                    const std::vector<std::string>& nonmortars, const std::string& source) {
+  // Contact: the active nodes, whose deformed gap is 0 only to round-off (|g| ~ 1e-19 m seen), and
+  // gaps within the contact solve's tolerance (1e-9 of the largest, solid/semismooth_newton): an
+  // open triangle of a ~ 1e-19 m has T ~ 1e-57 and makes the Reynolds matrix singular in floating point.
+  const double round_off = 1e-9 * gap.cwiseAbs().maxCoeff();
+  for (Index i = 0; i < gap.size(); ++i)
+    if ((active.size() && active[i] > 0.5) || std::abs(gap[i]) <= round_off) gap[i] = 0;
+  std::vector<std::pair<std::string, FractureSurface>> planes;
+  for (const std::string& nonmortar : nonmortars)
+    planes.emplace_back(nonmortar, gap_surface(solid, gap, displacement, nonmortar, source, constrained));
+  if (planes.empty()) throw InputError(source + ": no contact pair");
   const double size = (solid.points.colwise().maxCoeff() - solid.points.colwise().minCoeff()).maxCoeff();
   return merge_fracture_planes(planes, 1e-9 * std::max(size, 1e-300));
 }

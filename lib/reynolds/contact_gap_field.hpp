@@ -30,4 +30,12 @@ std::vector<std::string> contact_pairs_of(const std::string& path);
 // "<nonmortar>_rim". InputError naming the file/dataset for a missing gap or displacement field.
 FractureSurface read_contact_gap(const std::string& path, const std::vector<std::string>& pairs);
 
+// The same from the solid's nodal fields (fsi-step --flow reynolds, every coupling iteration): the
+// deformed normal gap, `active` (1 in contact; empty: none) and `constrained` (empty: every gap
+// defined). Active nodes and gaps within 1e-9 of the largest (the contact solve's tolerance) are
+// contact.
+FractureSurface contact_gap_surface(const Mesh& solid, Eigen::VectorXd gap, const Eigen::VectorXd& active,
+                                    const Eigen::VectorXd& constrained, const Eigen::MatrixXd& displacement,
+                                    const std::vector<std::string>& nonmortars, const std::string& source);
+
 }  // namespace fracfsi

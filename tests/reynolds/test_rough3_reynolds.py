@@ -3,7 +3,8 @@
 fractures' grids, the solid, a contact solve per load step, and solve-reynolds --scene rough3 on the
 grids minus each step's closure. The flow is conserved at every step, falls with the load, the
 contact fraction grows; the unloaded step (closure 0) is the plain network's solution, and the
-junction line is shared.
+junction line is shared. MODEL=reynolds-fsi (fsi-step --flow reynolds per step) converges and its
+Reynolds flow is solve-reynolds' on the same state.
 
 Env: FRACFSI_BIN, FRACFSI_SOURCE, FRACFSI_TMP."""
 
@@ -62,6 +63,33 @@ class Rough3Reynolds(cc.ToolTestCase):
         self.assert_exit(r, 0)
         with h5py.File(direct) as f, h5py.File(os.path.join(out, "reynolds_000.h5")) as g:
             self.assertAlmostEqual(scalar(f, "results/flow") / scalar(g, "results/flow"), 1.0, delta=1e-12)
+
+
+    def test_coupled_closure_curve(self):
+        """MODEL=reynolds-fsi: fsi-step --flow reynolds per step (route (b), two-way coupled). Every step
+        converges, the flow falls and the contact grows with the load; each state's Reynolds flow is what
+        solve-reynolds computes on that state file alone (route (b), the same surface) to 1e-10."""
+        out = os.path.join(self.work, "rfsi")
+        r = subprocess.run(["make", "-s", "-f", os.path.join(cc.SOURCE, "pipelines", "rough3.mk"), "MODEL=reynolds-fsi",
+                            "OUT=" + out, "BIN=" + cc.BIN], capture_output=True, text=True, cwd=cc.SOURCE, timeout=300)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        with open(os.path.join(out, "rfsi_curve.csv")) as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual([int(x["step"]) for x in rows], [0, 1, 2])
+        q = [float(x["flow_m3_s"]) for x in rows]
+        c = [float(x["contact_fraction"]) for x in rows]
+        self.assertTrue(all(a > b for a, b in zip(q, q[1:])), q)
+        self.assertTrue(all(a <= b for a, b in zip(c, c[1:])) and c[-1] > 0, c)
+        self.assertTrue(all(1 <= int(x["coupling_iterations"]) <= 20 for x in rows), rows)
+        for n in (0, 1):
+            state = os.path.join(out, "rfsi_%03d.h5" % n)
+            again = os.path.join(self.work, "again_%d.h5" % n)
+            r = cc.run("solve-reynolds", state, "--pressure", "xmin=0.1", "--pressure", "xmax=0", "--no-slip",
+                       "ymin,ymax", "--flow", "reynolds", "-o", again)
+            self.assert_exit(r, 0)
+            with h5py.File(again) as f, h5py.File(state) as g:
+                self.assertEqual(int(np.ravel(g["state"].attrs["converged"])[0]), 1)
+                self.assertAlmostEqual(scalar(f, "results/flow") / scalar(g, "reynolds/results/flow"), 1.0, delta=1e-10)
 
 
 if __name__ == "__main__":
