@@ -135,9 +135,10 @@ ReynoldsEstimate estimate_reynolds(const Mesh& fluid, const FluidParameters& prm
   return e;
 }
 
-void declare_flow_model_options(Options& o) {
-  o.option("flow", "MODEL", "auto (Stokes when the Reynolds estimate is below --stokes-below), stokes, navier-stokes",
-           "auto");
+void declare_flow_model_options(Options& o, bool with_reynolds) {
+  o.option("flow", "MODEL", std::string("auto (Stokes when the Reynolds estimate is below --stokes-below), stokes, "
+           "navier-stokes") + (with_reynolds ? ", reynolds (the Reynolds equation on the --contact pairs' fractures, "
+           "no fluid mesh; never chosen by auto)" : ""), "auto");
   o.option("stokes-below", "RE", "--flow auto: Stokes below this Reynolds estimate rho U w / mu", "1");
   o.option("channel-width", "W", "width (m) for the Reynolds estimate, e.g. the mean aperture; default: from the mesh");
 }
@@ -147,6 +148,17 @@ double channel_width_option(const Options& o) {
   const double w = o.get_double("channel-width");
   if (!(w > 0)) throw UsageError("option '--channel-width': must be positive (m)");
   return w;
+}
+
+bool reynolds_flow(const Options& o) {
+  if (o.get("flow") != "reynolds") return false;
+  if (o.has("stokes")) throw UsageError("option '--stokes' contradicts '--flow reynolds'");
+  return true;
+}
+
+Decision reynolds_flow_decision() {
+  return {"flow", "reynolds (forced by --flow reynolds): the Reynolds equation (local cubic law) on the contact "
+                  "pairs' fractures, its pressure on both faces of each; --flow auto never chooses it in fsi-step"};
 }
 
 Decision decide_flow_model(const Options& o, FluidSetup& setup, const ReynoldsEstimate& re) {
@@ -337,8 +349,12 @@ void declare_reynolds_model_options(Options& o) {
 
 Decision decide_reynolds_model(const Options& o, const ReynoldsValidity& v, const std::string& source) {
   check_mode(o, "flow", {"auto", "reynolds"});
-  const double re_below = o.get_positive("reduced-reynolds-below");
-  const double slope_below = o.get_positive("aperture-slope-below");
+  // The tools that declare the thresholds' options (solve-reynolds) take them; others (fsi-step) the defaults.
+  auto threshold = [&](const char* name, double measured_value) {
+    return o.get(name).empty() ? measured_value : o.get_positive(name);
+  };
+  const double re_below = threshold("reduced-reynolds-below", kReducedReynoldsBelow);
+  const double slope_below = threshold("aperture-slope-below", kApertureSlopeBelow);
   const bool measured = re_below == kReducedReynoldsBelow && slope_below == kApertureSlopeBelow;
   const std::string est = "Re a/lambda = " + num(v.reduced_reynolds) + " (max rho |q| / mu = " + num(v.reynolds) +
                           ", lambda = " + num(v.correlation_length) + " m, " + v.length_source +

@@ -1,6 +1,7 @@
 #include "reynolds/contact_gap_field.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "base/error.hpp"
@@ -8,11 +9,13 @@
 #include "io/mesh_io.hpp"
 #include "mesh/lookup.hpp"
 #include "reynolds/fracture_network.hpp"
+#include "reynolds/gap_extension.hpp"
 
 namespace fracfsi {
 
 FractureSurface gap_surface(const Mesh& solid, const Eigen::VectorXd& gap, const Eigen::MatrixXd& displacement,
-                            const std::string& nonmortar, const std::string& source) {
+                            const std::string& nonmortar, const std::string& source,
+                            const Eigen::VectorXd& constrained) {
   if (solid.dim != 3)
     throw InputError(source + ": the Reynolds surface of a contact state needs a 3D mesh (2D: a channel network)");
   // 1. The facets' triangles, in the solid's node numbers.
@@ -70,6 +73,13 @@ FractureSurface gap_surface(const Mesh& solid, const Eigen::VectorXd& gap, const
   auto& ids = s.mesh.boundaries["rim"];
   for (Index i = 0; i < rim.size(); ++i) ids.push_back(i);
   s.plane.assign(tris.size(), 0);
+  if (constrained.size() > 0) {  // nodes without a contact row: the gap of their neighbours
+    std::vector<char> defined(local.size(), 0);
+    for (const auto& [node, l] : local) defined[std::size_t(l)] = constrained[node] > 0.5;
+    std::vector<double> a(s.aperture.data(), s.aperture.data() + s.aperture.size());
+    extend_from_defined(a, s.mesh, defined, source + ": boundary '" + nonmortar + "'");
+    for (size_t k = 0; k < a.size(); ++k) s.aperture[Index(k)] = a[k];
+  }
   return s;
 }
 
@@ -92,15 +102,32 @@ FractureSurface read_contact_gap(const std::string& path, const std::vector<std:
   if (u.location != Location::Point || u.components() != solid.dim)
     throw InputError(path + ": /fields/displacement must be a point field with " + std::to_string(solid.dim) +
                      " components");
-  std::vector<std::pair<std::string, FractureSurface>> planes;
+  const Eigen::VectorXd constrained = read_constrained(f, solid, gap.values.col(0));
+  const Eigen::VectorXd active =
+      has_field(f, "active") ? Eigen::VectorXd(read_field(f, "active", solid).values.col(0)) : Eigen::VectorXd();
+  std::vector<std::string> nonmortars;
   for (const std::string& pair : pairs) {
     const auto colon = pair.find(':');
     if (colon == std::string::npos || colon == 0 || colon + 1 == pair.size())
       throw InputError(path + ": contact pair '" + pair + "' is not MORTAR:NONMORTAR");
-    const std::string nonmortar = pair.substr(colon + 1);
-    planes.emplace_back(nonmortar, gap_surface(solid, gap.values.col(0), u.values, nonmortar, path));
+    nonmortars.push_back(pair.substr(colon + 1));
   }
-  if (planes.empty()) throw InputError(path + ": no contact pair");
+  return contact_gap_surface(solid, gap.values.col(0), active, constrained, u.values, nonmortars, path);
+}
+
+FractureSurface contact_gap_surface(const Mesh& solid, Eigen::VectorXd gap, const Eigen::VectorXd& active,
+                                    const Eigen::VectorXd& constrained, const Eigen::MatrixXd& displacement,
+                                    const std::vector<std::string>& nonmortars, const std::string& source) {
+  // Contact: the active nodes, whose deformed gap is 0 only to round-off (|g| ~ 1e-19 m seen), and
+  // gaps within the contact solve's tolerance (1e-9 of the largest, solid/semismooth_newton): an
+  // open triangle of a ~ 1e-19 m has T ~ 1e-57 and makes the Reynolds matrix singular in floating point.
+  const double round_off = 1e-9 * gap.cwiseAbs().maxCoeff();
+  for (Index i = 0; i < gap.size(); ++i)
+    if ((active.size() && active[i] > 0.5) || std::abs(gap[i]) <= round_off) gap[i] = 0;
+  std::vector<std::pair<std::string, FractureSurface>> planes;
+  for (const std::string& nonmortar : nonmortars)
+    planes.emplace_back(nonmortar, gap_surface(solid, gap, displacement, nonmortar, source, constrained));
+  if (planes.empty()) throw InputError(source + ": no contact pair");
   const double size = (solid.points.colwise().maxCoeff() - solid.points.colwise().minCoeff()).maxCoeff();
   return merge_fracture_planes(planes, 1e-9 * std::max(size, 1e-300));
 }

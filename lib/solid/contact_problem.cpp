@@ -85,6 +85,7 @@ void ContactProblem::solve(const NewtonOptions& opt, const StepLog& log) {
 void ContactProblem::postprocess() {
   const ContactSolution& s = solution_;
   // contact force vector F_c: -mu_k n_k on non-mortar node k, +T_ki mu_k n_k on mortar node i
+  // (mortar_reaction, which fsi/reynolds_coupling also spreads the Reynolds pressure with)
   Vector Fc = Vector::Zero(f_.size());
   pairs_.assign(contact_.pairs.size(), PairResult{});
   for (std::size_t p = 0; p < contact_.pairs.size(); ++p) pairs_[p].name = contact_.pairs[p].name();
@@ -99,12 +100,9 @@ void ContactProblem::postprocess() {
     pr.area += c.weight;
     pr.force -= mu * c.normal;
     pr.max_pressure = std::max(pr.max_pressure, mu / c.weight);
-    for (int comp = 0; comp < dim_; ++comp) {
-      Fc[c.node * dim_ + comp] -= mu * c.normal[comp];
-      for (std::size_t j = 0; j < c.mortar_nodes.size(); ++j)
-        Fc[c.mortar_nodes[j] * dim_ + comp] += c.T[j] * mu * c.normal[comp];
-    }
+    for (int comp = 0; comp < dim_; ++comp) Fc[c.node * dim_ + comp] -= mu * c.normal[comp];
   }
+  Fc += mortar_reaction(contact_, dim_, Fc);
   // reactions: K u - f - F_c summed over the prescribed dofs of each Dirichlet boundary
   const Vector support = -s.residual - Fc;
   reactions_.clear();
@@ -141,6 +139,12 @@ Eigen::VectorXd ContactProblem::active_indicator() const {
   return v;
 }
 
+Eigen::VectorXd ContactProblem::constrained_indicator() const {
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(mesh_.num_points());
+  for (const ContactNode& c : contact_.nodes) v[c.node] = 1;
+  return v;
+}
+
 Eigen::VectorXd ContactProblem::deformed_gap() const {
   Eigen::VectorXd v = Eigen::VectorXd::Zero(mesh_.num_points());
   for (std::size_t k = 0; k < contact_.nodes.size(); ++k)
@@ -165,6 +169,7 @@ void ContactProblem::output(h5::File& f) const {
   point_field("contact_pressure", contact_pressure(), "Pa");
   point_field("active", active_indicator(), "1");
   point_field("gap", deformed_gap(), "m");
+  point_field("constrained", constrained_indicator(), "1");
   Field vm;
   vm.name = "von_mises";
   vm.location = Location::Cell;
