@@ -102,9 +102,13 @@ def plot(rows, path):
                           alpha=0.6, label=m)
         fr = pareto(candidates(rs))
         ax.loglog([r["wall_s"] for r in fr], [max(r["error"], 1e-6) for r in fr], "k-", mfc="none", marker="o")
-        for r in fr:
-            ax.annotate("%s: %s" % (r["model"], r["label"]), (r["wall_s"], max(r["error"], 1e-6)), fontsize=7,
-                        xytext=(4, 4), textcoords="offset points")
+        ts = [r["wall_s"] for r in rs]
+        mid = (min(ts) * max(ts)) ** 0.5
+        for r in fr:  # the front's settings (the model is the colour), kept inside the panel
+            right = r["wall_s"] > mid
+            a = ax.annotate(r["label"], (r["wall_s"], max(r["error"], 1e-6)), fontsize=7, xytext=(-4 if right else 4, 4),
+                            textcoords="offset points", ha="right" if right else "left")
+            a.set_in_layout(False)
         for g in GOALS:
             ax.axhline(g, color="tab:red", lw=0.6, ls="--")
         ax.legend(fontsize=7, loc="best")
