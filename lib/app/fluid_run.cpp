@@ -116,7 +116,9 @@ FluidRunLog run_fluid(Run& run, FluidSolver& solver) {
   }
   Progress progress(run, "time steps", prm.steps);
   for (int n = 0; n < prm.steps; ++n) {
-    log.add(solver.advance(), solver.time());
+    const NonlinearReport rep = solver.advance();  // before solver.time(): the time after the step
+    log.add(rep, solver.time());
+    log.add_forces(solver);
     progress.update(n + 1);
   }
   return log;

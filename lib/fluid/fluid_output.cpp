@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "base/error.hpp"
 #include "base/format.hpp"
 #include "fluid/boundary_data.hpp"
 #include "io/mesh_io.hpp"
@@ -20,6 +21,10 @@ void FluidRunLog::add(const NonlinearReport& r, double time) {
   if (!r.linear_method.empty()) linear_method = r.linear_method;
   seconds_assembly += r.seconds_assembly;
   seconds_linear += r.seconds_linear;
+}
+
+void FluidRunLog::add_forces(const FluidSolver& s) {
+  for (const auto& [name, F] : s.solid_region_forces()) force_history[name].push_back(F);
 }
 
 FluidSummary fluid_summary(const FluidSolver& s, const std::vector<FluxPlane>& planes) {
@@ -67,6 +72,18 @@ void write_fluid_output(h5::File& f, const FluidSolver& s, const FluidRunLog& lo
   write_result(f, "divergence_l2", {sum.divergence_l2}, d == 3 ? "m^1.5/s" : "m/s", root);
   write_result(f, "velocity_gradient_l2", {sum.gradient_l2}, d == 3 ? "m^1.5/s" : "m/s", root);
   write_result(f, "time", {s.time()}, "s", root);
+  if (!log.force_history.empty()) {  // transient runs: one row per step (docs/fluid.md "DFG")
+    write_result(f, "step_times", log.times, "s", root);
+    for (const auto& [name, rows] : log.force_history) {
+      std::vector<double> v;
+      for (const Eigen::Vector3d& F : rows) v.insert(v.end(), F.data(), F.data() + d);
+      for (double x : v)
+        if (!std::isfinite(x)) throw SolverError("result 'force_history/" + name + "' is NaN or Inf; refusing to write it");
+      const std::string ds = root + "/results/force_history/" + name;
+      f.write(ds, v.data(), std::int64_t(rows.size()), d);
+      f.set_attr(ds, "units", std::string("N"));
+    }
+  }
   write_result(f, "time_step", {s.parameters().time_step}, "s", root);
   write_result(f, "seconds_assembly", {log.seconds_assembly}, "s", root);
   write_result(f, "seconds_linear_solve", {log.seconds_linear}, "s", root);

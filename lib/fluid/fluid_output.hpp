@@ -20,11 +20,15 @@ struct FluidRunLog {
   std::vector<double> linear_iterations;
   std::vector<double> step_iterations;       // nonlinear iterations per solve
   std::vector<double> times;                 // time after each solve
+  // Force on each solid region after each solve (rows of 3, N): /results/force_history/<region>.
+  std::map<std::string, std::vector<Eigen::Vector3d>> force_history;
   int uzawa_updates = 0;
   double constraint_violation = 0;
   std::string linear_method;
   double seconds_assembly = 0, seconds_linear = 0;
   void add(const NonlinearReport& r, double time);
+  // Appends the solver's current force per solid region (after add).
+  void add_forces(const FluidSolver& s);
 };
 
 struct FluidSummary {

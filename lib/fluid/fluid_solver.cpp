@@ -383,9 +383,14 @@ void FluidSolver::newton_loop(NonlinearReport& rep) {
   so.tolerance = prm_.linear_tolerance;
   if (distributed_ && partition_.parts > 1) so.node_rank = partition_.node_part;
   so.schur_mass = [this] { return schur_pressure_mass(mesh_, prm_.density, prm_.viscosity, dt_); };
-  std::string chosen;
-  const bool coupled_or_simplex = (coupling_ && !coupling_->nodes.empty()) || is_simplex(mesh_.cell_block().type);
-  auto solver = make_fluid_linear_solver(prm_.linear_solver, dim_, long(nn), so, &chosen, coupled_or_simplex);
+  // One linear solver for the whole run: UMFPACK keeps its symbolic analysis across the Newton
+  // iterations, Uzawa rounds and time steps while the pattern does not change.
+  if (!linear_solver_) {
+    const bool coupled_or_simplex = (coupling_ && !coupling_->nodes.empty()) || is_simplex(mesh_.cell_block().type);
+    linear_solver_ = make_fluid_linear_solver(prm_.linear_solver, dim_, long(nn), so, &linear_chosen_, coupled_or_simplex);
+  }
+  LinearSolver* solver = linear_solver_.get();
+  const std::string& chosen = linear_chosen_;
   Vector R, Rt, xt;
   SparseMatrix J;
   la_detail::Stopwatch sw;
@@ -587,6 +592,9 @@ NonlinearReport FluidSolver::advance() {
     a0_ = 1.0, a1_ = -1.0, a2_ = 0.0;  // BDF1 start
   else
     a0_ = 1.5, a1_ = -2.0, a2_ = 0.5;  // BDF2
+  // First Newton iterate: the linear extrapolation 2 v^n - v^{n-1} (v^n on a BDF1 start, where
+  // the two coincide), second-order accurate, so one or two Newton steps reach the time error.
+  x_ = 2.0 * x_old_ - x_old2_;
   t_eval_ = time_ + dt;
   build_constraints(t_eval_);
   constraints_.distribute(x_);

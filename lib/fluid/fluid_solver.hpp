@@ -154,6 +154,8 @@ class FluidSolver {
   void assemble_cut_terms(const Vector& x, bool matrix, bool picard, SparseMatrix* J, Vector& R) const;
   std::optional<FsiCouplingInput> coupling_input_;
   Eigen::VectorXd viscous_diag_, mass_diag_;
+  std::unique_ptr<LinearSolver> linear_solver_;  // kept across solves (newton_loop)
+  std::string linear_chosen_;
 
   // state and BDF history
   Vector x_, x_old_, x_old2_;
