@@ -592,9 +592,12 @@ NonlinearReport FluidSolver::advance() {
     a0_ = 1.0, a1_ = -1.0, a2_ = 0.0;  // BDF1 start
   else
     a0_ = 1.5, a1_ = -2.0, a2_ = 0.5;  // BDF2
-  // First Newton iterate: the linear extrapolation 2 v^n - v^{n-1} (v^n on a BDF1 start, where
-  // the two coincide), second-order accurate, so one or two Newton steps reach the time error.
-  x_ = 2.0 * x_old_ - x_old2_;
+  // First Newton iterate: the velocity extrapolated linearly, 2 v^n - v^{n-1} (v^n on a BDF1 start,
+  // where the two coincide), the pressure p^n: one or two Newton steps reach the time error, and a
+  // restart from velocity_old (which carries no older pressure) starts from the same iterate.
+  const int c = components();
+  for (Index k = 0; k < ndofs_; ++k)
+    if (k % c != dim_) x_[k] = 2.0 * x_old_[k] - x_old2_[k];
   t_eval_ = time_ + dt;
   build_constraints(t_eval_);
   constraints_.distribute(x_);

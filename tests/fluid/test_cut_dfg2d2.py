@@ -10,8 +10,8 @@ Always (seconds):
   * DFG 2D-1 (Re 20) stepped to its steady state with large BDF2 steps: c_D(t) settles on the
     steady solve's c_D on the same mesh (the wall force of a transient step carries no left-over
     time-derivative term), D/h = 5 around the cylinder.
-Opt-in, FRACFSI_DFG_UNSTEADY=1 (about 30 min CPU): the periodic run of docs/fluid.md, c_D,max,
-c_L,max and St inside the published intervals widened by 5 %."""
+Opt-in, FRACFSI_DFG_UNSTEADY=1 (about 15 min CPU): the periodic run of docs/fluid.md
+(bench/fluid/dfg2d2.sh), c_D,max, c_L,max and St inside the published intervals widened by 5 %."""
 import importlib.util
 import json
 import os
@@ -21,7 +21,7 @@ import unittest
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from fracfsi_test import SRC, check, datasets, finish, main, run, scratch  # noqa: E402
+from fracfsi_test import BIN, SRC, check, datasets, finish, main, run, scratch  # noqa: E402
 
 REF = json.load(open(os.path.join(SRC, "data", "reference", "dfg2d2.json")))
 CYLINDER = os.path.join(SRC, "data", "meshes", "dfg_cylinder.msh")
@@ -112,9 +112,18 @@ class ForceHistory(unittest.TestCase):
 
 class Periodic(unittest.TestCase):
     @unittest.skipUnless(os.environ.get("FRACFSI_DFG_UNSTEADY") == "1",
-                         "opt-in: FRACFSI_DFG_UNSTEADY=1 (the periodic run, about 30 min CPU)")
+                         "opt-in: FRACFSI_DFG_UNSTEADY=1 (the periodic run, about 15 min CPU)")
     def test_periodic_coefficients(self):
-        pass
+        """bench/fluid/dfg2d2.sh (docs/fluid.md "DFG"): 4.5 s of flow, the last 3 periods."""
+        import subprocess
+        work = path("periodic")
+        subprocess.run(["bash", os.path.join(SRC, "bench", "fluid", "dfg2d2.sh"), BIN, work], check=True)
+        res = json.load(open(os.path.join(work, "dfg2d2.json")))
+        for key, a in res["assessment"].items():
+            lo, hi = a["widened"]
+            check(a["inside_widened"], f"{key} = {a['value']:.4f} in [{lo:.4f}, {hi:.4f}] (published {a['published']})")
+        check(res["period_spread"] < 0.01, f"periodic: the last periods differ by {res['period_spread']:.2e} (1e-2)")
+        finish()
 
 
 if __name__ == "__main__":
