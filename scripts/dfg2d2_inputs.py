@@ -7,7 +7,10 @@
   rotation CYLINDER.h5 --omega W [--centre X,Y]
       adds the point field `rotation` = W e_z x (x - centre) to the solid mesh CYLINDER.h5
       (solve-fluid --solid-velocity rotation): a spinning cylinder that breaks the symmetry, so
-      that the vortex street starts within a second of flow instead of several."""
+      that the vortex street starts within a second of flow instead of several;
+  drop-history STATE.h5 OUT.h5
+      a copy of the solve-fluid output STATE without the field velocity_old: a restart from it
+      with another --time-step takes a BDF1 first step instead of a history of the old step."""
 import argparse
 import sys
 
@@ -51,6 +54,14 @@ def rotation(cylinder, omega, centre):
         d.attrs["units"] = "m/s"
 
 
+def drop_history(state, out):
+    import shutil
+    shutil.copyfile(state, out)
+    with h5py.File(out, "r+") as f:
+        if "fields/velocity_old" in f:
+            del f["fields/velocity_old"]
+
+
 def numbers(s, n):
     v = [float(t) for t in s.split(",")]
     if len(v) != n:
@@ -69,10 +80,16 @@ def main(argv=None):
     b.add_argument("cylinder")
     b.add_argument("--omega", type=float, required=True)
     b.add_argument("--centre", type=lambda s: numbers(s, 2), default=[0.2, 0.2])
+    c = sub.add_parser("drop-history")
+    c.add_argument("state")
+    c.add_argument("out")
     o = ap.parse_args(argv)
     if o.what == "frame":
         n = frame(o.box, o.out, o.window)
         print(f"frame: {n} cells of {o.box} inside the window left out -> {o.out}")
+    elif o.what == "drop-history":
+        drop_history(o.state, o.out)
+        print(f"drop-history: {o.out} = {o.state} without velocity_old")
     else:
         rotation(o.cylinder, o.omega, o.centre)
         print(f"rotation: field 'rotation' (omega = {o.omega:g} rad/s) added to {o.cylinder}")

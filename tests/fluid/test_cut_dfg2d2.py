@@ -88,7 +88,7 @@ class ForceHistory(unittest.TestCase):
         t, f = dfg.read_history([path("h2.h5"), path("h2b.h5")])
         check(np.allclose(t, t4, rtol=0, atol=1e-12), f"restarted step_times {t}")
         err = float(np.abs(f - f4).max() / np.abs(f4).max())
-        check(err < 1e-5, f"restarted history vs straight run: {err:.2e} (1e-5)")
+        check(err < 1e-10, f"restarted history vs straight run: {err:.2e} (1e-10)")
         finish()
 
     def test_steps_settle_on_the_steady_drag(self):
