@@ -35,21 +35,22 @@ timed() { local tag=$1; shift; /usr/bin/time -f "$tag: %U s user CPU, %e s wall,
 }
 [ -f spin.h5 ] || timed spin "$BIN/solve-fluid" mesh.h5 --solid cylinder.h5 --solid-velocity rotation "${FLOW[@]}" \
   --time-step 0.01 --steps 50 -o spin.h5
-prev=spin.h5; coarse=()
-for k in $(seq 1 "$COARSE"); do
-  [ -f "p$k.h5" ] || timed "p$k" "$BIN/solve-fluid" mesh.h5 --solid cylinder.h5 "${FLOW[@]}" --time-step 0.01 \
-    --steps 50 --initial "$prev" -o "p$k.h5"
-  prev=p$k.h5; coarse+=("p$k.h5")
-done
+# pieces TAG N DT FROM: N pieces TAG1..TAGN of 50 steps of DT, the first from FROM; sets PIECES, LAST.
+pieces() {
+  local tag=$1 n=$2 dt=$3 prev=$4 k
+  PIECES=()
+  for k in $(seq 1 "$n"); do
+    [ -f "$tag$k.h5" ] || timed "$tag$k" "$BIN/solve-fluid" mesh.h5 --solid cylinder.h5 "${FLOW[@]}" \
+      --time-step "$dt" --steps 50 --initial "$prev" -o "$tag$k.h5"
+    prev=$tag$k.h5; PIECES+=("$prev")
+  done
+  LAST=$prev
+}
+pieces p "$COARSE" 0.01 spin.h5
 if [ "${DFG_COARSE_ONLY:-0}" = 1 ]; then
-  $PY "$SRC/scripts/dfg_coefficients.py" "${coarse[@]}" --periods 3 --json dfg2d2_dt01.json
+  $PY "$SRC/scripts/dfg_coefficients.py" "${PIECES[@]}" --periods 3 --json dfg2d2_dt01.json
   exit 0
 fi
-[ -f switch.h5 ] || $PY "$SRC/scripts/dfg2d2_inputs.py" drop-history "$prev" switch.h5
-prev=switch.h5; fine=()
-for k in $(seq 1 "$FINE"); do
-  [ -f "q$k.h5" ] || timed "q$k" "$BIN/solve-fluid" mesh.h5 --solid cylinder.h5 "${FLOW[@]}" --time-step 0.005 \
-    --steps 50 --initial "$prev" -o "q$k.h5"
-  prev=q$k.h5; fine+=("q$k.h5")
-done
-$PY "$SRC/scripts/dfg_coefficients.py" "${fine[@]}" --periods 3 --json dfg2d2.json
+[ -f switch.h5 ] || $PY "$SRC/scripts/dfg2d2_inputs.py" drop-history "$LAST" switch.h5
+pieces q "$FINE" 0.005 switch.h5
+$PY "$SRC/scripts/dfg_coefficients.py" "${PIECES[@]}" --periods 3 --json dfg2d2.json
