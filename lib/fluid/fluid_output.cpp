@@ -4,6 +4,7 @@
 
 #include "base/error.hpp"
 #include "base/format.hpp"
+#include "base/parallel.hpp"
 #include "fluid/boundary_data.hpp"
 #include "io/mesh_io.hpp"
 #include "io/operator_io.hpp"
@@ -77,6 +78,7 @@ void write_fluid_output(h5::File& f, const FluidSolver& s, const FluidRunLog& lo
     for (const auto& [name, rows] : log.force_history) {
       std::vector<double> v;
       for (const Eigen::Vector3d& F : rows) v.insert(v.end(), F.data(), F.data() + d);
+      if (f.parallel()) mpi_broadcast(v.data(), v.size());  // rank 0's, as write_result
       for (double x : v)
         if (!std::isfinite(x)) throw SolverError("result 'force_history/" + name + "' is NaN or Inf; refusing to write it");
       const std::string ds = root + "/results/force_history/" + name;

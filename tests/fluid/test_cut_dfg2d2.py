@@ -2,14 +2,14 @@
 (issue 18, acceptance 4; docs/fluid.md "DFG"). c_D(t), c_L(t) come from solve-fluid's
 /results/force_history/cylinder, the periodic values from scripts/dfg_coefficients.py.
 
-Always (seconds):
+Always (15 s CPU together):
   * the extraction script on a synthetic signal of known frequency and amplitudes, sampled at
     33 samples per period with the peaks between samples;
   * the force history of a transient run: one row per step at /results/step_times, its last row
     /results/force, and a run restarted with --initial continues the same history;
-  * DFG 2D-1 (Re 20) stepped to its steady state with large BDF2 steps: c_D(t) settles on the
-    steady solve's c_D on the same mesh (the wall force of a transient step carries no left-over
-    time-derivative term), D/h = 5 around the cylinder.
+  * DFG 2D-1 (Re 20) stepped to its steady state with large BDF2 steps (D/h = 5): c_D(t) settles
+    within 1e-3 of the steady solve's c_D on the same mesh (the rest is the dt in the SUPG/PSPG
+    tau).
 Opt-in, FRACFSI_DFG_UNSTEADY=1 (about 15 min CPU): the periodic run of docs/fluid.md
 (bench/fluid/dfg2d2.sh), c_D,max, c_L,max and St inside the published intervals widened by 5 %."""
 import importlib.util
@@ -58,10 +58,12 @@ class Extraction(unittest.TestCase):
         cd = 3.1 + 0.09 * np.sin(4 * np.pi * f * t + 0.7)
         v = dfg.periodic_values(t, cd, cl, periods=3, diameter=0.1, u_mean=1.0)
         print(json.dumps(v))
-        check(abs(v["strouhal"] / (0.1 * f) - 1) < 2e-4, f"St {v['strouhal']:.6f} vs {0.1 * f:.6f} (2e-4)")
-        check(abs(v["c_L_max"] - 1.013) < 5e-4, f"c_L,max {v['c_L_max']:.5f} vs 1.013 (5e-4)")
-        check(abs(v["c_L_min"] + 0.993) < 5e-4, f"c_L,min {v['c_L_min']:.5f} vs -0.993 (5e-4)")
-        check(abs(v["c_D_max"] - 3.19) < 5e-4, f"c_D,max {v['c_D_max']:.5f} vs 3.19 (5e-4)")
+        # Tolerances 10x the measured errors; the sample maxima alone are off by 1.9e-4 (c_L) and 4.4e-5
+        # (c_D), crossings without interpolation give St off by 6e-3.
+        check(abs(v["strouhal"] / (0.1 * f) - 1) < 1e-4, f"St {v['strouhal']:.6f} vs {0.1 * f:.6f} (1e-4)")
+        check(abs(v["c_L_max"] - 1.013) < 2e-5, f"c_L,max {v['c_L_max']:.6f} vs 1.013 (2e-5)")
+        check(abs(v["c_L_min"] + 0.993) < 2e-5, f"c_L,min {v['c_L_min']:.6f} vs -0.993 (2e-5)")
+        check(abs(v["c_D_max"] - 3.19) < 2e-5, f"c_D,max {v['c_D_max']:.6f} vs 3.19 (2e-5)")
         check(v["period_spread"] < 1e-3, f"period spread {v['period_spread']:.2e}")
         with self.assertRaises(ValueError):  # fewer full periods than asked
             dfg.periodic_values(t[:60], cd[:60], cl[:60], periods=3)
