@@ -29,14 +29,19 @@ def scalar(f, name):
 class Rough3Reynolds(cc.ToolTestCase):
     PREFIX = "reynolds_rough3"
 
-    def test_closure_curve(self):
-        out = os.path.join(self.work, "r3")
-        r = subprocess.run(["make", "-s", "-f", os.path.join(cc.SOURCE, "pipelines", "rough3.mk"), "MODEL=reynolds",
+    def curve(self, model, name, csv_name):
+        """Runs pipelines/rough3.mk MODEL=model at the CI size into WORK/name; its curve's rows (steps 0, 1, 2)."""
+        out = os.path.join(self.work, name)
+        r = subprocess.run(["make", "-s", "-f", os.path.join(cc.SOURCE, "pipelines", "rough3.mk"), "MODEL=" + model,
                             "OUT=" + out, "BIN=" + cc.BIN], capture_output=True, text=True, cwd=cc.SOURCE, timeout=300)
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-        with open(os.path.join(out, "reynolds_curve.csv")) as f:
+        with open(os.path.join(out, csv_name)) as f:
             rows = list(csv.DictReader(f))
         self.assertEqual([int(x["step"]) for x in rows], [0, 1, 2])  # STEPS = 2 at the CI size
+        return out, rows
+
+    def test_closure_curve(self):
+        out, rows = self.curve("reynolds", "r3", "reynolds_curve.csv")
         q = [float(x["flow_m3_s"]) for x in rows]
         c = [float(x["contact_fraction"]) for x in rows]
         self.assertTrue(all(a > b for a, b in zip(q, q[1:])), q)  # closing reduces the flow
@@ -69,13 +74,7 @@ class Rough3Reynolds(cc.ToolTestCase):
         """MODEL=reynolds-fsi: fsi-step --flow reynolds per step (route (b), two-way coupled). Every step
         converges, the flow falls and the contact grows with the load; each state's Reynolds flow is what
         solve-reynolds computes on that state file alone (route (b), the same surface) to 1e-10."""
-        out = os.path.join(self.work, "rfsi")
-        r = subprocess.run(["make", "-s", "-f", os.path.join(cc.SOURCE, "pipelines", "rough3.mk"), "MODEL=reynolds-fsi",
-                            "OUT=" + out, "BIN=" + cc.BIN], capture_output=True, text=True, cwd=cc.SOURCE, timeout=300)
-        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-        with open(os.path.join(out, "rfsi_curve.csv")) as f:
-            rows = list(csv.DictReader(f))
-        self.assertEqual([int(x["step"]) for x in rows], [0, 1, 2])
+        out, rows = self.curve("reynolds-fsi", "rfsi", "rfsi_curve.csv")
         q = [float(x["flow_m3_s"]) for x in rows]
         c = [float(x["contact_fraction"]) for x in rows]
         self.assertTrue(all(a > b for a, b in zip(q, q[1:])), q)
