@@ -31,6 +31,7 @@ struct SlotCase {
   bool stokes = true;
   double cross_velocity = 0;  // V through the walls (angle 0 only)
   int length = 4;             // cells along x (and z in 3D)
+  int depth = 0;              // 3D: cells along z (0: length)
   int dim = 2;
   // Cut cells from compute_cut_cells (transfer/cut_cells.hpp) against triangle / tetrahedron slab
   // meshes instead of the exact fixture; straight slabs end flush with the fluid box (their end faces
@@ -105,14 +106,16 @@ inline SlotResult solve_slot(const SlotCase& sc, bool condition = false) {
   const int below = 2 + int(std::ceil(tilt_rise / h)), above = 3 + int(std::ceil(tilt_rise / h));
   const int ny = sc.across + below + above;
   const double L = sc.length * h;
+  const int nz = sc.depth > 0 ? sc.depth : sc.length;
+  const double W = nz * h;  // 3D: the extent along z
   const Mesh m = sc.dim == 2 ? box2(L, ny * h, sc.length, ny, false, 0, -below * h)
-                             : box3({0, -below * h, 0}, {L, (ny - below) * h, L}, {sc.length, ny, sc.length});
+                             : box3({0, -below * h, 0}, {L, (ny - below) * h, W}, {sc.length, ny, nz});
   const double a = sc.offset * h, x_mid = 0.5 * L, b = a + kSlotGap / std::cos(sc.angle);
   CutInput in;
   Mesh slabs;
   if (sc.geometry) {
     const double over = sc.angle == 0 ? 0.0 : L;
-    slabs = slot_slabs(sc.dim, a, b, sc.angle, -over, L + over, x_mid, (ny + 2) * h, L);
+    slabs = slot_slabs(sc.dim, a, b, sc.angle, -over, L + over, x_mid, (ny + 2) * h, W);
     in.cells = compute_cut_cells(m, slabs);
   } else {
     in.cells = half_space_cut_cells(m, slot_walls(a, b, sc.angle, x_mid));
@@ -163,13 +166,13 @@ inline SlotResult solve_slot(const SlotCase& sc, bool condition = false) {
     }
   }
   const Eigen::Vector3d I = fluid_velocity_integral(m, *s.cut_cells(), s.velocity(), 3, mask);
-  r.q = I.dot(t) / ((x1 - x0) / std::cos(sc.angle)) / (sc.dim == 3 ? L : 1.0);
+  r.q = I.dot(t) / ((x1 - x0) / std::cos(sc.angle)) / (sc.dim == 3 ? W : 1.0);
   r.q_exact = slot_exact_q(sc.rho, sc.cross_velocity);
   r.err = (r.q - r.q_exact) / r.q_exact;
   r.q_left = s.boundary_flow_rate("left"), r.q_right = s.boundary_flow_rate("right");
   const auto F = s.solid_region_forces();
   r.force_lower = F.at("lower"), r.force_upper = F.at("upper");
-  r.force_expected = kSlotG * kSlotGap * L / std::cos(sc.angle) / 2 * (sc.dim == 3 ? L : 1.0);
+  r.force_expected = kSlotG * kSlotGap * L / std::cos(sc.angle) / 2 * (sc.dim == 3 ? W : 1.0);
   if (condition) r.cond = free_block_condition(s.condensed_jacobian());
   return r;
 }
@@ -190,6 +193,11 @@ inline void offset_sweep(SlotCase base) {
     EXPECT_LT(std::abs(r8.err), 0.025) << "8 across, offset " << base.offset;
     EXPECT_LT(std::abs(r16.err), 0.007) << "16 across, offset " << base.offset;
   }
+  // The observed order from 8 to 16 across at every offset (acceptance: >= 1.5).
+  double order_min = 1e300;
+  for (size_t k = 0; k < e8.size(); ++k) order_min = std::min(order_min, std::log2(std::abs(e8[k] / e16[k])));
+  std::printf("  observed order 8 -> 16 across: at least %.3f over the offsets\n", order_min);
+  EXPECT_GE(order_min, 1.5);
   // Smooth in the offset: neighbouring offsets (and the wrap-around to the next grid line) differ
   // by less than a tenth of the error itself (the volume coupling jumps by tens of per cent).
   for (const auto* e : {&e8, &e16}) {

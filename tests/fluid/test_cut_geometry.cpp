@@ -2,7 +2,8 @@
 // meshed with triangles / tetrahedra that do not match the fluid mesh (issue 18): the slot's flow rate
 // equals the exact fixture's (cut_fixture.hpp) to round-off in 2D (both rules are exact for the Stokes
 // integrands on affine cells), tilted slabs meet the cubic-law tolerances, and the 3D slot between
-// two tetrahedral slabs meets them at 20 offsets (8 and 16 cells across). The straight slabs end
+// two tetrahedral slabs meets them at 20 offsets (8 and 16 cells across, observed order >= 1.5 at each),
+// tilted by 3 and -4 degrees too. The straight slabs end
 // flush with the fluid box: their end faces, which lie on the inlet and outlet, are not walls.
 #include <gtest/gtest.h>
 
@@ -62,6 +63,25 @@ TEST(CutGeometry, TiltedSlabs2D) {
       sc.offset = 0.3;
       const SlotResult r = test::solve_slot(sc);
       std::printf("2D tilted %+.0f deg, %2d across: error %+.4f %%\n", deg, n, 100 * r.err);
+      EXPECT_LT(std::abs(r.err), n == 8 ? 0.025 : 0.007);
+    }
+}
+
+TEST(CutGeometry, TiltedSlabs3D) {
+  // The 2D case's slabs extruded along z (two cells, do-nothing front and back: the flow is the 2D one),
+  // cut by the 3D kernel (hexahedra against tetrahedral slabs).
+  for (double deg : {3.0, -4.0})
+    for (int n : {8, 16}) {
+      SlotCase sc;
+      sc.dim = 3;
+      sc.depth = 2;
+      sc.geometry = true;
+      sc.angle = deg * M_PI / 180;
+      sc.across = n;
+      sc.length = 4 * n;
+      sc.offset = 0.3;
+      const SlotResult r = test::solve_slot(sc);
+      std::printf("3D tilted %+.0f deg, %2d across: error %+.4f %% (%ld nodes)\n", deg, n, 100 * r.err, long(r.nodes));
       EXPECT_LT(std::abs(r.err), n == 8 ? 0.025 : 0.007);
     }
 }
