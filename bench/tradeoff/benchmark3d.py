@@ -5,7 +5,8 @@ body-fitted flow rates (runs at a/8 and a/4, p = 2; the 3D P1 channel mesh conve
 Model reynolds (quick too): MODEL=reynolds, the channel network of solve-reynolds --scene benchmark3d,
 and the same with the rectangular duct's side-wall factor applied (the Reynolds equation has no side
 walls; docs/reynolds.md). Navier-Stokes (full sweep only; the FD solve takes minutes): the pipeline's
-base, volume coupling at LEVELS 2, sharing the Reynolds row's body-fitted runs. Error: the largest
+base, volume coupling at LEVELS 2, and the cut cells (COUPLING cut) on the same fluid mesh, sharing
+the Reynolds row's body-fitted runs. Error: the largest
 relative flow-rate difference over the outlet, the main channel and both branches (the FD rate of
 each section taken over the channel only)."""
 import os
@@ -18,7 +19,7 @@ SHARED = ["solid.h5", "channels.h5", "bf.h5", "solid_for_coarse_channels.h5", "c
 
 
 def sweep(quick=False):
-    return [] if quick else [{}]
+    return [] if quick else [{}, {"COUPLING": "cut"}]
 
 
 def run(bin_dir, out, cfg):

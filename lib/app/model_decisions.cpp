@@ -140,6 +140,11 @@ void declare_flow_model_options(Options& o, bool with_reynolds) {
            "navier-stokes") + (with_reynolds ? ", reynolds (the Reynolds equation on the --contact pairs' fractures, "
            "no fluid mesh; never chosen by auto)" : ""), "auto");
   o.option("stokes-below", "RE", "--flow auto: Stokes below this Reynolds estimate rho U w / mu", "1");
+  o.option("laminar-below", "RE",
+           "--flow auto, steady: refuse (exit 2) at or above this Reynolds estimate, where plane-channel flow is no "
+           "longer steady and laminar (transition from about 1000, Patel & Head 1969); --flow navier-stokes or "
+           "--time-step forces the solve",
+           "1000");
   o.option("channel-width", "W", "width (m) for the Reynolds estimate, e.g. the mean aperture; default: from the mesh");
 }
 
@@ -181,6 +186,16 @@ Decision decide_flow_model(const Options& o, FluidSetup& setup, const ReynoldsEs
     setup.prm.stokes = false;
     return {"flow", "Navier-Stokes (forced by " + by + "; " + est + ")"};
   }
+  // A steady laminar solve far above the transition (the paper's 1 MPa through a 1 mm fracture: Re ~ 1e4)
+  // would take hours to describe a flow that is neither steady nor laminar: refused under auto.
+  const double laminar = o.get_double("laminar-below");
+  if (!(laminar > 0)) throw UsageError("option '--laminar-below': must be positive");
+  const bool steady = !o.has("time-step") || !(o.get_double("time-step") > 0);
+  if (steady && re.reynolds >= laminar && re.reynolds >= below)  // (a raised --stokes-below keeps Stokes)
+    throw UsageError("flow: " + re.text() + " is at or above --laminar-below " + num(laminar) +
+                     ": a steady laminar solve does not describe this flow (plane-channel transition from Re ~ 1000, "
+                     "Patel & Head 1969); lower the pressure drop (Re scales with dp w^3), or force it with --flow "
+                     "navier-stokes or a transient run (--time-step)");
   setup.prm.stokes = re.reynolds < below;
   return {"flow", std::string(setup.prm.stokes ? "Stokes (auto: " : "Navier-Stokes (auto: ") + est +
                       (setup.prm.stokes ? ": convection negligible" : ": convection kept") +

@@ -112,8 +112,19 @@ class SolveFluidCli(unittest.TestCase):
         self.assertIn("nowhere", p.stderr)
         tool("solve-fluid", ch, "-o", path("x.h5"), "--coupling", "magic", expect=2)
         tool("solve-fluid", ch, "-o", path("x.h5"), "--viscosity", 0, expect=2)
-        p = tool("solve-fluid", ch, "-o", path("x.h5"), "--density", 1, "--viscosity", 1e-6, "--no-slip",
-                 "left,right,bottom", "--velocity", "top=1,0", "--max-iterations", 3, expect=1)
+        # A lid at Re 1e6: --flow auto refuses a steady laminar solve (exit 2, the estimate and the
+        # --laminar-below limit named, nothing written); forced, Newton fails with the Reynolds diagnosis.
+        lid = ("--density", 1, "--viscosity", 1e-6, "--no-slip", "left,right,bottom", "--velocity", "top=1,0",
+               "--max-iterations", 3)
+        p = tool("solve-fluid", ch, "-o", path("x.h5"), *lid, expect=2)
+        self.assertIn("--laminar-below", p.stderr)
+        self.assertIn("Re = rho U w / mu = 1e+06", p.stderr)
+        self.assertEqual(len(p.stderr.strip().splitlines()), 1)
+        self.assertFalse(os.path.exists(path("x.h5")))
+        for more in (("--laminar-below", 1e7), ("--time-step", 0.1)):  # a raised limit, a transient run: solved
+            p = tool("solve-fluid", ch, "-o", path("x.h5"), *lid, *more, expect=1)  # (Newton's 3 steps fail)
+            self.assertNotIn("--laminar-below", p.stderr)
+        p = tool("solve-fluid", ch, "-o", path("x.h5"), *lid, "--flow", "navier-stokes", expect=1)
         self.assertIn("Reynolds", p.stderr)
         self.assertFalse(os.path.exists(path("x.h5")))
 
