@@ -52,28 +52,16 @@ TEST(CutGeometry, PressureDrivenSlot) {
     }
 }
 
-TEST(CutGeometry, TiltedSlabs2D) {
-  for (double deg : {3.0, -4.0})
-    for (int n : {8, 16}) {
-      SlotCase sc;
-      sc.geometry = true;
-      sc.angle = deg * M_PI / 180;
-      sc.across = n;
-      sc.length = 4 * n;
-      sc.offset = 0.3;
-      const SlotResult r = test::solve_slot(sc);
-      std::printf("2D tilted %+.0f deg, %2d across: error %+.4f %%\n", deg, n, 100 * r.err);
-      EXPECT_LT(std::abs(r.err), n == 8 ? 0.025 : 0.007);
-    }
-}
+namespace {
 
-TEST(CutGeometry, TiltedSlabs3D) {
-  // The 2D case's slabs extruded along z (two cells, do-nothing front and back: the flow is the 2D one),
-  // cut by the 3D kernel (hexahedra against tetrahedral slabs).
+// Slabs tilted by 3 and -4 degrees at 8 and 16 cells across against the cubic-law tolerances; in 3D the
+// 2D case extruded along z (two cells, do-nothing front and back: the flow is the 2D one), cut by the 3D
+// kernel (hexahedra against tetrahedral slabs).
+void tilted_slabs(int dim) {
   for (double deg : {3.0, -4.0})
     for (int n : {8, 16}) {
       SlotCase sc;
-      sc.dim = 3;
+      sc.dim = dim;
       sc.depth = 2;
       sc.geometry = true;
       sc.angle = deg * M_PI / 180;
@@ -81,10 +69,17 @@ TEST(CutGeometry, TiltedSlabs3D) {
       sc.length = 4 * n;
       sc.offset = 0.3;
       const SlotResult r = test::solve_slot(sc);
-      std::printf("3D tilted %+.0f deg, %2d across: error %+.4f %% (%ld nodes)\n", deg, n, 100 * r.err, long(r.nodes));
+      std::printf("%dD tilted %+.0f deg, %2d across: error %+.4f %% (%ld nodes)\n", dim, deg, n, 100 * r.err,
+                  long(r.nodes));
       EXPECT_LT(std::abs(r.err), n == 8 ? 0.025 : 0.007);
     }
 }
+
+}  // namespace
+
+TEST(CutGeometry, TiltedSlabs2D) { tilted_slabs(2); }
+
+TEST(CutGeometry, TiltedSlabs3D) { tilted_slabs(3); }
 
 TEST(CutGeometry, Slot3DTwentyOffsets) {
   std::printf("3D slot (hexes, tetrahedral slabs), Stokes:\n");
