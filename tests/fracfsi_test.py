@@ -173,6 +173,24 @@ def report(summary, seconds):
     print(f"  times: FD {t['fd_total']:.1f} s (solve {t['fd']:.1f} s), BF {t['bf_total']:.1f} s")
 
 
+def check_cut_benchmark(makefile, name, tolerance, extra=()):
+    """pipelines/<makefile> at its CI size with COUPLING=cut (issue 18, acceptance 5): the FD flow rates
+    through the outlet, the inlet and the channel sections (over the channel only: compare_benchmark's
+    fd_in_channel) within `tolerance` of the Richardson-extrapolated body-fitted ones, coupling=cut
+    recorded, no transfer.h5 made."""
+    out, s, dt = run_pipeline(makefile, name, extra=["COUPLING=cut", *extra, "summary"])
+    report(s, dt)
+    fr = s["flow_rate"]
+    for k in ("outlet", "inlet", "main", "upper", "lower"):
+        e = fr[k].get("rel_diff_in_channel_vs_extrapolated", fr[k]["rel_diff_vs_extrapolated"])
+        print(f"  Q[{k}] vs extrapolated BF {fr[k]['bf_extrapolated']:.6g}: {100 * e:+.3f} %")
+        check(abs(e) < tolerance,
+              f"Q[{k}] within {100 * tolerance:g} % of the extrapolated body-fitted rate ({100 * e:+.3f} %)")
+    check(s["parameters"]["coupling"] == "cut", "summary records coupling=cut")
+    check(not os.path.exists(os.path.join(out, "transfer.h5")), "no transfer.h5 under COUPLING=cut")
+    finish()
+
+
 def check_outputs(out, names):
     """Every output has its XDMF sidecars (docs/hdf5-layout.md)."""
     for n in names:

@@ -10,22 +10,12 @@ import sys
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from fracfsi_test import check, finish, report, run_pipeline  # noqa: E402
+from fracfsi_test import check_cut_benchmark  # noqa: E402
 
 
 class Benchmark2dCut(unittest.TestCase):
     def test_flow_rates_against_extrapolated_body_fitted(self):
-        out, s, dt = run_pipeline("benchmark2d.mk", "benchmark2d_cut", extra=["COUPLING=cut", "BF_EXTRAPOLATE=yes",
-                                                                             "summary"])
-        report(s, dt)
-        fr = s["flow_rate"]
-        for k in ("outlet", "inlet", "main", "upper", "lower"):
-            e = fr[k].get("rel_diff_in_channel_vs_extrapolated", fr[k]["rel_diff_vs_extrapolated"])
-            print(f"  Q[{k}] vs extrapolated BF {fr[k]['bf_extrapolated']:.6g}: {100 * e:+.3f} %")
-            check(abs(e) < 0.01, f"Q[{k}] within 1 % of the extrapolated body-fitted rate ({100 * e:+.3f} %)")
-        check(s["parameters"]["coupling"] == "cut", "summary records coupling=cut")
-        check(not os.path.exists(os.path.join(out, "transfer.h5")), "no transfer.h5 under COUPLING=cut")
-        finish()
+        check_cut_benchmark("benchmark2d.mk", "benchmark2d_cut", 0.01, extra=["BF_EXTRAPOLATE=yes"])
 
 
 if __name__ == "__main__":
