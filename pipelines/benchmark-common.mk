@@ -35,7 +35,12 @@ P_IN  ?= 1
 P_OUT ?= 0
 # Selective refinement of the fluid box (docs/refinement.md).
 REFINE_THRESHOLD ?= 0.99
-INDICATOR        ?= coverage
+# INDICATOR=cut refines by the exact cut (cells with wall, fluid near them, never rock), the default
+# with COUPLING=cut (26 % fewer fluid nodes in 3D at the same error, docs/refinement.md);
+# WALL_LAYERS limits the fluid cells refined to that many layers from the wall.
+INDICATOR        ?= $(if $(filter cut,$(COUPLING)),cut,coverage)
+WALL_LAYERS      ?= all
+REFINE_OPTS = $(if $(filter cut,$(INDICATOR)),--indicator cut --wall-layers $(WALL_LAYERS),--refine-threshold $(REFINE_THRESHOLD) --indicator $(INDICATOR))
 # Fictitious-domain coupling (docs/fluid.md): multiplier = exact v = 0 on the indicated nodes;
 # cut = the fluid on the exact fluid part of the cut cells, Nitsche walls, ghost penalty (no
 # transfer.h5: solve-fluid cuts the cells itself; the volume-coupling variables below are unused).
@@ -107,8 +112,7 @@ $(OUT)/coarse.h5: | $(OUT)/.dir
 	$(BIN)/box-mesh --size $(SIZE_ARG) --cells $(COARSE_CELLS) $(QUIET) -o $@
 
 $(OUT)/fluid.h5: $(OUT)/coarse.h5 $(OUT)/solid.h5
-	$(BIN)/refine-by-indicator $^ --levels $(LEVELS) --refine-threshold $(REFINE_THRESHOLD) \
-	  --indicator $(INDICATOR) $(QUIET) -o $@
+	$(BIN)/refine-by-indicator $^ --levels $(LEVELS) $(REFINE_OPTS) $(QUIET) -o $@
 
 $(OUT)/transfer.h5: $(OUT)/solid.h5 $(OUT)/fluid.h5
 	$(MPIRUN) $(BIN)/assemble-transfer $^ --field ones $(QUIET) -o $@
@@ -157,8 +161,7 @@ $(OUT)/conv/%/coarse.h5: | $(OUT)/.dir
 	mkdir -p $(@D)
 	$(BIN)/box-mesh --size $(SIZE_ARG) --cells $(call conv_cells,$*) $(QUIET) -o $@
 $(OUT)/conv/%/fluid.h5: $(OUT)/conv/%/coarse.h5 $(OUT)/solid.h5
-	$(BIN)/refine-by-indicator $^ --levels $(call conv_levels,$*) --refine-threshold $(REFINE_THRESHOLD) \
-	  --indicator $(INDICATOR) $(QUIET) -o $@
+	$(BIN)/refine-by-indicator $^ --levels $(call conv_levels,$*) $(REFINE_OPTS) $(QUIET) -o $@
 $(OUT)/conv/%/transfer.h5: $(OUT)/solid.h5 $(OUT)/conv/%/fluid.h5
 	$(MPIRUN) $(BIN)/assemble-transfer $^ $(QUIET) -o $@
 $(OUT)/conv/%/fd.h5: $(OUT)/conv/%/fluid.h5 $(OUT)/solid.h5 $(call conv_transfer,%)

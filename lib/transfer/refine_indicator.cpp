@@ -8,6 +8,7 @@
 #include "base/error.hpp"
 #include "base/memory_limit.hpp"
 #include "base/resources.hpp"
+#include "mesh/face_neighbors.hpp"
 #include "mesh/refine.hpp"
 #include "transfer/transfer.hpp"
 
@@ -31,6 +32,30 @@ Eigen::VectorXd refinement_indicator(const Mesh& solid, const Mesh& fluid, Refin
   const TransferOperator op = assemble_volume_transfer(solid, fluid, to);
   if (which == RefineIndicator::Coverage) return op.coverage;
   return op.apply(Eigen::MatrixXd::Ones(solid.num_points(), 1)).col(0);
+}
+
+std::vector<char> cut_refine_flags(const Mesh& solid, const Mesh& fluid, int wall_layers, CutCells* cells) {
+  CutOptions co;
+  co.ghost_faces = false;
+  CutCells cc = compute_cut_cells(fluid, solid, co);
+  const size_t n = cc.state.size();
+  std::vector<char> flags(n, 0);
+  for (size_t c = 0; c < n; ++c) flags[c] = cc.state[c] == CutState::Cut || (wall_layers < 0 && cc.state[c] == CutState::Fluid);
+  if (wall_layers > 0) {
+    // Grow the wall cells by face layers through the fluid (hanging faces included).
+    const std::vector<FaceNeighbor> faces = face_neighbors(fluid);
+    for (int layer = 0; layer < wall_layers; ++layer) {
+      std::vector<char> next = flags;
+      for (const FaceNeighbor& f : faces)
+        for (int s = 0; s < 2; ++s) {
+          const size_t a = size_t(f.cell[s]), b = size_t(f.cell[1 - s]);
+          if (flags[a] && !flags[b] && cc.state[b] == CutState::Fluid) next[b] = 1;
+        }
+      flags.swap(next);
+    }
+  }
+  if (cells) *cells = std::move(cc);
+  return flags;
 }
 
 double shortest_cell_edge(const Mesh& m) {
@@ -62,6 +87,9 @@ IndicatorRefineResult refine_by_indicator(const Mesh& fluid, const Mesh& solid, 
   if (solid.dim != fluid.dim)
     throw InputError("the solid mesh is " + std::to_string(solid.dim) + "D, the fluid mesh " +
                      std::to_string(fluid.dim) + "D");
+  const bool cut = opt.indicator == RefineIndicator::Cut;
+  if (cut && !opt.solid_region.empty())
+    throw UsageError("option '--solid-region' does not go with --indicator cut (the cut is against the whole solid)");
   IndicatorRefineResult res;
   RefinementForest forest(fluid, fluid_source);
   res.coarse_nodes = fluid.num_points();
@@ -71,26 +99,31 @@ IndicatorRefineResult refine_by_indicator(const Mesh& fluid, const Mesh& solid, 
 
   Mesh current = forest.mesh();  // the coarse mesh, its blocks joined in cell-id order
   for (int pass = 0; pass < opt.levels; ++pass) {
-    // 1. The indicator on the current mesh.
+    // 1. The indicator on the current mesh (Cut: the flags themselves).
     auto t0 = Clock::now();
-    const Eigen::VectorXd ind = refinement_indicator(solid, current, opt.indicator, opt.solid_region);
+    std::vector<char> cut_flags;
+    Eigen::VectorXd ind;
+    if (cut) cut_flags = cut_refine_flags(solid, current, opt.wall_layers);
+    else ind = refinement_indicator(solid, current, opt.indicator, opt.solid_region);
     res.seconds_indicator += seconds_since(t0);
-    // 2. Flag the leaves below the finest level with a node below the threshold.
+    // 2. Flag the leaves below the finest level with a node below the threshold (Cut: flagged by the cut).
     t0 = Clock::now();
     const CellBlock& cells = current.cell_block();
     std::vector<char> flags(size_t(forest.num_leaves()), 0);
     Index flagged = 0;
     for (Index c = 0; c < cells.size(); ++c) {
       if (forest.leaves()[size_t(c)].level >= opt.levels) continue;
-      for (Index a = 0; a < cells.conn.cols() && !flags[size_t(c)]; ++a)
+      if (cut) flags[size_t(c)] = cut_flags[size_t(c)];
+      for (Index a = 0; !cut && a < cells.conn.cols() && !flags[size_t(c)]; ++a)
         if (ind(cells.conn(c, a)) < opt.threshold - kTol) flags[size_t(c)] = 1;
       flagged += flags[size_t(c)];
     }
     if (flagged == 0) {
       res.stopped_early = true;
       res.seconds_refine += seconds_since(t0);
-      say("pass " + std::to_string(pass + 1) + ": no cell has a node with indicator < " + std::to_string(opt.threshold) +
-          "; stopping");
+      say("pass " + std::to_string(pass + 1) + (cut ? ": no cell carries wall or fluid near it; stopping"
+                                                    : ": no cell has a node with indicator < " +
+                                                          std::to_string(opt.threshold) + "; stopping"));
       break;
     }
     // 3. The memory of the remaining passes, estimated before splitting: the flagged cells grow at
@@ -119,9 +152,16 @@ IndicatorRefineResult refine_by_indicator(const Mesh& fluid, const Mesh& solid, 
         std::to_string(current.num_points()) + " nodes, " + std::to_string(current.constraints.size()) +
         " hanging");
   }
-  // 5. The indicator of the final mesh.
+  // 5. The indicator of the final mesh (Cut: its cell states and fluid fractions).
   auto t0 = Clock::now();
-  res.indicator = refinement_indicator(solid, current, opt.indicator, opt.solid_region);
+  if (cut) {
+    CutCells cc;
+    cut_refine_flags(solid, current, 0, &cc);
+    res.fluid_fraction = cc.fluid_fraction;
+    for (CutState st : cc.state) res.cut_state.push_back(int(st));
+  } else {
+    res.indicator = refinement_indicator(solid, current, opt.indicator, opt.solid_region);
+  }
   res.seconds_indicator += seconds_since(t0);
   res.level.reserve(size_t(forest.num_leaves()));
   for (const auto& lf : forest.leaves()) res.level.push_back(lf.level);

@@ -11,12 +11,15 @@
 #include <vector>
 
 #include "mesh/mesh.hpp"
+#include "transfer/cut_cells.hpp"
 
 namespace fracfsi {
 
 enum class RefineIndicator {
   Coverage,  // int_overlap phi_k / int phi_k in [0, 1], monotone in the overlap (default)
-  Dual       // T 1 of eq_indicator with dual multipliers (may leave [0, 1] on partly covered nodes)
+  Dual,      // T 1 of eq_indicator with dual multipliers (may leave [0, 1] on partly covered nodes)
+  Cut        // the exact cut (transfer/cut_cells): cells that carry wall and fluid cells near them,
+             // never a cell inside the rock (issue 19, docs/refinement.md "The cut indicator")
 };
 
 struct IndicatorRefineOptions {
@@ -24,11 +27,14 @@ struct IndicatorRefineOptions {
   double threshold = 0.9;     // refine cells with a node whose indicator < threshold
   RefineIndicator indicator = RefineIndicator::Coverage;
   std::string solid_region;   // restrict the solid to a region (empty: all cells)
+  int wall_layers = -1;       // Cut: fluid cells within this many face layers of a wall cell (-1: all fluid)
 };
 
 struct IndicatorRefineResult {
   Mesh mesh;                           // refined, with hanging-node constraints
-  Eigen::VectorXd indicator;           // on the nodes of `mesh`
+  Eigen::VectorXd indicator;           // on the nodes of `mesh` (Coverage, Dual; empty for Cut)
+  std::vector<double> fluid_fraction;  // Cut: per cell of `mesh`, |F_K| / |K|
+  std::vector<int> cut_state;          // Cut: per cell of `mesh`, CutState (0 fluid, 1 cut, 2 solid)
   std::vector<int> level;              // per cell of `mesh`
   std::vector<Index> cells_per_level;  // leaf count per level (index = level)
   std::vector<Index> flagged, balanced, nodes;  // per pass: cells split by the indicator / by balance,
@@ -48,6 +54,11 @@ Eigen::VectorXd refinement_indicator(const Mesh& solid, const Mesh& fluid, Refin
 IndicatorRefineResult refine_by_indicator(const Mesh& fluid, const Mesh& solid, const IndicatorRefineOptions& opt,
                                           const std::function<void(const std::string&)>& log = {},
                                           const std::string& fluid_source = "fluid mesh");
+
+// The cells of `fluid` the Cut indicator splits: every cell that carries wall (CutState::Cut) and
+// every Fluid cell within `wall_layers` face layers of one (all Fluid cells when < 0); never a Solid
+// cell. With `cells`, the cut data it was computed from.
+std::vector<char> cut_refine_flags(const Mesh& solid, const Mesh& fluid, int wall_layers, CutCells* cells = nullptr);
 
 // Shortest edge over the cells of a quad/hex mesh, m.
 double shortest_cell_edge(const Mesh& m);

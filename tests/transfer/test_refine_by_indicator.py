@@ -293,6 +293,39 @@ def main():
           "--solid-region wedge: only cells inside the wedge stay coarse (%d of %d coarse cells)"
           % ((mw["level"] == 0).sum(), NX * NY))
 
+    # --indicator cut (issue 19): the cells that carry wall and the fluid near them, never the rock.
+    def load_cut(path):
+        with h5py.File(path, "r") as f:
+            pts, quads = f["mesh/points"][:], f["mesh/cells/quadrilateral/connectivity"][:]
+            q = pts[quads]
+            area = (q[:, :, 0].max(1) - q[:, :, 0].min(1)) * (q[:, :, 1].max(1) - q[:, :, 1].min(1))
+            return dict(state=f["fields/cut_state"][:].ravel().astype(int), frac=f["fields/fluid_fraction"][:].ravel(),
+                        level=f["fields/level"][:].ravel().astype(int), area=area, nodes=len(pts),
+                        has_indicator="fields/indicator" in f)
+    out_c = os.path.join(TMP, "refined_cut.h5")
+    r, dt = run("refine-by-indicator", coarse, solid, "-o", out_c, "--levels", LEVELS, "--indicator", "cut", "--quiet")
+    mc = load_cut(out_c)
+    shoelace = lambda P: 0.5 * abs(sum(P[i][0] * P[i - 1][1] - P[i - 1][0] * P[i][1] for i in range(len(P))))
+    fluid_area = L * H - sum(shoelace(b) for b in bodies.values())
+    got = float((mc["frac"] * mc["area"]).sum())
+    print("cut: %s (%.2f s); fluid area %.6e m^2 (polygons %.6e), nodes %d vs %d (coverage)"
+          % (r.stdout.strip().splitlines()[-1], dt, got, fluid_area, mc["nodes"], len(m["points"])))
+    check(abs(got - fluid_area) < 1e-9 * L * H, "cut: the fluid fractions integrate to the fluid area (%.3e)" % (got - fluid_area))
+    check(np.all(mc["level"][mc["state"] == 1] == LEVELS), "cut: every cell that carries wall is at the finest level")
+    check(np.all(mc["level"][mc["state"] == 0] == LEVELS), "cut, --wall-layers all: every fluid cell is at the finest level")
+    n_solid_fine = lambda mm, st: int(((mm["level"] == LEVELS) & st).sum())
+    fine_solid_cov = int(((m["level"] == LEVELS) & np.all(m["indicator"][m["quads"]] > 1 - 1e-12, axis=1)).sum())
+    check(n_solid_fine(mc, mc["state"] == 2) < fine_solid_cov and mc["nodes"] < 0.9 * len(m["points"]),
+          "cut: fewer finest cells inside the rock (%d vs %d with coverage) and >= 10 %% fewer nodes (%d vs %d)"
+          % (n_solid_fine(mc, mc["state"] == 2), fine_solid_cov, mc["nodes"], len(m["points"])))
+    check(not mc["has_indicator"], "cut: no point indicator written (cell fields cut_state, fluid_fraction)")
+    out_c1 = os.path.join(TMP, "refined_cut1.h5")
+    run("refine-by-indicator", coarse, solid, "-o", out_c1, "--levels", LEVELS, "--indicator", "cut",
+        "--wall-layers", 1, "--quiet")
+    mc1 = load_cut(out_c1)
+    check(np.all(mc1["level"][mc1["state"] == 1] == LEVELS) and mc1["nodes"] < mc["nodes"],
+          "cut, --wall-layers 1: walls at the finest level, fewer nodes (%d vs %d)" % (mc1["nodes"], mc["nodes"]))
+
     # The geometry engineer's scene, when available.
     # surf2solid is part of every build: missing or failing, it is a failure (never a skip).
     s2s = os.path.join(BIN, "surf2solid")
@@ -320,7 +353,13 @@ def main():
                         "unknown --indicator"),
                        ((coarse, solid, "-o", out, "--levels", 1, "--indicator-threshold", 0.5, "--solid-region", "x"),
                         "unknown region"),
-                       ((solid, solid, "-o", out, "--levels", 1, "--indicator-threshold", 0.5), "triangle fluid mesh")]:
+                       ((solid, solid, "-o", out, "--levels", 1, "--indicator-threshold", 0.5), "triangle fluid mesh"),
+                       ((coarse, solid, "-o", out, "--levels", 1, "--indicator", "cut", "--refine-threshold", 0.5),
+                        "--refine-threshold with --indicator cut"),
+                       ((coarse, solid, "-o", out, "--levels", 1, "--indicator-threshold", 0.5, "--wall-layers", 1),
+                        "--wall-layers without --indicator cut"),
+                       ((coarse, solid, "-o", out, "--levels", 1, "--indicator", "cut", "--wall-layers", -1),
+                        "negative --wall-layers")]:
         r, _ = run("refine-by-indicator", *args, expect=None)
         check(r.returncode == 2 and "error" in r.stderr, "exit 2 on %s: %s" % (what, r.stderr.strip()))
 
