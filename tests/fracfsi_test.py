@@ -199,6 +199,52 @@ def check_outputs(out, names):
             assert os.path.exists(p), f"missing {p}"
 
 
+# --- meshes written by the tests ---------------------------------------------------------------
+
+
+def write_triangle_solid(path, bodies, subdivisions=2):
+    """A 2D solid mesh (docs/hdf5-layout.md) from {region: convex polygon or list of convex polygons}:
+    fan triangulation of each polygon, each triangle split 4^subdivisions times, nodes merged."""
+    import h5py
+    import numpy as np
+    pts, tris, regions = [], [], {}
+    index = {}
+
+    def node(p):
+        k = (round(p[0] * 1e12), round(p[1] * 1e12))
+        if k not in index:
+            index[k] = len(pts)
+            pts.append([p[0], p[1], 0.0])
+        return index[k]
+
+    def split(a, b, c, n):
+        if n == 0:
+            return [(a, b, c)]
+        ab, bc, ca = (a + b) / 2, (b + c) / 2, (c + a) / 2
+        return split(a, ab, ca, n - 1) + split(ab, b, bc, n - 1) + split(ca, bc, c, n - 1) + split(ab, bc, ca, n - 1)
+
+    for name, polys in bodies.items():
+        ids = []
+        for poly in (polys if np.ndim(polys[0]) == 2 else [polys]):
+            for k in range(1, len(poly) - 1):
+                for a, b, c in split(np.asarray(poly[0], float), np.asarray(poly[k], float),
+                                     np.asarray(poly[k + 1], float), subdivisions):
+                    if (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) < 0:
+                        b, c = c, b
+                    ids.append(len(tris))
+                    tris.append([node(a), node(b), node(c)])
+        regions[name] = ids
+    with h5py.File(path, "w") as f:
+        g = f.create_group("mesh")
+        g.attrs["dim"] = 2
+        g["points"] = np.array(pts, dtype=np.float64)
+        g["cells/triangle/connectivity"] = np.array(tris, dtype=np.int64)
+        g["cells/triangle"].attrs["offset"] = 0
+        for name, ids in regions.items():
+            g["regions/" + name] = np.array(ids, dtype=np.int64)
+    return len(pts), len(tris)
+
+
 # --- the entry point of a test module ------------------------------------------------------------
 
 
