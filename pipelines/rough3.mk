@@ -28,7 +28,7 @@ include $(SCENE_MK)
 endif
 .DELETE_ON_ERROR:
 .SECONDEXPANSION:
-.PHONY: all figures clean
+.PHONY: all figures clean convergence
 
 SIZE   ?= ci
 BUILD  ?= build
@@ -108,11 +108,13 @@ MPIRUN ?=
 ifneq ($(strip $(MPIRUN)),)
 FLOW += --fluid-linear-solver petsc --contact-linear-solver petsc
 endif
-FSI = $(MPIRUN) $(BIN)/fsi-step --quiet $(SOLID_BC) $(CONTACT) $(FLUID_BC) $(FLOW) \
+# $(call fsi_with,COUPLING): fsi-step with the scene's options and that fictitious-domain coupling
+fsi_with = $(MPIRUN) $(BIN)/fsi-step --quiet $(SOLID_BC) $(CONTACT) $(FLUID_BC) $(FLOW) \
       --young $(YOUNG) --poisson $(POISSON) --density $(DENSITY) --viscosity $(VISCOSITY) \
-      --coupling $(COUPLING) --relative-penalty $(PENALTY) --coupling-threshold $(THRESHOLD) \
+      --coupling $(1) --relative-penalty $(PENALTY) --coupling-threshold $(THRESHOLD) \
       --solid-stabilization $(SOLID_STABILIZATION) --fluid-follows-solid \
       --tolerance $(TOLERANCE) --max-iterations $(MAX_ITERATIONS)
+FSI = $(call fsi_with,$(COUPLING))
 
 pad       = $(shell printf '%03d' $(1))
 STEP_IDS := $(foreach n,$(shell seq 0 $(STEPS)),$(call pad,$(n)))
@@ -209,8 +211,64 @@ $(OUT)/solid_series.xdmf: $(STATES)
 	$(BIN)/xdmf-series --quiet $^ --time load -o $@
 $(OUT)/fluid_series.xdmf: $(STATES)
 	$(BIN)/xdmf-series --quiet $^ --time load --root /fluid -o $@
-$(OUT)/summary.json: $(STATES) $(FSI_REYNOLDS) $(OUT)/solid_series.xdmf $(OUT)/fluid_series.xdmf scripts/rough3_report.py
-	$(PYTHON) scripts/rough3_report.py $(OUT) --steps $(STEPS) -o $@
+# the figures' titles: scene, SIZE, model (the flow and the coupling) and load
+model_label = $(if $(filter --stokes,$(FLOW)),Stokes,Navier-Stokes), $(1) coupling
+REPORT_SCRIPTS = scripts/rough3_report.py scripts/rough3_stress.py
+$(OUT)/summary.json: $(STATES) $(FSI_REYNOLDS) $(OUT)/solid_series.xdmf $(OUT)/fluid_series.xdmf $(REPORT_SCRIPTS)
+	$(PYTHON) scripts/rough3_report.py $(OUT) --steps $(STEPS) --size $(SIZE) --model "$(call model_label,$(COUPLING))" -o $@
+
+# 6. The convergence study (`make -f pipelines/rough3.mk convergence`, docs/fsi.md "Convergence study"):
+# the scene's solid ($(OUT)/solid.h5, generated once and shared) under the same load series, the fluid
+# at each resolution of CONV_GRIDS (FLUID_CELLS:LEVELS, coarsest first) with each coupling of
+# CONV_COUPLINGS, Reynolds on every state's deformed geometry; scripts/rough3_convergence.py writes
+# $(OUT)/convergence.json (per load step: flow per plane and in total, hydraulic and mean mechanical
+# aperture, contact fraction, observed order, Richardson value and GCI band) and convergence.png.
+# Grid k of coupling C lives in $(OUT)/convergence/C_gK/ (fluid_box, fluid, step_NNN, fsi_reynolds_NNN).
+ifeq ($(SIZE),paper)
+  CONV_GRIDS ?= 48,22,22:1 48,22,22:2 48,22,22:3
+else ifeq ($(SIZE),study)
+  CONV_GRIDS ?= 16,8,8:1 16,8,8:2 16,8,8:3
+else
+  # h at the fractures 0.75, 0.375 (the CI pipeline's fluid), 0.19 mm: refinement ratio 2
+  CONV_GRIDS ?= 16,8,8:0 16,8,8:1 16,8,8:2
+endif
+CONV_COUPLINGS ?= $(COUPLING)
+CONV_IDS := $(shell seq 0 $(words $(wordlist 2,99,$(CONV_GRIDS))))
+conv_dir  = $(OUT)/convergence/$(1)_g$(2)
+conv_grid = $(subst :, ,$(word $(shell expr $(1) + 1),$(CONV_GRIDS)))
+CONV_DIRS := $(foreach c,$(CONV_COUPLINGS),$(foreach g,$(CONV_IDS),$(call conv_dir,$(c),$(g))))
+# the rules of grid $(2) (FLUID_CELLS:LEVELS the grid's word of CONV_GRIDS) with coupling $(1)
+define conv_rules
+$(call conv_dir,$(1),$(2))/fluid_box.h5:
+	mkdir -p $$(@D)
+	$(BIN)/box-mesh --quiet --size $(BOX) --cells $(firstword $(call conv_grid,$(2))) -o $$@
+$(call conv_dir,$(1),$(2))/fluid.h5: $(call conv_dir,$(1),$(2))/fluid_box.h5 $(OUT)/solid.h5
+	$(BIN)/refine-by-indicator --quiet $$^ --levels $(lastword $(call conv_grid,$(2))) --refine-threshold $(REFINE_THRESHOLD) -o $$@
+$(call conv_dir,$(1),$(2))/step_000.h5: $(OUT)/solid.h5 $(call conv_dir,$(1),$(2))/fluid.h5
+	$(call fsi_with,$(1)) $$< --fluid-mesh $$(word 2,$$^) --displace top=free,free,0 --displace bottom=free,free,0 \
+	  --load 0 -o $$@ > $$(@:.h5=.log)
+$(foreach n,$(wordlist 2,999,$(STEP_IDS)),
+$(call conv_dir,$(1),$(2))/step_$(n).h5: $(call conv_dir,$(1),$(2))/step_$(call prev_step,$(n)).h5
+	$(call fsi_with,$(1)) $$< --load $(call load_of,$(n)) --displace top=free,free,-$(call load_of,$(n)) \
+	  --displace bottom=free,free,$(call load_of,$(n)) -o $$@ > $$(@:.h5=.log))
+$(call conv_dir,$(1),$(2))/fsi_reynolds_%.h5: $(call conv_dir,$(1),$(2))/step_%.h5 $(call conv_dir,$(1),$(2))/step_000.h5 $(FRACTURES)
+	$(BIN)/solve-reynolds --scene rough3 --size $(BOX) $(FRACTURES) --viscosity $(VISCOSITY) \
+	  --pressure upper_left=$(DP) --pressure lower_left=$(DP) --pressure main_right=0 --no-slip front,back \
+	  $(REYNOLDS_PAIRS) --closure $$< --closure-reference $$(@D)/step_000.h5 --flow reynolds -o $$@ > $$(@:.h5=.log) 2>&1
+endef
+$(foreach c,$(CONV_COUPLINGS),$(foreach g,$(CONV_IDS),$(eval $(call conv_rules,$(c),$(g)))))
+CONV_FILES := $(foreach d,$(CONV_DIRS),$(foreach n,$(STEP_IDS),$(d)/step_$(n).h5 $(d)/fsi_reynolds_$(n).h5))
+# the paper's figures (stress, three planes, closure) of each coupling's finest grid
+CONV_FINEST := $(foreach c,$(CONV_COUPLINGS),$(call conv_dir,$(c),$(lastword $(CONV_IDS))))
+convergence: $(OUT)/convergence.json $(foreach d,$(CONV_FINEST),$(d)/summary.json)
+$(foreach c,$(CONV_COUPLINGS),$(eval $(call conv_dir,$(c),$(lastword $(CONV_IDS)))/summary.json: \
+  $(foreach n,$(STEP_IDS),$(call conv_dir,$(c),$(lastword $(CONV_IDS)))/step_$(n).h5 \
+  $(call conv_dir,$(c),$(lastword $(CONV_IDS)))/fsi_reynolds_$(n).h5) $(REPORT_SCRIPTS) ; \
+	$(PYTHON) scripts/rough3_report.py $$(@D) --steps $(STEPS) --size $(SIZE) \
+	  --model "$(call model_label,$(c)), finest fluid grid $(lastword $(CONV_GRIDS))" -o $$@))
+$(OUT)/convergence.json: $(CONV_FILES) scripts/rough3_convergence.py scripts/richardson.py
+	$(PYTHON) scripts/rough3_convergence.py $(OUT) --size $(SIZE) --steps $(STEPS) --box $(BOX) --dp $(DP) \
+	  --viscosity $(VISCOSITY) --grids "$(CONV_GRIDS)" --couplings "$(CONV_COUPLINGS)" -o $@
 
 $(OUT):
 	mkdir -p $@

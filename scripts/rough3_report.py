@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The rough intersection scene's report (pipelines/rough3.mk): summary.json and the figures.
 
-    rough3_report.py OUT_DIR --steps N -o OUT_DIR/summary.json [--no-figures]
+    rough3_report.py OUT_DIR --steps N -o OUT_DIR/summary.json [--size ci] [--model LABEL] [--no-figures]
 
 Reads OUT_DIR/step_000.h5 ... step_N.h5 (fsi-step state files, docs/fsi.md) and writes
   summary.json      per load step: load, mean aperture and contact-area fraction per fracture plane,
@@ -11,6 +11,9 @@ Reads OUT_DIR/step_000.h5 ... step_N.h5 (fsi-step state files, docs/fsi.md) and 
   closure.png       mean aperture, contact area and flow rate against the load (closure curves)
   planes_NNN.png    per step, the paper's three-plane figure: flow rate per unit width summed over z
                     and the aperture field of each fracture plane (contact in black)
+  stress_NNN.png    per step, the paper's stress figure: von Mises at the fracture faces and in the
+                    section y = LY/2 (scripts/rough3_stress.py), one log colour scale for all loads
+Every title names the scene, --size, --model and the load.
 The planes: (1) the upper branch (top body over the wedge), (2) the lower branch (wedge over the
 bottom body), (3) the main fracture; each is the non-mortar side of its contact pair.
 """
@@ -144,7 +147,7 @@ def field_plot(fig, ax, x, y, z, cmap, label):
     fig.colorbar(c, ax=ax, label=label)
 
 
-def plane_maps(path, png):
+def plane_maps(path, png, title):
     """Flow rate per unit width (|v_xy| integrated over z) and aperture of each plane."""
     import matplotlib
     matplotlib.use("Agg")
@@ -195,12 +198,12 @@ def plane_maps(path, png):
             a.set_aspect("equal")
             a.set_xlabel("x (mm)")
             a.set_ylabel("y (mm)")
-    fig.suptitle("rough intersection, load %.3g mm per side" % (load * 1e3))
+    fig.suptitle("%s, load %.3g mm per side" % (title, load * 1e3))
     fig.savefig(png, dpi=110)
     plt.close(fig)
 
 
-def closure_plot(steps, png):
+def closure_plot(steps, png, title):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -222,6 +225,10 @@ def closure_plot(steps, png):
         a.set_xlabel("closure per side (mm)")
         a.grid(alpha=0.3)
     ax[0].legend()
+    if all(s["flow_rate_m3_s"] > 0 for s in steps) and max(s["flow_rate_m3_s"] for s in steps) > 100 * min(
+            s["flow_rate_m3_s"] for s in steps):
+        ax[2].set_yscale("log")  # the flow rates span decades
+    fig.suptitle("%s: closure curves, loads 0 to %.3g mm per side" % (title, steps[-1]["load"] * 1e3))
     fig.savefig(png, dpi=110)
     plt.close(fig)
 
@@ -231,6 +238,8 @@ def main(argv):
     ap.add_argument("out_dir")
     ap.add_argument("--steps", type=int, required=True)
     ap.add_argument("-o", "--output", required=True)
+    ap.add_argument("--size", default="ci", help="the SIZE, for the figures' titles")
+    ap.add_argument("--model", default="Navier-Stokes", help="the flow model and coupling, for the titles")
     ap.add_argument("--no-figures", action="store_true")
     a = ap.parse_args(argv)
     paths = [os.path.join(a.out_dir, "step_%03d.h5" % n) for n in range(a.steps + 1)]
@@ -245,13 +254,18 @@ def main(argv):
             rec["reynolds"] = reynolds_record(p, rp)
     figures = []
     if not a.no_figures:
+        from rough3_stress import stress_figure, stress_range
+        title = "rough3 (rough intersection), SIZE=%s, %s" % (a.size, a.model)
         closure = os.path.join(a.out_dir, "closure.png")
-        closure_plot(steps, closure)
+        closure_plot(steps, closure, title)
         figures.append(closure)
+        vrange = stress_range(paths)
         for p in paths:
             png = p.replace("step_", "planes_").replace(".h5", ".png")
-            plane_maps(p, png)
-            figures.append(png)
+            plane_maps(p, png, title)
+            spng = p.replace("step_", "stress_").replace(".h5", ".png")
+            stress_figure(p, spng, title, vrange)
+            figures += [png, spng]
     summary = {"scene": "rough3", "steps": steps, "figures": [os.path.basename(x) for x in figures],
                "series": ["solid_series.xdmf", "fluid_series.xdmf"],
                "total_time_s": sum(s["time_s"] for s in steps)}
