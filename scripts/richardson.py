@@ -39,7 +39,7 @@ def gci3(h, f):
     0 < R < 1; oscillatory: R < 0; divergent: R >= 1), the observed order
     p, the extrapolated f_ext21 (eq. 4), the relative errors e_a21 and e_ext21 (eq. 5) and the fine
     grid's GCI21 = Fs e_a21 / (r21^p - 1) (eq. 6) with its band f1 (1 +- GCI21). Values that are not
-    defined (a zero difference, an order that does not exist) are None."""
+    defined (a zero difference, a sequence that does not converge monotonically) are None."""
     pairs = sorted(zip(h, f))
     (h1, f1), (h2, f2), (h3, f3) = pairs
     r21, r32 = h2 / h1, h3 / h2
@@ -50,8 +50,12 @@ def gci3(h, f):
     if e32 != 0:
         R = e21 / e32
         out["convergence"] = "monotone" if 0 < R < 1 else ("oscillatory" if R < 0 else "divergent")
+    # Richardson extrapolation assumes the asymptotic range: monotone convergence only (Celik et al.
+    # 2008: oscillatory or divergent sequences give no reliable order; reported as such, no band)
+    if out["convergence"] != "monotone" or f1 == 0:
+        return out
     p = observed_order(r21, r32, e21, e32)
-    if p is None or not math.isfinite(p) or p <= 0 or f1 == 0:
+    if p is None or not math.isfinite(p) or p <= 0:
         return out
     d = r21 ** p - 1.0
     f_ext = (r21 ** p * f1 - f2) / d

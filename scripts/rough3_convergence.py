@@ -20,8 +20,6 @@ import json
 import os
 import sys
 
-import h5py
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from richardson import gci3  # noqa: E402
 from rough3_report import PLANES, reynolds_record, step_record  # noqa: E402
@@ -34,16 +32,16 @@ def cell_size(box, grid):
 
 
 def hydraulic_aperture(q, mu, dp, box):
-    """a_h^3 = 12 mu Q L / (dp W) with solve-reynolds' rough3 network figures: W = 2 LY (the two
-    branch inlets), L = LX (inlet and outlet centroids at x = 0 and LX, both at z = LZ/2)."""
+    """a_h^3 = 12 mu Q L / (dp W) with solve-reynolds' rough3 network figures (docs/reynolds.md): W = 2 LY
+    (the two branch inlets), L = LX (inlet and outlet centroids at x = 0 and LX, both at z = LZ/2).
+    For both models (solve-reynolds writes none with the three pressure boundaries used here)."""
     return (12 * mu * q * box[0] / (dp * 2 * box[1])) ** (1 / 3) if q > 0 else 0.0
 
 
 def grid_record(state, rey, mu, dp, box):
     s = step_record(state)
     r = reynolds_record(state, rey)
-    with h5py.File(rey, "r") as g:
-        a_h_rey = float(g["results/hydraulic_aperture"][0])
+    a_h_rey = hydraulic_aperture(r["flow_rate_m3_s"], mu, dp, box)
     q = s["flow_rate_m3_s"]
     return {"load_m": s["load"], "fluid_nodes": s["fluid_nodes"], "solid_nodes": s["solid_nodes"],
             "time_s": s["time_s"], "peak_rss_bytes": s["peak_rss_bytes"], "coupling_iterations": s["coupling_iterations"],
@@ -62,6 +60,9 @@ def grid_record(state, rey, mu, dp, box):
 def study(h, grids, key):
     """GCI of one quantity over the three finest grids; key picks it from a grid record."""
     return gci3(h[-3:], [key(g) for g in grids[-3:]])
+
+
+CLOSED = 1e-7  # the figure's floor, relative to its largest flow
 
 
 def plot(doc, png):
@@ -92,10 +93,14 @@ def plot(doc, png):
         qr = np.array([s["grids"][-1]["reynolds"]["flow_rate_m3_s"] for s in steps], float)
         ax.plot(load, np.where(qr > 0, qr, np.nan), "r-D", ms=5, label="Reynolds (local cubic law), %s states" % c)
     ax.set_yscale("log")
+    top = max(s["grids"][k]["flow_rate_m3_s"] for per in doc["couplings"].values() for s in per["steps"]
+              for k in range(len(per["h_m"])))
+    ax.set_ylim(top * CLOSED, top * 3)  # below: closed to round-off (Q ~ 1e-25 ... 1e-14 m^3/s), not shown
     ax.set_xlabel("closure per side (mm)")
     ax.set_ylabel("total flow rate (m$^3$/s)")
     ax.grid(alpha=0.3, which="both")
-    ax.legend(fontsize=8, loc="lower left")
+    ax.legend(fontsize=8, loc="upper right", title="below %.0e of the largest flow: closed, not shown" % CLOSED,
+              title_fontsize=8)
     ax.set_title("rough3 (rough intersection), SIZE=%s, dp = %g Pa: flow rate against closure\n"
                  "models: Navier-Stokes (%s) on %d grids, Richardson extrapolation, Reynolds"
                  % (doc["size"], doc["dp_pa"], ", ".join(doc["couplings"]), len(doc["grids"])), fontsize=10)

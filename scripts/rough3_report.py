@@ -144,7 +144,7 @@ def field_plot(fig, ax, x, y, z, cmap, label):
             c = None
     if c is None:
         c = ax.scatter(x, y, c=z, s=12, cmap=cmap)
-    fig.colorbar(c, ax=ax, label=label)
+    fig.colorbar(c, ax=ax, label=label, format="%.2g")
 
 
 def plane_maps(path, png, title):
@@ -189,12 +189,15 @@ def plane_maps(path, png, title):
             pts = np.array(list(q.keys()))
             vals = np.array(list(q.values()))
             field_plot(fig, ax[0, k], pts[:, 0] * 1e3, pts[:, 1] * 1e3, vals, "viridis", "flow rate per width (m$^2$/s)")
-        ax[0, k].set_title("plane %s: flow summed over z" % name)
-        n = nodes[k]
-        n = n[(gap[n] != 0) | (active[n] > 0)]  # constrained nodes only (rim nodes carry no gap)
+        ax[0, k].set_title("plane %s:\nflow rate summed over z" % name, fontsize=9)
+        face = nodes[k]
+        n = face[(gap[face] != 0) | (active[face] > 0)]  # constrained nodes only (rim nodes carry no gap)
         field_plot(fig, ax[1, k], xs[n, 0] * 1e3, xs[n, 1] * 1e3, np.maximum(gap[n], 0) * 1e3, "gray", "aperture (mm)")
-        ax[1, k].set_title("plane %s: aperture (black: contact)" % name)
+        ax[1, k].set_title("plane %s: aperture (black: contact;\n%d of %d face nodes carry a gap)"
+                           % (name, len(n), len(face)), fontsize=9)
         for a in ax[:, k]:
+            a.set_xlim(xs[face, 0].min() * 1e3, xs[face, 0].max() * 1e3)  # the whole face, also where
+            a.set_ylim(xs[face, 1].min() * 1e3, xs[face, 1].max() * 1e3)  # only a few nodes carry values
             a.set_aspect("equal")
             a.set_xlabel("x (mm)")
             a.set_ylabel("y (mm)")

@@ -51,7 +51,8 @@ def stress_figure(path, png, title, vrange=None):
     vmin, vmax = vrange or (vm.max() * 1e-4, vm.max())
     norm = LogNorm(vmin=vmin, vmax=vmax)
     nv = np.clip(node_mean(cells, vm, len(x)), vmin, vmax)
-    widths = [float(np.ptp(x[n, 0])) or 1.0 for n in nodes]
+    widths = [float(np.ptp(x[n, 0])) for n in nodes]
+    widths = [max(w, 0.4 * max(widths)) for w in widths]  # room for the narrow branches' titles
     fig = plt.figure(figsize=(13, 7.4), constrained_layout=True)
     gs = fig.add_gridspec(2, 3, width_ratios=widths)
     levels = np.geomspace(vmin, vmax, 25)
@@ -62,7 +63,7 @@ def stress_figure(path, png, title, vrange=None):
         ax.tricontourf(x[n, 0] * 1e3, x[n, 1] * 1e3, nv[n], levels=levels, norm=norm, cmap=cmap)
         c = n[active[n] > 0]
         ax.plot(x[c, 0] * 1e3, x[c, 1] * 1e3, "o", ms=2.5, mfc="k", mec="k", ls="none")
-        ax.set_title("plane %s: face\n(black: %d nodes in contact)" % (name, len(c)), fontsize=9)
+        ax.set_title("plane %s, face\n(black: %d nodes in contact)" % (name, len(c)), fontsize=9)
         ax.set_aspect("equal")
         ax.set_xlabel("x (mm)")
         ax.set_ylabel("y (mm)")
