@@ -6,6 +6,9 @@
 #   make -f pipelines/rough3.mk SIZE=study -j2       # the CI cut at twice the resolution, 4 load steps
 #   make -f pipelines/rough3.mk SIZE=paper -j2       # the paper's sizes (not runnable on 2 cores: docs/fsi.md)
 #   make -f pipelines/rough3.mk OUT=/tmp/r STEPS=5 CLOSURE=4e-4 DP=1
+#   make -f pipelines/rough3.mk convergence -j2      # the fluid at 3 resolutions (CONV_GRIDS), Richardson
+#                                                    # and GCI per load step: convergence.json, .png
+#   make -f pipelines/rough3.mk convergence CONV_COUPLINGS="penalty cut"   # one curve per coupling
 #   make -f pipelines/rough3.mk MODEL=reynolds       # the closure curve by the Reynolds (local cubic law)
 #                                                    # network of the three fractures (docs/reynolds.md)
 #
@@ -227,7 +230,9 @@ $(OUT)/summary.json: $(STATES) $(FSI_REYNOLDS) $(OUT)/solid_series.xdmf $(OUT)/f
 ifeq ($(SIZE),paper)
   CONV_GRIDS ?= 48,22,22:1 48,22,22:2 48,22,22:3
 else ifeq ($(SIZE),study)
-  CONV_GRIDS ?= 16,8,8:1 16,8,8:2 16,8,8:3
+  # h 0.375, 0.273, 0.19 mm (ratios 1.375, 1.45; the finest is the study pipeline's fluid): a level more
+  # (0.094 mm, ~8x the nodes) does not fit a direct solver in memory (docs/fsi.md, "Convergence study")
+  CONV_GRIDS ?= 16,8,8:1 22,11,11:1 16,8,8:2
 else
   # h at the fractures 0.75, 0.375 (the CI pipeline's fluid), 0.19 mm: refinement ratio 2
   CONV_GRIDS ?= 16,8,8:0 16,8,8:1 16,8,8:2
