@@ -99,6 +99,12 @@ class Rough3Convergence(unittest.TestCase):
             qr = [s["grids"][k]["reynolds"]["flow_rate_m3_s"] for s in steps]
             check(q[0] > 0 and all(b < a for a, b in zip(q, q[1:])), "grid %d: flow decreases with closure %s" % (k, q))
             check(qr[0] > 0 and all(b <= a for a, b in zip(qr, qr[1:])), "grid %d: Reynolds flow decreases %s" % (k, qr))
+        # one solid for every grid: Reynolds on the states of each grid agrees while open (the fluid
+        # force of 0.1 Pa moves the rock by ~1e-10 of its displacement)
+        for s in steps:
+            qr = [g["reynolds"]["flow_rate_m3_s"] for g in s["grids"]]
+            if s["grids"][-1]["reynolds"]["connected"]:
+                check(max(abs(q / qr[-1] - 1) for q in qr) < 1e-6, "step %d: Reynolds the same on every grid %s" % (s["step"], qr))
         for s in steps:
             for name, r in [("total", s["richardson"]["flow_rate_m3_s"])] + list(s["richardson"]["planes"].items()):
                 if r["extrapolated"] is not None:
