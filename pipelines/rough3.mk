@@ -227,15 +227,14 @@ $(OUT)/summary.json: $(STATES) $(FSI_REYNOLDS) $(OUT)/solid_series.xdmf $(OUT)/f
 # $(OUT)/convergence.json (per load step: flow per plane and in total, hydraulic and mean mechanical
 # aperture, contact fraction, observed order, Richardson value and GCI band) and convergence.png.
 # Grid k of coupling C lives in $(OUT)/convergence/C_gK/ (fluid_box, fluid, step_NNN, fsi_reynolds_NNN).
-ifeq ($(SIZE),paper)
-  CONV_GRIDS ?= 48,22,22:1 48,22,22:2 48,22,22:3
-else ifeq ($(SIZE),study)
+ifeq ($(SIZE),study)
   # h 0.375, 0.273, 0.19 mm (ratios 1.375, 1.45; the finest is the study pipeline's fluid): a level more
   # (0.094 mm, ~8x the nodes) does not fit a direct solver in memory (docs/fsi.md, "Convergence study")
   CONV_GRIDS ?= 16,8,8:1 22,11,11:1 16,8,8:2
 else
-  # h at the fractures 0.75, 0.375 (the CI pipeline's fluid), 0.19 mm: refinement ratio 2
-  CONV_GRIDS ?= 16,8,8:0 16,8,8:1 16,8,8:2
+  # the pipeline's fluid with a level less and a level more: refinement ratio 2 (CI: h at the fractures
+  # 0.75, 0.375, 0.19 mm; paper: 1, 0.5, 0.25 mm; a scene file's FLUID_CELLS and LEVELS likewise)
+  CONV_GRIDS ?= $(FLUID_CELLS):$(shell expr $(LEVELS) - 1) $(FLUID_CELLS):$(LEVELS) $(FLUID_CELLS):$(shell expr $(LEVELS) + 1)
 endif
 CONV_COUPLINGS ?= $(COUPLING)
 CONV_IDS := $(shell seq 0 $(words $(wordlist 2,99,$(CONV_GRIDS))))
