@@ -54,15 +54,19 @@ def grid_record(state, rey, mu, dp, box):
             "reynolds": {"flow_rate_m3_s": r["flow_rate_m3_s"], "hydraulic_aperture_m": a_h_rey,
                          "contact_fraction": r["contact_fraction"], "connected": r["connected"],
                          "planes": {k: v["flow_rate_m3_s"] for k, v in r["planes"].items()},
-                         "ns_over_reynolds": q / r["flow_rate_m3_s"] if r["flow_rate_m3_s"] > 0 else None}}
+                         "ns_over_reynolds": q / r["flow_rate_m3_s"] if r["connected"] else None}}
 
 
-def study(h, grids, key):
-    """GCI of one quantity over the three finest grids; key picks it from a grid record."""
-    return gci3(h[-3:], [key(g) for g in grids[-3:]])
+def study(h, grids, key, scale):
+    """GCI of one quantity over the three finest grids; key picks it from a grid record. Flows below
+    CLOSED x scale on all three grids are closed to round-off (~1e-14 of the open flow): no order."""
+    f = [key(g) for g in grids[-3:]]
+    if max(abs(x) for x in f) < CLOSED * scale:
+        return dict(gci3(h[-3:], [1.0, 1.0, 1.0]), f=f, convergence="closed")
+    return gci3(h[-3:], f)
 
 
-CLOSED = 1e-7  # the figure's floor, relative to its largest flow
+CLOSED = 1e-5  # closed: flows below this of the study's largest (the volume coupling leaks ~1e-6 through closed rock)
 
 
 def plot(doc, png):
@@ -133,7 +137,7 @@ def main(argv):
            "grids": grids, "procedure": "Celik et al. 2008, J. Fluids Eng. 130:078001 (GCI, Fs = 1.25, three finest grids)",
            "couplings": {}}
     for c in a.couplings.split():
-        steps = []
+        steps, records = [], []
         for n in range(a.steps + 1):
             recs = []
             for k in range(len(grids)):
@@ -144,10 +148,15 @@ def main(argv):
                         print("rough3_convergence.py: error: %s: missing" % p, file=sys.stderr)
                         return 2
                 recs.append(grid_record(state, rey, a.viscosity, a.dp, box))
+            records.append(recs)
+        q_scale = max(g["flow_rate_m3_s"] for recs in records for g in recs)
+        # a_h ~ Q^(1/3): closed where a_h < CLOSED^(1/3) of the largest, i.e. the scale a_max CLOSED^(-2/3)
+        a_scale = max(g["hydraulic_aperture_m"] for recs in records for g in recs) * CLOSED ** (-2 / 3)
+        for n, recs in enumerate(records):
             fine = recs[-1]
-            rich = {"flow_rate_m3_s": study(h, recs, lambda g: g["flow_rate_m3_s"]),
-                    "hydraulic_aperture_m": study(h, recs, lambda g: g["hydraulic_aperture_m"]),
-                    "planes": {lab: study(h, recs, lambda g, lab=lab: g["planes"][lab]["flow_rate_m3_s"])
+            rich = {"flow_rate_m3_s": study(h, recs, lambda g: g["flow_rate_m3_s"], q_scale),
+                    "hydraulic_aperture_m": study(h, recs, lambda g: g["hydraulic_aperture_m"], a_scale),
+                    "planes": {lab: study(h, recs, lambda g, lab=lab: g["planes"][lab]["flow_rate_m3_s"], q_scale)
                                for lab, _, _ in PLANES}}
             steps.append({"step": n, "load_m": fine["load_m"], "mean_aperture_m": fine["mean_aperture_m"],
                           "contact_fraction": fine["contact_fraction"],

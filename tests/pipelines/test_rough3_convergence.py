@@ -110,6 +110,10 @@ class Rough3Convergence(unittest.TestCase):
                 if r["extrapolated"] is not None:
                     check(math.isfinite(r["observed_order"]) and r["band"][0] <= r["extrapolated"] <= r["band"][1],
                           "step %d %s: Richardson value in the GCI band" % (s["step"], name))
+        last = steps[-1]
+        if not last["grids"][-1]["reynolds"]["connected"]:  # closed in contact: no order from round-off
+            check(last["richardson"]["flow_rate_m3_s"]["convergence"] == "closed" and
+                  last["richardson"]["flow_rate_m3_s"]["extrapolated"] is None, "last step: closed, no Richardson value")
         r0 = steps[0]["richardson"]["flow_rate_m3_s"]
         check(r0["observed_order"] is not None and math.isfinite(r0["observed_order"]), "unloaded: observed order finite")
         # NS_OVER_REYNOLDS: while the network is open (Reynolds 'connected'), Q_NS / Q_Reynolds within
