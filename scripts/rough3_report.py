@@ -134,16 +134,18 @@ def reynolds_record(state, path):
     return rec
 
 
-def field_plot(fig, ax, x, y, z, cmap, label):
-    """Filled contours of scattered values; a scatter plot where they do not span a triangulation."""
+def field_plot(fig, ax, x, y, z, cmap, label, vmin=None):
+    """Filled contours of scattered values; a scatter plot where they do not span a triangulation.
+    vmin: the colour scale's floor (the aperture's 0, so that black is contact)."""
     c = None
+    levels = 20 if vmin is None else np.linspace(vmin, max(float(np.max(z)), vmin + 1e-12), 21)
     if len(x) >= 3:
         try:
-            c = ax.tricontourf(x, y, z, levels=20, cmap=cmap)
+            c = ax.tricontourf(x, y, z, levels=levels, cmap=cmap)
         except (RuntimeError, ValueError):
             c = None
     if c is None:
-        c = ax.scatter(x, y, c=z, s=12, cmap=cmap)
+        c = ax.scatter(x, y, c=z, s=12, cmap=cmap, vmin=vmin)
     fig.colorbar(c, ax=ax, label=label, format="%.2g")
 
 
@@ -192,7 +194,7 @@ def plane_maps(path, png, title):
         ax[0, k].set_title("plane %s:\nflow rate summed over z" % name, fontsize=9)
         face = nodes[k]
         n = face[(gap[face] != 0) | (active[face] > 0)]  # constrained nodes only (rim nodes carry no gap)
-        field_plot(fig, ax[1, k], xs[n, 0] * 1e3, xs[n, 1] * 1e3, np.maximum(gap[n], 0) * 1e3, "gray", "aperture (mm)")
+        field_plot(fig, ax[1, k], xs[n, 0] * 1e3, xs[n, 1] * 1e3, np.maximum(gap[n], 0) * 1e3, "gray", "aperture (mm)", vmin=0.0)
         ax[1, k].set_title("plane %s: aperture (black: contact;\n%d of %d face nodes carry a gap)"
                            % (name, len(n), len(face)), fontsize=9)
         for a in ax[:, k]:
