@@ -11,7 +11,8 @@ contact fraction, observed order, Richardson value, GCI band); the flow of every
 decreases with the closure; the GCI band holds the Richardson value wherever an order exists, and at
 the unloaded step the order exists and is finite; the figures exist and are not trivial; and
 Q_NS / Q_Reynolds in [1/3, 3] while the open region connects inlet to outlet -- asserted for the
-finest grid at the unloaded step only (see NS_OVER_REYNOLDS below for the measured values).
+finest grid at the unloaded step only (see NS_OVER_REYNOLDS below for the measured values); the
+closed last step gets no Richardson value; Reynolds is the same on every grid's states (one solid).
 
 Also: scripts/richardson.py against closed forms (exact order and limit of f = f0 + c h^p).
 
@@ -117,10 +118,11 @@ class Rough3Convergence(unittest.TestCase):
         r0 = steps[0]["richardson"]["flow_rate_m3_s"]
         check(r0["observed_order"] is not None and math.isfinite(r0["observed_order"]), "unloaded: observed order finite")
         # NS_OVER_REYNOLDS: while the network is open (Reynolds 'connected'), Q_NS / Q_Reynolds within
-        # [1/3, 3] -- asserted where it holds with the volume coupling: the finest CI grid, unloaded
-        # (3 and 1.6 cells across the mean aperture of 0.76 mm). Under load the volume coupling's
-        # fluid closes the channels once the aperture is below about a cell (docs/fsi.md, "Convergence
-        # study"), the ratio falls far below 1/3; that is the point of the cut cells.
+        # [1/3, 3] -- asserted where it holds with the volume coupling: the finest grid, unloaded (2
+        # cells across the mean aperture of 0.76 mm; measured 2.88, the coarser grids 52.8 and 9.9).
+        # At 0.2 mm of closure (1.06 cells) the measured ratios are 3.5e-4 / 0.63 / 9.6: the volume
+        # coupling sees about a + 2h, then closes the channel below about a cell (docs/fsi.md,
+        # "Convergence study"); that is the point of the cut cells (COUPLING=cut).
         fine0 = steps[0]["grids"][-1]
         check(fine0["reynolds"]["connected"], "unloaded: the Reynolds network is open")
         ratio = fine0["reynolds"]["ns_over_reynolds"]
