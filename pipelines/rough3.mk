@@ -95,6 +95,10 @@ COUPLING     ?= penalty
 THRESHOLD    ?= 0.5
 SOLID_STABILIZATION ?= reaction
 REFINE_THRESHOLD ?= 0.99
+# INDICATOR=cut: refine by the exact cut (cells with wall and the fluid, never rock; docs/refinement.md).
+# The default keeps the coverage rule, so that both couplings of the convergence study share a mesh.
+INDICATOR    ?= coverage
+REFINE_OPTS = $(if $(filter cut,$(INDICATOR)),--indicator cut,--refine-threshold $(REFINE_THRESHOLD))
 TOLERANCE    ?= 1e-9
 MAX_ITERATIONS ?= 20
 
@@ -199,7 +203,7 @@ $(OUT)/solid.h5: $(OUT)/fracture_main.h5 $(OUT)/fracture_upper.h5 $(OUT)/fractur
 $(OUT)/fluid_box.h5: | $(OUT)
 	$(BIN)/box-mesh --quiet --size $(BOX) --cells $(FLUID_CELLS) -o $@
 $(OUT)/fluid.h5: $(OUT)/fluid_box.h5 $(OUT)/solid.h5
-	$(BIN)/refine-by-indicator --quiet $^ --levels $(LEVELS) --refine-threshold $(REFINE_THRESHOLD) -o $@
+	$(BIN)/refine-by-indicator --quiet $^ --levels $(LEVELS) $(REFINE_OPTS) -o $@
 
 # 4. Load steps: step 0 is the unloaded scene, step N starts from step N-1.
 $(OUT)/step_000.h5: $(OUT)/solid.h5 $(OUT)/fluid.h5
@@ -247,7 +251,7 @@ $(call conv_dir,$(1),$(2))/fluid_box.h5:
 	mkdir -p $$(@D)
 	$(BIN)/box-mesh --quiet --size $(BOX) --cells $(firstword $(call conv_grid,$(2))) -o $$@
 $(call conv_dir,$(1),$(2))/fluid.h5: $(call conv_dir,$(1),$(2))/fluid_box.h5 $(OUT)/solid.h5
-	$(BIN)/refine-by-indicator --quiet $$^ --levels $(lastword $(call conv_grid,$(2))) --refine-threshold $(REFINE_THRESHOLD) -o $$@
+	$(BIN)/refine-by-indicator --quiet $$^ --levels $(lastword $(call conv_grid,$(2))) $(REFINE_OPTS) -o $$@
 $(call conv_dir,$(1),$(2))/step_000.h5: $(OUT)/solid.h5 $(call conv_dir,$(1),$(2))/fluid.h5
 	$(call fsi_with,$(1)) $$< --fluid-mesh $$(word 2,$$^) --displace top=free,free,0 --displace bottom=free,free,0 \
 	  --load 0 -o $$@ > $$(@:.h5=.log)
