@@ -41,6 +41,24 @@ CutDofs cut_dofs(const Mesh& mesh, const std::vector<CutState>& state, const std
   r.isolated = iso;
   for (char c : iso) r.num_isolated += c;
   if (r.num_isolated) r.isolated_regions = connected_components(g, iso).count;
+  // Nodes with unknowns: active and not isolated; a hanging node as soon as one master has some
+  // (chains of hanging nodes: repeat), its value interpolated from those.
+  std::vector<char> hanging(size_t(n), 0), has(size_t(n), 0);
+  for (const NodeConstraint& nc : mesh.constraints) hanging[size_t(nc.node)] = 1;
+  for (Index p = 0; p < n; ++p) has[size_t(p)] = !hanging[size_t(p)] && r.active[size_t(p)] && !iso[size_t(p)];
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const NodeConstraint& nc : mesh.constraints)
+      if (r.active[size_t(nc.node)] && !has[size_t(nc.node)])
+        for (Index m : nc.masters)
+          if (has[size_t(m)]) {
+            has[size_t(nc.node)] = 1, changed = true;
+            break;
+          }
+  }
+  r.index.assign(size_t(n), -1);
+  for (Index p = 0; p < n; ++p)
+    if (has[size_t(p)]) r.index[size_t(p)] = r.num_unknown_nodes++;
   return r;
 }
 

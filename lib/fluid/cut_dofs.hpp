@@ -5,8 +5,11 @@
 //             active cells) contains none of the seeds, the nodes of the inlet and outlet boundaries:
 //             fluid enclosed by rock, where the pressure (and with Nitsche walls the whole flow) would
 //             be undetermined. Its unknowns are pinned (v = 0, p = 0), never left singular.
-// Inactive nodes are eliminated as constrained dofs (x = 0); they still occupy a row of the vectors
-// and a diagonal entry of the matrix (not memory-free yet).
+// The unknowns (compact numbering, dof = index * (d + 1) + comp): a node that is active and not
+// isolated, or an active hanging node with at least one master that has unknowns. Every other node
+// carries none (no row, no pattern entry, value 0); a hanging node's line drops its masters without
+// unknowns (their value is 0). Only masters of active hanging nodes are activated above, so a dropped
+// master is an isolated one.
 #pragma once
 
 #include <vector>
@@ -20,6 +23,8 @@ struct CutDofs {
   std::vector<char> active, isolated;  // per fluid node
   Index num_active = 0, num_isolated = 0;
   Index isolated_regions = 0;          // connected components of isolated nodes
+  std::vector<Index> index;            // per fluid node: its index in the compact numbering, -1: none
+  Index num_unknown_nodes = 0;         // nodes with unknowns (the system has (d + 1) times as many rows)
 };
 
 CutDofs cut_dofs(const Mesh& mesh, const std::vector<CutState>& state, const std::vector<Index>& seeds);

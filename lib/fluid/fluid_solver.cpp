@@ -56,7 +56,9 @@ void FluidSolver::setup() {
   if (dim_ != 2 && dim_ != 3) throw InputError("fluid mesh must be 2D or 3D");
   prm_.check();
   const int c = components();
-  ndofs_ = mesh_.num_points() * c;
+  ndofs_ = mesh_.num_points() * c;  // cut: setup_cut numbers the nodes with unknowns only
+  node_index_.resize(size_t(mesh_.num_points()));
+  for (Index p = 0; p < mesh_.num_points(); ++p) node_index_[size_t(p)] = p;
   AssemblyOptions ao;
   ao.components = c;
   distributed_ = prm_.linear_solver == "petsc" || prm_.linear_solver == "fieldsplit";
@@ -66,7 +68,7 @@ void FluidSolver::setup() {
     if (partition_.parts > 1) decide("partition", partition_.describe() + "; each rank assembles its cells");
   } else {
     local_sets_ = cell_sets(mesh_);
-    pattern_ = sparsity_pattern(mesh_, ao);
+    if (!cut_) pattern_ = sparsity_pattern(mesh_, ao);
   }
   if (cut_) setup_cut();
   else if (coupling_input_ && coupling_prm_.kind == CouplingKind::Cut)
@@ -81,7 +83,8 @@ void FluidSolver::setup() {
     else  // cut: on the fluid part of each facet (cut_boundary.hpp)
       for (const FacetPart& f : cut_boundary_facets(mesh_, cut_->cells, name))
         for (size_t a = 0; a < f.nodes.size(); ++a)
-          for (int i = 0; i < dim_; ++i) neumann_[f.nodes[a] * c + i] -= p * f.normal[i] * f.weight[a];
+          for (int i = 0; i < dim_; ++i)
+            if (const Index k = dof(f.nodes[a], i); k >= 0) neumann_[k] -= p * f.normal[i] * f.weight[a];
   for (const auto& [name, umax] : bc_.parabolic_inflow) profiles_[name] = developed_profile(mesh_, name);
   slip_normals_.clear();
   for (const std::string& name : bc_.free_slip) slip_normals_.push_back(nodal_normals(mesh_, {name}, orientation_));
@@ -89,7 +92,8 @@ void FluidSolver::setup() {
   // Hanging-node dofs (all components, velocity and pressure are both Q1).
   hanging_dofs_.clear();
   for (const NodeConstraint& nc : mesh_.constraints)
-    for (int i = 0; i < c; ++i) hanging_dofs_.push_back(nc.node * c + i);
+    for (int i = 0; i < c; ++i)
+      if (dof(nc.node, i) >= 0) hanging_dofs_.push_back(dof(nc.node, i));
   std::sort(hanging_dofs_.begin(), hanging_dofs_.end());
 
   // Pressure level: fixed at one node when no boundary is left to a traction (all Dirichlet/slip).
@@ -180,8 +184,8 @@ void FluidSolver::setup() {
   }
   std::string chosen;  // the kind --linear-solver auto resolves to (and a check of the kind)
   const bool coupled_or_simplex = (coupling_ && !coupling_->nodes.empty()) || is_simplex(mesh_.cell_block().type);
-  make_fluid_linear_solver(prm_.linear_solver, dim_, long(mesh_.num_points()), {}, &chosen, coupled_or_simplex);
-  decide("linear solver", chosen + (prm_.linear_solver == "auto" ? " (auto: " + std::to_string(mesh_.num_points()) +
+  make_fluid_linear_solver(prm_.linear_solver, dim_, long(ndofs_ / c), {}, &chosen, coupled_or_simplex);
+  decide("linear solver", chosen + (prm_.linear_solver == "auto" ? " (auto: " + std::to_string(ndofs_ / c) +
                                                                        " nodes, " + std::to_string(dim_) + "D)"
                                                                  : ""));
   setup_done_ = true;
@@ -190,12 +194,20 @@ void FluidSolver::setup() {
 void FluidSolver::build_constraints(double t) {
   const int c = components(), d = dim_;
   constraints_ = DofConstraints();
-  constraints_.add_mesh_constraints(mesh_, c);
+  if (!cut_) constraints_.add_mesh_constraints(mesh_, c);
+  else  // hanging nodes with unknowns; masters without unknowns (value 0) drop out (cut_dofs.hpp)
+    for (const NodeConstraint& nc : mesh_.constraints)
+      for (int i = 0; i < c && dof(nc.node, i) >= 0; ++i) {
+        std::vector<std::pair<Index, double>> e;
+        for (size_t k = 0; k < nc.masters.size(); ++k)
+          if (dof(nc.masters[k], i) >= 0) e.emplace_back(dof(nc.masters[k], i), nc.weights[k]);
+        constraints_.add_line(dof(nc.node, i), std::move(e), 0.0, true);
+      }
   auto hanging = [&](Index dof) { return std::binary_search(hanging_dofs_.begin(), hanging_dofs_.end(), dof); };
   auto set_velocity = [&](Index node, const Eigen::Vector3d& v, bool overwrite) {
     for (int i = 0; i < d; ++i) {
-      const Index dof = node * c + i;
-      if (!hanging(dof)) constraints_.add_line(dof, {}, v[i], overwrite);
+      const Index k = dof(node, i);
+      if (k >= 0 && !hanging(k)) constraints_.add_line(k, {}, v[i], overwrite);
     }
   };
   for (const auto& [name, g] : bc_.velocity_function)
@@ -218,12 +230,12 @@ void FluidSolver::build_constraints(double t) {
       int k = 0;
       for (int i = 1; i < d; ++i)
         if (std::abs(n[i]) > std::abs(n[k])) k = i;
-      const Index dof = p * c + k;
-      if (hanging(dof) || constraints_.is_constrained(dof)) continue;
+      const Index pk = dof(p, k);
+      if (pk < 0 || hanging(pk) || constraints_.is_constrained(pk)) continue;
       std::vector<std::pair<Index, double>> e;
       for (int i = 0; i < d; ++i)
-        if (i != k && std::abs(n[i]) > 1e-12 * std::abs(n[k])) e.emplace_back(p * c + i, -n[i] / n[k]);
-      constraints_.add_line(dof, std::move(e), 0.0);
+        if (i != k && std::abs(n[i]) > 1e-12 * std::abs(n[k])) e.emplace_back(dof(p, i), -n[i] / n[k]);
+      constraints_.add_line(pk, std::move(e), 0.0);
     }
   // Multiplier coupling: v_k = g_k on the indicated nodes (row C with Dhat diagonal).
   if (coupling_ && coupling_prm_.kind == CouplingKind::Multiplier)
@@ -232,12 +244,7 @@ void FluidSolver::build_constraints(double t) {
       for (int i = 0; i < d; ++i)
         if (!hanging(k * c + i)) constraints_.add_line(k * c + i, {}, coupling_->target(Index(r), i), false);
     }
-  if (pressure_pin_ >= 0) constraints_.add_line(pressure_pin_ * c + d, {}, 0.0, true);
-  if (cut_)  // inactive and isolated nodes (cut_dofs.hpp): x = 0
-    for (Index k = 0; k < mesh_.num_points(); ++k)
-      if (!cut_dofs_.active[size_t(k)] || cut_dofs_.isolated[size_t(k)])
-        for (int i = 0; i < c; ++i)
-          if (!hanging(k * c + i)) constraints_.add_line(k * c + i, {}, 0.0, true);
+  if (pressure_pin_ >= 0) constraints_.add_line(dof(pressure_pin_, d), {}, 0.0, true);
   constraints_.close();
 }
 
@@ -282,12 +289,12 @@ void FluidSolver::assemble(const Vector& x, bool matrix, bool picard, bool with_
       ElementValues& ev = part ? *part : full;
       ev.reinit(r);
       for (int a = 0; a < nn; ++a) {
-        const Index base = ev.node(a) * c;
+        const Index k = ev.node(a);
         for (int i = 0; i < d; ++i) {
-          st.v(a, i) = x[base + i];
-          if (dt_ > 0) st.v_old(a, i) = x_old_[base + i], st.v_old2(a, i) = x_old2_[base + i];
+          st.v(a, i) = value(x, k, i);
+          if (dt_ > 0) st.v_old(a, i) = value(x_old_, k, i), st.v_old2(a, i) = value(x_old2_, k, i);
         }
-        st.p[a] = x[base + d];
+        st.p[a] = value(x, k, d);
       }
       if (G.size()) {
         st.grad_proj.resize(nn, d * d);
@@ -310,10 +317,10 @@ void FluidSolver::assemble(const Vector& x, bool matrix, bool picard, bool with_
         if (sigma > 0) s.reaction = sigma;
       }
       ns_element(ev, s, st, Fe, matrix ? &Ke : nullptr);
-      element_dofs(*set.block, r, c, dofs);
-      add_element_vector(R, dofs, Fe);
+      cell_dofs(*set.block, r, dofs);
+      add_vector(R, dofs, Fe);
       if (matrix && distributed_) constraints_.add_condensed_element_matrix(*J, dofs, Ke);
-      else if (matrix) add_element_matrix(*J, dofs, Ke);
+      else if (matrix) add_matrix(*J, dofs, Ke);
     }
   }
   if (cut_) assemble_cut_terms(x, matrix, picard, J, R);
@@ -337,7 +344,7 @@ void FluidSolver::assemble(const Vector& x, bool matrix, bool picard, bool with_
 
 Eigen::MatrixXd FluidSolver::projected_gradient(const Vector& x) const {
   // G_a = (int N_a grad v) / (int N_a): lumped L2 projection of grad v (Jansen et al. 1999).
-  const int c = components(), d = dim_;
+  const int d = dim_;
   Eigen::MatrixXd G = Eigen::MatrixXd::Zero(mesh_.num_points(), d * d);
   Eigen::VectorXd m = Eigen::VectorXd::Zero(mesh_.num_points());
   for_each_element(mesh_, cell_sets(mesh_), 2, [&](const ElementValues& ev) {
@@ -345,7 +352,7 @@ Eigen::MatrixXd FluidSolver::projected_gradient(const Vector& x) const {
     for (int q = 0; q < ev.num_points(); ++q) {
       Eigen::MatrixXd gv = Eigen::MatrixXd::Zero(d, d);
       for (int a = 0; a < nn; ++a)
-        for (int i = 0; i < d; ++i) gv.row(i) += x[ev.node(a) * c + i] * ev.grad(q).row(a);
+        for (int i = 0; i < d; ++i) gv.row(i) += value(x, ev.node(a), i) * ev.grad(q).row(a);
       for (int a = 0; a < nn; ++a) {
         const double w = ev.N(q, a) * ev.JxW(q);
         m[ev.node(a)] += w;
@@ -378,7 +385,7 @@ Vector FluidSolver::fluid_residual() const {
 // 3. Nonlinear solve: Newton with backtracking line search on |P^T R| (Picard start, Picard
 //    fallback when a Newton direction does not descend), Uzawa rounds for the augmented coupling.
 void FluidSolver::newton_loop(NonlinearReport& rep) {
-  const Index nn = mesh_.num_points();
+  const Index nn = ndofs_ / components();
   SolverOptions so;
   so.tolerance = prm_.linear_tolerance;
   if (distributed_ && partition_.parts > 1) so.node_rank = partition_.node_part;
@@ -528,7 +535,6 @@ std::string FluidSolver::diagnose_stagnation() const {
 }
 
 double FluidSolver::max_cell_reynolds() const {
-  const int c = components();
   double re = 0;
   for (const CellBlock& b : mesh_.cells) {
     if (cell_dim(b.type) != mesh_.dim) continue;
@@ -537,7 +543,7 @@ double FluidSolver::max_cell_reynolds() const {
       const double h = std::pow(element_measure(b.type, X), 1.0 / dim_);
       double vmax = 0;
       for (Index a = 0; a < b.conn.cols(); ++a)
-        for (int i = 0; i < dim_; ++i) vmax = std::max(vmax, std::abs(x_[b.conn(r, a) * c + i]));
+        for (int i = 0; i < dim_; ++i) vmax = std::max(vmax, std::abs(value(x_, b.conn(r, a), i)));
       re = std::max(re, prm_.density * vmax * h / prm_.viscosity);
       if (!std::isfinite(vmax)) return INFINITY;
     }
@@ -561,7 +567,6 @@ NonlinearReport FluidSolver::solve_steady() {
 void FluidSolver::set_initial(const Eigen::MatrixXd& v, const Eigen::MatrixXd* v_old, const Eigen::VectorXd* p,
                               double time) {
   if (!setup_done_) throw std::logic_error("FluidSolver: setup() first");
-  const int c = components();
   const Index n = mesh_.num_points();
   if (v.rows() != n || v.cols() < dim_) throw InputError("initial velocity has the wrong shape");
   if (v_old && (v_old->rows() != n || v_old->cols() < dim_)) throw InputError("velocity_old has the wrong shape");
@@ -569,11 +574,12 @@ void FluidSolver::set_initial(const Eigen::MatrixXd& v, const Eigen::MatrixXd* v
   x_.setZero(ndofs_);
   x_old_.setZero(ndofs_);
   for (Index k = 0; k < n; ++k) {
+    if (node_index_[size_t(k)] < 0) continue;  // cut: no unknowns at this node
     for (int i = 0; i < dim_; ++i) {
-      x_[k * c + i] = v(k, i);
-      x_old_[k * c + i] = v_old ? (*v_old)(k, i) : v(k, i);
+      x_[dof(k, i)] = v(k, i);
+      x_old_[dof(k, i)] = v_old ? (*v_old)(k, i) : v(k, i);
     }
-    if (p) x_[k * c + dim_] = x_old_[k * c + dim_] = (*p)[k];
+    if (p) x_[dof(k, dim_)] = x_old_[dof(k, dim_)] = (*p)[k];
   }
   if (!x_.allFinite() || !x_old_.allFinite()) throw InputError("initial state contains NaN/Inf");
   have_history_ = v_old != nullptr;
@@ -609,23 +615,66 @@ NonlinearReport FluidSolver::advance() {
 
 // ---------------------------------------------------------------------------------------------
 // 5. Output helpers.
-Eigen::MatrixXd FluidSolver::nodal_velocity(const Vector& x) const {
+Eigen::MatrixXd FluidSolver::nodal_values(const Vector& x, int first, int count) const {
   const int c = components();
   const Index n = mesh_.num_points();
-  Eigen::MatrixXd v(n, dim_);
+  Eigen::MatrixXd v(n, count);
+  if (!cut_) {
+    for (Index k = 0; k < n; ++k)
+      for (int i = 0; i < count; ++i) v(k, i) = x[k * c + first + i];
+    return v;
+  }
   for (Index k = 0; k < n; ++k)
-    for (int i = 0; i < dim_; ++i) v(k, i) = x[k * c + i];
+    for (int i = 0; i < count; ++i) v(k, i) = value(x, k, first + i);
+  // Hanging nodes without unknowns (inside the rock): interpolated, as the mesh's constraints say
+  // (chains: repeat; at most the depth of the chains).
+  for (size_t pass = 0; pass < mesh_.constraints.size(); ++pass) {
+    bool changed = false;
+    for (const NodeConstraint& nc : mesh_.constraints) {
+      if (node_index_[size_t(nc.node)] >= 0) continue;
+      Eigen::RowVectorXd s = Eigen::RowVectorXd::Zero(count);
+      for (size_t m = 0; m < nc.masters.size(); ++m) s += nc.weights[m] * v.row(nc.masters[m]);
+      if (s != v.row(nc.node)) v.row(nc.node) = s, changed = true;
+    }
+    if (!changed) break;
+  }
   return v;
+}
+
+Eigen::MatrixXd FluidSolver::nodal_velocity(const Vector& x) const { return nodal_values(x, 0, dim_); }
+
+Vector FluidSolver::solution() const {
+  const Eigen::MatrixXd v = nodal_values(x_, 0, components());
+  Vector s(v.size());
+  for (Index k = 0; k < v.rows(); ++k) s.segment(k * v.cols(), v.cols()) = v.row(k).transpose();
+  return s;
+}
+
+void FluidSolver::cell_dofs(const CellBlock& b, Index row, std::vector<Index>& dofs) const {
+  if (!cut_) return element_dofs(b, row, components(), dofs);
+  const int c = components();
+  const Index nn = b.conn.cols();
+  dofs.resize(size_t(nn * c));
+  for (Index a = 0; a < nn; ++a)
+    for (int i = 0; i < c; ++i) dofs[size_t(a * c + i)] = dof(b.conn(row, a), i);
+}
+
+void FluidSolver::add_vector(Vector& R, const std::vector<Index>& dofs, const Eigen::VectorXd& Fe) {
+  for (size_t i = 0; i < dofs.size(); ++i)
+    if (dofs[i] >= 0) R[dofs[i]] += Fe[Index(i)];
+}
+
+void FluidSolver::add_matrix(SparseMatrix& J, const std::vector<Index>& dofs, const Eigen::MatrixXd& Ke) {
+  if (std::all_of(dofs.begin(), dofs.end(), [](Index k) { return k >= 0; })) return add_element_matrix(J, dofs, Ke);
+  std::vector<Index> keep, sub;
+  for (size_t i = 0; i < dofs.size(); ++i)
+    if (dofs[i] >= 0) keep.push_back(Index(i)), sub.push_back(dofs[i]);
+  add_element_matrix(J, sub, Ke(keep, keep));
 }
 
 Eigen::MatrixXd FluidSolver::velocity_old() const { return nodal_velocity(step_ > 0 ? x_old_ : x_); }
 
-Eigen::VectorXd FluidSolver::pressure() const {
-  const int c = components();
-  Eigen::VectorXd p(mesh_.num_points());
-  for (Index k = 0; k < p.size(); ++k) p[k] = x_[k * c + dim_];
-  return p;
-}
+Eigen::VectorXd FluidSolver::pressure() const { return nodal_values(x_, dim_, 1).col(0); }
 
 Eigen::MatrixXd FluidSolver::fsi_multiplier() const {
   if (!coupling_) return Eigen::MatrixXd::Zero(mesh_.num_points(), dim_);

@@ -9,7 +9,9 @@
 //   s.setup();                      // dofs, sparsity pattern, Neumann data, constraints
 //   s.solve_steady();  or  s.set_initial(...); for (...) s.advance();
 //   s.velocity(), s.pressure(), s.fsi_multiplier(), ...   // output
-// Unknowns: (v_1..v_d, p) interleaved per mesh node (dof = node * (d+1) + comp).
+// Unknowns: (v_1..v_d, p) interleaved per mesh node (dof = node * (d+1) + comp); under the cut
+// coupling per node with unknowns only (dof = index * (d+1) + comp, cut_dofs.hpp: nodes inside the
+// rock or cut off carry none). The public results are in mesh-node numbering either way.
 #pragma once
 
 #include <Eigen/Core>
@@ -80,7 +82,10 @@ class FluidSolver {
   const Mesh& mesh() const { return mesh_; }
   int dim() const { return dim_; }
   int components() const { return dim_ + 1; }
-  const Vector& solution() const { return x_; }
+  // (v, p) interleaved per mesh node (node * (d+1) + comp), 0 at nodes without unknowns.
+  Vector solution() const;
+  // Size of the linear system: (d+1) x the nodes with unknowns (every mesh node unless cut).
+  Index num_unknowns() const { return ndofs_; }
   Eigen::MatrixXd velocity() const { return nodal_velocity(x_); }
   Eigen::MatrixXd velocity_old() const;  // previous step (transient) or velocity (steady)
   Eigen::VectorXd pressure() const;
@@ -102,7 +107,7 @@ class FluidSolver {
   Eigen::MatrixXd solid_nodal_force() const;
   std::map<std::string, Eigen::Vector3d> solid_region_forces() const;
   // The Jacobian at the current state with the constraints eliminated (P^T J P + s I_c, the matrix
-  // the linear solver sees; diagnostics such as condition estimates).
+  // the linear solver sees, num_unknowns() square; diagnostics such as condition estimates).
   SparseMatrix condensed_jacobian() const;
   // Residual of the fluid rows alone (no coupling, no constraints): A_f(x) - f_f.
   Vector fluid_residual() const;
@@ -119,6 +124,23 @@ class FluidSolver {
   NonlinearReport newton();
   void newton_loop(NonlinearReport& rep);
   Eigen::MatrixXd nodal_velocity(const Vector& x) const;
+  // Components [first, first + count) of x per mesh node (0 without unknowns; a hanging node without
+  // unknowns interpolated from its masters).
+  Eigen::MatrixXd nodal_values(const Vector& x, int first, int count) const;
+  // Unknown of component `comp` of mesh node `node` (-1: none), the value of x there (0: none), and
+  // the unknowns of a cell (-1 entries for nodes without).
+  Index dof(Index node, int comp) const {
+    const Index k = node_index_[size_t(node)];
+    return k < 0 ? -1 : k * (dim_ + 1) + comp;
+  }
+  double value(const Vector& x, Index node, int comp) const {
+    const Index k = dof(node, comp);
+    return k < 0 ? 0.0 : x[k];
+  }
+  void cell_dofs(const CellBlock& b, Index row, std::vector<Index>& dofs) const;
+  // fe/sparsity's add_element_vector / add_element_matrix, skipping the -1 entries of dofs.
+  static void add_vector(Vector& R, const std::vector<Index>& dofs, const Eigen::VectorXd& Fe);
+  static void add_matrix(SparseMatrix& J, const std::vector<Index>& dofs, const Eigen::MatrixXd& Ke);
   void decide(const std::string& what, const std::string& choice) { decisions_.emplace_back(what, choice); }
   std::string diagnose_stagnation() const;
 
@@ -128,6 +150,7 @@ class FluidSolver {
   CouplingParameters coupling_prm_;
   int dim_ = 0;
   Index ndofs_ = 0;
+  std::vector<Index> node_index_;  // mesh node -> its index in the numbering of the unknowns (-1: none)
   SparseMatrix pattern_;           // distributed_: this rank's cells, constraints eliminated per element
   // Distributed assembly (--linear-solver petsc, docs/scale.md): each rank assembles the cells of
   // its METIS part, the matrix is summed by the solver, the residual over the ranks.

@@ -85,6 +85,16 @@ void FluidSolver::setup_cut() {
     if (!walls.count(name))
       for (Index p : boundary_nodes(mesh_, name)) seeds.push_back(p);
   cut_dofs_ = fracfsi::cut_dofs(mesh_, cc.state, seeds);
+  // The unknowns: the nodes with some (cut_dofs.hpp), compact; Solid cells leave the element sets.
+  node_index_ = cut_dofs_.index;
+  ndofs_ = cut_dofs_.num_unknown_nodes * components();
+  for (ElementSet& set : local_sets_) {
+    const Index offset = block_offset(mesh_, set.block);
+    std::vector<Index> rows;
+    for (Index r : set.rows)
+      if (cc.state[size_t(offset + r)] != CutState::Solid) rows.push_back(r);
+    set.rows = std::move(rows);
+  }
 
   // Solid velocity at the wall points.
   wall_velocity_ = Eigen::MatrixXd::Zero(Index(cc.wall.size()), 3);
@@ -102,22 +112,50 @@ void FluidSolver::setup_cut() {
     }
   }
 
-  // Pattern: the cells plus the two cells of every ghost face.
-  CellBlock ghost;
+  // Pattern over the unknowns: the active cells plus the two cells of every ghost face, in the compact
+  // node numbering; a node without unknowns (isolated, or a hanging node whose masters have none)
+  // stands in for the first node of its row that has some (no new entry), a row without any is left out.
   const int nn = nodes_per_cell(mesh_.cells[0].type);
-  ghost.type = mesh_.cells[0].type;
-  ghost.conn.resize(Index(cc.ghost_faces.size()), 2 * nn);
-  for (size_t f = 0; f < cc.ghost_faces.size(); ++f)
-    for (int s = 0; s < 2; ++s) {
-      const auto [blk, row] = mesh_.locate_cell(cc.ghost_faces[f].cell[s]);
-      for (int a = 0; a < nn; ++a) ghost.conn(Index(f), s * nn + a) = mesh_.cells[size_t(blk)].conn(row, a);
+  CellBlock rows;
+  rows.type = mesh_.cells[0].type;
+  Index n_rows = Index(cc.ghost_faces.size());
+  for (const ElementSet& set : local_sets_) n_rows += Index(set.rows.size());
+  rows.conn.resize(n_rows, 2 * nn);
+  Index used = 0;
+  auto add_row = [&](const std::vector<Index>& nodes) {
+    Index first = -1;
+    for (Index p : nodes)
+      if (node_index_[size_t(p)] >= 0) {
+        first = node_index_[size_t(p)];
+        break;
+      }
+    if (first < 0) return;
+    for (size_t a = 0; a < 2 * size_t(nn); ++a) {
+      const Index k = a < nodes.size() ? node_index_[size_t(nodes[a])] : -1;
+      rows.conn(used, Index(a)) = k >= 0 ? k : first;
     }
-  std::vector<ElementSet> sets = local_sets_;
-  ElementSet gs;
-  gs.block = &ghost;
-  for (Index f = 0; f < ghost.size(); ++f) gs.rows.push_back(f);
-  sets.push_back(gs);
-  pattern_ = sparsity_pattern(mesh_.num_points(), components(), sets);
+    ++used;
+  };
+  std::vector<Index> nodes;
+  for (const ElementSet& set : local_sets_)
+    for (Index r : set.rows) {
+      nodes.clear();
+      for (Index a = 0; a < set.block->conn.cols(); ++a) nodes.push_back(set.block->conn(r, a));
+      add_row(nodes);
+    }
+  for (const GhostFace& f : cc.ghost_faces) {
+    nodes.clear();
+    for (int s = 0; s < 2; ++s) {
+      const auto [blk, row] = mesh_.locate_cell(f.cell[s]);
+      for (int a = 0; a < nn; ++a) nodes.push_back(mesh_.cells[size_t(blk)].conn(row, a));
+    }
+    add_row(nodes);
+  }
+  rows.conn.conservativeResize(used, 2 * nn);
+  ElementSet all;
+  all.block = &rows;
+  for (Index r = 0; r < used; ++r) all.rows.push_back(r);
+  pattern_ = sparsity_pattern(cut_dofs_.num_unknown_nodes, components(), {all});
 
   Index n[3] = {0, 0, 0};
   double fmin = 1;
@@ -142,11 +180,13 @@ void FluidSolver::setup_cut() {
                               fmt(coupling_prm_.ghost_penalty_pressure) + " (--ghost-penalty)");
   decide("inactive unknowns", std::to_string(mesh_.num_points() - cut_dofs_.num_active) + " of " +
                                   std::to_string(mesh_.num_points()) +
-                                  " fluid nodes lie in Solid cells only: eliminated (x = 0)");
+                                  " fluid nodes lie in Solid cells only: no unknowns, no matrix rows (the system has " +
+                                  std::to_string(ndofs_) + " unknowns on " + std::to_string(cut_dofs_.num_unknown_nodes) +
+                                  " nodes; Solid cells are not assembled)");
   if (cut_dofs_.num_isolated)
     decide("cut-off fluid", std::to_string(cut_dofs_.isolated_regions) + " fluid region(s) of " +
                                 std::to_string(cut_dofs_.num_isolated) +
-                                " nodes reach no inlet or outlet: pinned (v = 0, p = 0)");
+                                " nodes reach no inlet or outlet: v = 0, p = 0 there, no unknowns");
 }
 
 void FluidSolver::for_each_wall_cell(
@@ -164,21 +204,19 @@ void FluidSolver::for_each_wall_cell(
 }
 
 NsElementState FluidSolver::cell_state(const CellBlock& b, Index row, const Vector& x) const {
-  const int c = components(), d = dim_, nn = int(b.conn.cols());
+  const int d = dim_, nn = int(b.conn.cols());
   NsElementState st;
   st.v.resize(nn, d);
   st.p.resize(nn);
   for (int a = 0; a < nn; ++a) {
-    const Index base = b.conn(row, a) * c;
-    for (int i = 0; i < d; ++i) st.v(a, i) = x[base + i];
-    st.p[a] = x[base + d];
+    for (int i = 0; i < d; ++i) st.v(a, i) = value(x, b.conn(row, a), i);
+    st.p[a] = value(x, b.conn(row, a), d);
   }
   return st;
 }
 
 void FluidSolver::assemble_cut_terms(const Vector& x, bool matrix, bool picard, SparseMatrix* J, Vector& R) const {
   const CutCells& cc = cut_->cells;
-  const int c = components();
   const NitscheSettings ns = nitsche_settings(prm_, coupling_prm_, picard, dt_);
   Eigen::VectorXd Fe;
   Eigen::MatrixXd Ke;
@@ -187,9 +225,9 @@ void FluidSolver::assemble_cut_terms(const Vector& x, bool matrix, bool picard, 
   for_each_wall_cell([&](const CellBlock& b, Index row, const ElementValues& ev, Index w0, Index w1) {
     nitsche_wall(ev, &cc.wall[size_t(w0)], wall_velocity_.middleRows(w0, w1 - w0), ns, cell_state(b, row, x), Fe,
                  matrix ? &Ke : nullptr);
-    element_dofs(b, row, c, dofs);
-    add_element_vector(R, dofs, Fe);
-    if (matrix) add_element_matrix(*J, dofs, Ke);
+    cell_dofs(b, row, dofs);
+    add_vector(R, dofs, Fe);
+    if (matrix) add_matrix(*J, dofs, Ke);
   });
   // Ghost penalty on the faces of cut cells.
   GhostPenaltySettings gs;
@@ -200,15 +238,15 @@ void FluidSolver::assemble_cut_terms(const Vector& x, bool matrix, bool picard, 
     const auto [b0, r0] = mesh_.locate_cell(f.cell[0]);
     const auto [b1, r1] = mesh_.locate_cell(f.cell[1]);
     const CellBlock &B0 = mesh_.cells[size_t(b0)], &B1 = mesh_.cells[size_t(b1)];
-    element_dofs(B0, r0, c, dofs);
-    element_dofs(B1, r1, c, dofs1);
+    cell_dofs(B0, r0, dofs);
+    cell_dofs(B1, r1, dofs1);
     dofs.insert(dofs.end(), dofs1.begin(), dofs1.end());
     Eigen::VectorXd xl(Index(dofs.size()));
-    for (size_t k = 0; k < dofs.size(); ++k) xl[Index(k)] = x[dofs[k]];
+    for (size_t k = 0; k < dofs.size(); ++k) xl[Index(k)] = dofs[k] < 0 ? 0.0 : x[dofs[k]];
     ghost_penalty_face(f, B0.type, cell_coordinates(mesh_, B0, r0), cell_coordinates(mesh_, B1, r1), xl, gs, Fe,
                        matrix ? &Ke : nullptr);
-    add_element_vector(R, dofs, Fe);
-    if (matrix) add_element_matrix(*J, dofs, Ke);
+    add_vector(R, dofs, Fe);
+    if (matrix) add_matrix(*J, dofs, Ke);
   }
 }
 

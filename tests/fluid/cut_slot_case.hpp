@@ -54,6 +54,7 @@ struct SlotResult {
   double force_expected = 0;           // G * gap * L / 2 per wall (Poiseuille), along the slot
   NonlinearReport rep;
   Index cut_cells = 0, active_nodes = 0, nodes = 0;
+  Index unknowns = 0;                  // size of the linear system (compact: (d+1) x nodes with unknowns)
   double min_fraction = 1;
   double cond = 0;                     // 2-norm condition number of the free block (if asked)
   double q_left = 0, q_right = 0;      // outward flow rates through the fluid part of the ends
@@ -155,6 +156,7 @@ inline SlotResult solve_slot(const SlotCase& sc, bool condition = false) {
   EXPECT_TRUE(r.rep.converged);
   r.nodes = m.num_points();
   r.active_nodes = s.cut_dofs().num_active;
+  r.unknowns = s.num_unknowns();
   std::vector<char> mask(size_t(m.num_cells()), 0);
   const CellBlock& cb = m.cell_block();
   double x0 = 1e300, x1 = -1e300;

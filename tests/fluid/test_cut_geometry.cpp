@@ -69,8 +69,8 @@ void tilted_slabs(int dim) {
       sc.length = 4 * n;
       sc.offset = 0.3;
       const SlotResult r = test::solve_slot(sc);
-      std::printf("%dD tilted %+.0f deg, %2d across: error %+.4f %% (%ld nodes)\n", dim, deg, n, 100 * r.err,
-                  long(r.nodes));
+      std::printf("%dD tilted %+.0f deg, %2d across: error %+.4f %% (%ld nodes, %ld unknowns)\n", dim, deg, n,
+                  100 * r.err, long(r.nodes), long(r.unknowns));
       EXPECT_LT(std::abs(r.err), n == 8 ? 0.025 : 0.007);
     }
 }
