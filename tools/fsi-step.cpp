@@ -44,6 +44,9 @@ int main(int argc, char** argv) {
               "scene file and does nothing else (exit 0 or 2). --flow reynolds (never chosen by auto) replaces the fluid by\n"
               "the Reynolds equation on each --contact pair's fracture (no --fluid-mesh; --pressure/--no-slip name its\n"
               "boundaries <NONMORTAR>_rim and axis sides), its pressure pushing both faces; results under /reynolds.\n"
+              "--coupling cut: the fluid lives on the exact fluid part of the cells cut by the solid at x + u (recomputed\n"
+              "in every coupling iteration, Nitsche walls moving at (u - u_n)/DT), its consistent wall force distributed\n"
+              "to the solid's surface nodes; fluid nodes the solid uncovers start from the solid's velocity (results/cut/*).\n"
               "Layout and algorithm: docs/fsi.md.");
   // A scene file: its options go first (the command line's override them; docs/scene-file.md).
   std::vector<std::string> args;

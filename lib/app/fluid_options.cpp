@@ -31,7 +31,7 @@ void declare_fluid_options(Options& o, const std::string& prefix) {
   const FluidParameters fp;
   const CouplingParameters cp;
   o.option("coupling", "KIND", "augmented (penalty + Uzawa multiplier), penalty, multiplier (exact), cut (the fluid "
-           "on the exact fluid part of cut cells, Nitsche walls, ghost penalty; solve-fluid)",
+           "on the exact fluid part of cut cells, Nitsche walls, ghost penalty; solve-fluid, fsi-step)",
            coupling_kind_name(cp.kind));
   o.option("nitsche-penalty", "GAMMA", "--coupling cut: Nitsche penalty gamma_N mu / h on the wall",
            default_text(cp.nitsche_penalty));

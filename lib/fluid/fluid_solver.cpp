@@ -70,8 +70,7 @@ void FluidSolver::setup() {
   }
   if (cut_) setup_cut();
   else if (coupling_input_ && coupling_prm_.kind == CouplingKind::Cut)
-    throw InputError("--coupling cut needs the cut cells of the solid (solve-fluid; the coupled fsi-step does not "
-                     "support it yet)");
+    throw InputError("--coupling cut needs the cut cells of the solid (set_cut, not set_coupling)");
   orientation_ = facet_orientation(mesh_);
 
   // Neumann data: traction -p n (eq_bc_f_nm) on the pressure boundaries.

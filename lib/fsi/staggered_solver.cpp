@@ -6,9 +6,12 @@
 
 #include "base/error.hpp"
 #include "base/resources.hpp"
+#include "fluid/cut_dofs.hpp"
+#include "fluid/cut_force.hpp"
 #include "io/mesh_io.hpp"
 #include "io/operator_io.hpp"
 #include "solid/mortar_pairs.hpp"
+#include "transfer/cut_cells.hpp"
 #include "transfer/transfer.hpp"
 
 namespace fracfsi {
@@ -39,6 +42,12 @@ void StaggeredSolver::setup() {
     fluid_.prm.steps = 1;
   } else {
     fluid_.prm.scheme = TimeScheme::Steady;
+  }
+  if (cut_mode() && prm_.time_step > 0) {  // the fluid nodes active at the step start (BDF2 history)
+    const CutCells cc = compute_cut_cells(state_.fluid, cut_solid(state_.displacement, state_.fluid));
+    active_start_ = cut_dofs(state_.fluid, cc.state, {}).active;
+    state_start_ = cc.state;
+    fluid_volume_start_ = cc.fluid_volume;
   }
   // "time", "solid", "contact" and "flow" are the tool's decisions (app/model_decisions.hpp).
   if (!prm_.fluid) decisions.emplace_back("fluid", "none: dry contact, no fluid force");
@@ -84,20 +93,46 @@ void StaggeredSolver::solve_fluid() {
   } else {
     fluid_mesh_ = state_.fluid;
   }
-  in.transfer = assemble_volume_transfer(deformed_, fluid_mesh_, TransferOptions{});
+  CutInput ci;
+  if (cut_mode()) {
+    deformed_ = cut_solid(state_.displacement, fluid_mesh_);
+    ci.cells = compute_cut_cells(fluid_mesh_, deformed_);
+    cut_seconds_ += ci.cells.seconds;
+  }
   if (prm_.time_step > 0) in.solid_velocity = (state_.displacement - u_start_) / prm_.time_step;
   fluid_solver_.reset();  // it refers to fluid_mesh_
   auto solver = std::make_unique<FluidSolver>(fluid_mesh_, fluid_.prm, fluid_.bc, fluid_.coupling);
-  solver->set_coupling(std::move(in));
-  solver->setup();
+  if (cut_mode()) {  // the cut of the fluid mesh by the solid at x + u, recomputed every iteration
+    ci.solid = &deformed_;
+    ci.solid_velocity = in.solid_velocity;
+    solver->set_cut(std::move(ci));
+    solver->setup();
+    if (history_.empty()) {  // the cut's figures of the first iterate (FluidSolver's own decisions)
+      for (const auto& dec : solver->decisions()) decisions.push_back(dec);
+      // Newton's absolute tolerance, unless set: 1e-14 of the residual of the zero state (the data's
+      // scale). A later iterate, whose cut moved by round-off, then stops at once instead of creeping
+      // at the round-off floor where no relative reduction is possible.
+      if (fluid_.prm.absolute_tolerance == 0) {
+        const double scale = solver->fluid_residual().norm();
+        if (scale > 0 && std::isfinite(scale)) fluid_.prm.absolute_tolerance = 1e-14 * scale;
+      }
+    }
+  } else {
+    in.transfer = assemble_volume_transfer(deformed_, fluid_mesh_, TransferOptions{});
+    solver->set_coupling(std::move(in));
+    solver->setup();
+  }
   // Start from the last iterate (steady) or from the step's history (BDF2).
   const bool have_v = state_.velocity.rows() == state_.fluid.num_points();
   const bool have_old = state_.velocity_old.rows() == state_.fluid.num_points();
   const bool have_p = state_.pressure.size() == state_.fluid.num_points();
   NonlinearReport rep;
   if (prm_.time_step > 0) {
-    const Eigen::MatrixXd v0 = have_v ? state_.velocity : Eigen::MatrixXd::Zero(state_.fluid.num_points(), d);
-    solver->set_initial(v0, have_old ? &state_.velocity_old : nullptr, have_p ? &state_.pressure : nullptr, state_.time);
+    Eigen::MatrixXd v0 = have_v ? state_.velocity : Eigen::MatrixXd::Zero(state_.fluid.num_points(), d);
+    Eigen::MatrixXd v_old = have_old ? state_.velocity_old : v0;
+    if (cut_mode()) newly_active_ = fill_new_fluid_history(*solver, in.solid_velocity, v0, v_old);
+    solver->set_initial(v0, have_old ? &v_old : nullptr, have_p ? &state_.pressure : nullptr,
+                        state_.time);
     rep = solver->advance();
   } else {
     if (have_v) solver->set_initial(state_.velocity, nullptr, have_p ? &state_.pressure : nullptr);
@@ -106,7 +141,16 @@ void StaggeredSolver::solve_fluid() {
   fluid_log_ = FluidRunLog{};
   fluid_log_.add(rep, solver->time());
   fluid_summary_ = fracfsi::fluid_summary(*solver, fluid_.planes);
-  state_.fluid_force = solver->solid_nodal_force();
+  if (cut_mode()) {  // the residual-based Nitsche force, distributed to the solid cells' nodes
+    const CutForce cf = cut_solid_force(fluid_mesh_, *solver->cut_cells(), solver->velocity(), solver->pressure(),
+                                        deformed_, in.solid_velocity,
+                                        cut_force_settings(fluid_.prm, fluid_.coupling, prm_.time_step));
+    state_.fluid_force = cf.nodal;
+    cut_region_forces_ = cf.regions;
+    measure_cut_mass(*solver);
+  } else {
+    state_.fluid_force = solver->solid_nodal_force();
+  }
   if (prm_.fluid_follows_solid) state_.fluid.points = fluid_mesh_.points;  // the state keeps the current box
   fluid_solver_ = std::move(solver);
 }
@@ -270,6 +314,20 @@ void StaggeredSolver::output(h5::File& f) const {
     write_result(f, "plane/" + p.name + "/contact_fraction", {p.contact_fraction}, "1");
     write_result(f, "plane/" + p.name + "/area", {p.area}, area_units);
     write_result(f, "plane/" + p.name + "/max_penetration", {p.max_penetration}, "m");
+  }
+  if (cut_mode()) {  // docs/fsi.md "Cut mode"
+    for (const auto& [name, F] : cut_region_forces_)
+      write_result(f, "cut/region_force/" + name, std::vector<double>(F.data(), F.data() + d), "N");
+    write_result(f, "cut/seconds", {cut_seconds_}, "s");
+    if (prm_.time_step > 0) {
+      const char* rate = d == 3 ? "m^3/s" : "m^2/s";
+      write_result(f, "cut/newly_active_nodes", {double(newly_active_)}, "1");
+      write_result(f, "cut/changed_cells", {double(cut_mass_.changed_cells)}, "1");
+      write_result(f, "cut/outflow", {cut_mass_.outflow}, rate);
+      write_result(f, "cut/volume_rate", {cut_mass_.volume_rate}, rate);
+      write_result(f, "cut/wall_flux", {cut_mass_.wall_flux}, rate);
+      write_result(f, "cut/mass_balance", {cut_mass_.outflow + cut_mass_.volume_rate}, rate);
+    }
   }
   const Eigen::VectorXd total = state_.fluid_force.colwise().sum().transpose();
   write_result(f, "fluid_force_total", std::vector<double>(total.data(), total.data() + total.size()), "N");

@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -65,6 +66,18 @@ struct PlaneStats {
   double max_penetration = 0;   // max(n . [u] - g), m (<= 0 up to rounding)
 };
 
+// --coupling cut, transient: the fluid's mass balance over the step (docs/fsi.md "Cut mode"),
+// net outflow through the mesh boundary + rate of change of the fluid volume = 0 (incompressible):
+struct CutMassBalance {
+  double outflow = 0;        // sum over the fluid mesh's boundaries of int v . n (m^2/s in 2D)
+  double volume_rate = 0;    // (|Omega_f|^{n+1} - |Omega_f|^n) / dt
+  double wall_flux = 0;      // int_Gamma g . n_f: the rate the moving wall gives (n_f out of the fluid)
+  Index changed_cells = 0;   // fluid cells whose CutState changed over the step
+};
+
+// The shortest edge of a fluid mesh (cut_step.cpp).
+double fluid_min_edge(const Mesh& fluid);
+
 class StaggeredSolver {
  public:
   StaggeredSolver(const FsiState& initial, solid::SolidSetup solid, FluidSetup fluid, StaggeredParameters prm);
@@ -82,6 +95,9 @@ class StaggeredSolver {
   const std::vector<CouplingIterate>& history() const { return history_; }
   std::vector<PlaneStats> plane_stats() const;
   const FluidSummary& fluid_summary() const { return fluid_summary_; }
+  const CutMassBalance& cut_mass_balance() const { return cut_mass_; }
+  Index newly_active_nodes() const { return newly_active_; }
+  const std::map<std::string, Eigen::Vector3d>& cut_region_forces() const { return cut_region_forces_; }
   const solid::ContactProblem* contact() const { return contact_.get(); }
   const FsiState& state() const { return state_; }
   const FluidSetup& fluid_setup() const { return fluid_; }
@@ -94,6 +110,12 @@ class StaggeredSolver {
   void solve_fluid();
   void solve_reynolds_flow();
   void finish_step();
+  // --coupling cut (docs/fsi.md "Cut mode").
+  bool cut_mode() const { return fluid_.coupling.kind == CouplingKind::Cut; }
+  Index fill_new_fluid_history(const FluidSolver& s, const Eigen::MatrixXd& solid_velocity, Eigen::MatrixXd& v,
+                               Eigen::MatrixXd& v_old) const;
+  void measure_cut_mass(const FluidSolver& s);
+  Mesh cut_solid(const Eigen::MatrixXd& u, const Mesh& fluid) const;  // x + u, snapped (cut_step.cpp)
 
   FsiState state_;  // step start: displacement_old, fluid history; updated in place
   solid::SolidSetup solid_;
@@ -109,6 +131,14 @@ class StaggeredSolver {
   FluidSummary fluid_summary_;
   Eigen::MatrixXd u_start_;                  // displacement at the step start
   std::vector<CouplingIterate> history_;
+  // --coupling cut: the fluid nodes active at the step start and the fluid volume there (transient),
+  // the nodes that became fluid in the last iterate, its force per region, its mass balance.
+  std::vector<char> active_start_;
+  std::vector<CutState> state_start_;
+  double fluid_volume_start_ = 0, cut_seconds_ = 0;
+  Index newly_active_ = 0;
+  std::map<std::string, Eigen::Vector3d> cut_region_forces_;
+  CutMassBalance cut_mass_;
 };
 
 }  // namespace fracfsi

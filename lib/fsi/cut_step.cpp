@@ -1,0 +1,108 @@
+// The cut mode's pieces of a coupled step (docs/fsi.md "Cut mode"): the BDF2 history of fluid nodes
+// that the moving solid uncovers, and the fluid's mass balance over the step.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "fluid/cut_dofs.hpp"
+#include "fluid/cut_force.hpp"
+#include "fsi/staggered_solver.hpp"
+
+namespace fracfsi {
+
+// The cut is a discontinuous function of the solid's position where a solid face lies exactly on a
+// fluid grid plane (a wall on a cell face, cut_cells.hpp) and a displacement of 1e-10 h moves it into
+// the neighbour cell: another set of active cells and ghost faces, a nodal force some per cent
+// different. Solid faces meshed on the grid (box meshes, the plates of tests/fsi) would then make the
+// coupling iteration flip between the two without a fixed point. The deformed solid's coordinates
+// within kSnap h_min of a coordinate of the fluid nodes (per axis) are therefore set to it: the
+// geometry moves by <= kSnap h_min (below the discretisation error), and an aligned face stays aligned
+// under displacements that small.
+constexpr double kSnap = 1e-3;
+
+double fluid_min_edge(const Mesh& fluid) {
+  double hmin = std::numeric_limits<double>::infinity();
+  for (const CellBlock& b : fluid.cells)
+    for (Index r = 0; r < b.size(); ++r)
+      for (Index a = 1; a < b.conn.cols(); ++a)
+        hmin = std::min(hmin, (fluid.points.row(b.conn(r, a)) - fluid.points.row(b.conn(r, 0))).norm());
+  return hmin;
+}
+
+Mesh StaggeredSolver::cut_solid(const Eigen::MatrixXd& u, const Mesh& fluid) const {
+  Mesh m = state_.solid;
+  const int d = m.dim;
+  m.points.leftCols(d) += u;
+  const double hmin = fluid_min_edge(fluid);
+  if (!std::isfinite(hmin)) return m;
+  const double tol = kSnap * hmin;
+  for (int k = 0; k < d; ++k) {
+    std::vector<double> grid(fluid.points.col(k).data(), fluid.points.col(k).data() + fluid.num_points());
+    std::sort(grid.begin(), grid.end());
+    grid.erase(std::unique(grid.begin(), grid.end()), grid.end());
+    for (Index i = 0; i < m.num_points(); ++i) {
+      double& x = m.points(i, k);
+      const auto it = std::lower_bound(grid.begin(), grid.end(), x);
+      double best = x, dist = tol;
+      if (it != grid.end() && std::abs(*it - x) <= dist) best = *it, dist = std::abs(*it - x);
+      if (it != grid.begin() && std::abs(*(it - 1) - x) <= dist) best = *(it - 1);
+      x = best;
+    }
+  }
+  return m;
+}
+
+// A node active now but not at the step start was inside the solid at t_n: its history v_n = v_{n-1}
+// is the solid's velocity there, taken at the nearest wall point of the current cut (among the wall
+// points of the node's cells; all wall points if they have none). Returns the number of such nodes.
+Index StaggeredSolver::fill_new_fluid_history(const FluidSolver& s, const Eigen::MatrixXd& solid_velocity,
+                                              Eigen::MatrixXd& v, Eigen::MatrixXd& v_old) const {
+  const Mesh& m = s.mesh();
+  const CutCells& cc = *s.cut_cells();
+  const std::vector<char> active = cut_dofs(m, cc.state, {}).active;
+  if (active_start_.size() != active.size()) return 0;
+  std::vector<Index> fresh;
+  for (size_t k = 0; k < active.size(); ++k)
+    if (active[k] && !active_start_[k]) fresh.push_back(Index(k));
+  if (fresh.empty()) return 0;
+  const Eigen::MatrixXd g = cut_wall_velocity(cc, deformed_, solid_velocity);
+  std::vector<std::vector<Index>> cells_of(size_t(m.num_points()));
+  for (Index cell = 0; cell < m.num_cells(); ++cell) {
+    const auto [blk, row] = m.locate_cell(cell);
+    const Connectivity& conn = m.cells[size_t(blk)].conn;
+    for (Index a = 0; a < conn.cols(); ++a) cells_of[size_t(conn(row, a))].push_back(cell);
+  }
+  const int d = m.dim;
+  for (Index k : fresh) {
+    const Eigen::Vector3d x = m.points.row(k).transpose();
+    Index best = -1;
+    double dmin = std::numeric_limits<double>::infinity();
+    auto visit = [&](Index q0, Index q1) {
+      for (Index q = q0; q < q1; ++q) {
+        const double dq = (cc.wall[size_t(q)].x - x).squaredNorm();
+        if (dq < dmin) dmin = dq, best = q;
+      }
+    };
+    for (Index cell : cells_of[size_t(k)]) visit(cc.wall_offset[size_t(cell)], cc.wall_offset[size_t(cell) + 1]);
+    if (best < 0) visit(0, Index(cc.wall.size()));
+    if (best < 0) continue;  // no wall at all: keep the stored (zero) history
+    v.row(k) = g.row(best).head(d);
+    v_old.row(k) = g.row(best).head(d);
+  }
+  return Index(fresh.size());
+}
+
+void StaggeredSolver::measure_cut_mass(const FluidSolver& s) {
+  cut_mass_ = CutMassBalance{};
+  if (!(prm_.time_step > 0)) return;
+  const CutCells& cc = *s.cut_cells();
+  for (const auto& [name, facets] : s.mesh().boundaries) cut_mass_.outflow += s.boundary_flow_rate(name);
+  cut_mass_.volume_rate = (cc.fluid_volume - fluid_volume_start_) / prm_.time_step;
+  const Eigen::MatrixXd g = cut_wall_velocity(cc, deformed_, (state_.displacement - u_start_) / prm_.time_step);
+  for (size_t q = 0; q < cc.wall.size(); ++q)
+    cut_mass_.wall_flux -= cc.wall[q].w * g.row(Index(q)).dot(cc.wall[q].normal);
+  if (state_start_.size() == cc.state.size())
+    for (size_t c = 0; c < cc.state.size(); ++c) cut_mass_.changed_cells += cc.state[c] != state_start_[c];
+}
+
+}  // namespace fracfsi
