@@ -6,6 +6,19 @@
 
 namespace fracfsi {
 
+void for_each_cut_wall_cell(const Mesh& fluid, const CutCells& cc,
+                            const std::function<void(const CellBlock&, Index, const ElementValues&, Index, Index)>& f) {
+  for (Index cell = 0; cell < fluid.num_cells(); ++cell) {
+    const Index w0 = cc.wall_offset[size_t(cell)], w1 = cc.wall_offset[size_t(cell) + 1];
+    if (w1 == w0 || cc.state[size_t(cell)] == CutState::Solid) continue;
+    const auto [blk, row] = fluid.locate_cell(cell);
+    const CellBlock& b = fluid.cells[size_t(blk)];
+    ElementValues ev(fluid, b, cut_rule(fluid, b, row, cc.wall, w0, w1));
+    ev.reinit(row);
+    f(b, row, ev, w0, w1);
+  }
+}
+
 NitscheSettings cut_force_settings(const FluidParameters& prm, const CouplingParameters& cp, double dt) {
   NitscheSettings s;
   s.rho = prm.density, s.mu = prm.viscosity, s.stokes = prm.stokes, s.picard = false, s.dt = dt;
@@ -34,13 +47,7 @@ CutForce cut_solid_force(const Mesh& fluid, const CutCells& cc, const Eigen::Mat
   CutForce out;
   out.nodal = Eigen::MatrixXd::Zero(solid.num_points(), d);
   for (const std::string& name : cc.region_names) out.regions[name].setZero();
-  for (Index cell = 0; cell < fluid.num_cells(); ++cell) {
-    const Index w0 = cc.wall_offset[size_t(cell)], w1 = cc.wall_offset[size_t(cell) + 1];
-    if (w1 == w0 || cc.state[size_t(cell)] == CutState::Solid) continue;
-    const auto [blk, row] = fluid.locate_cell(cell);
-    const CellBlock& b = fluid.cells[size_t(blk)];
-    ElementValues ev(fluid, b, cut_rule(fluid, b, row, cc.wall, w0, w1));
-    ev.reinit(row);
+  for_each_cut_wall_cell(fluid, cc, [&](const CellBlock& b, Index row, const ElementValues& ev, Index w0, Index w1) {
     NsElementState st;
     const int nn = int(b.conn.cols());
     st.v.resize(nn, d);
@@ -65,7 +72,7 @@ CutForce cut_solid_force(const Mesh& fluid, const CutCells& cc, const Eigen::Mat
       const Connectivity& conn = solid.cells[size_t(sb)].conn;
       for (Index a = 0; a < conn.cols(); ++a) out.nodal.row(conn(sr, a)) += wp.bary[a] * f.head(d).transpose();
     }
-  }
+  });
   return out;
 }
 

@@ -9,9 +9,11 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <map>
 #include <string>
 
+#include "fe/element_values.hpp"
 #include "fluid/fluid_problem.hpp"
 #include "fluid/nitsche.hpp"
 #include "mesh/mesh.hpp"
@@ -24,6 +26,11 @@ struct CutForce {
   std::map<std::string, Eigen::Vector3d> regions;  // per solid region (CutCells::region_names; "solid": none)
   Eigen::Vector3d unassigned = Eigen::Vector3d::Zero();  // of wall points without a solid cell (none in fsi-step)
 };
+
+// f(block, row, ElementValues on its wall points, first and end wall point) for every active cell of
+// `fluid` with wall points (also FluidSolver's loop over the wall).
+void for_each_cut_wall_cell(const Mesh& fluid, const CutCells& cc,
+                            const std::function<void(const CellBlock&, Index, const ElementValues&, Index, Index)>& f);
 
 // The Nitsche settings of the force: dt = 0 steady, else the time step of the last BDF step.
 NitscheSettings cut_force_settings(const FluidParameters& prm, const CouplingParameters& cp, double dt);

@@ -11,6 +11,7 @@
 #include "fe/dirichlet.hpp"
 #include "fe/geometry.hpp"
 #include "fluid/cut_boundary.hpp"
+#include "fluid/cut_force.hpp"
 #include "fluid/cut_quadrature.hpp"
 #include "fluid/diagnostics.hpp"
 #include "fluid/fluid_solver.hpp"
@@ -151,16 +152,7 @@ void FluidSolver::setup_cut() {
 
 void FluidSolver::for_each_wall_cell(
     const std::function<void(const CellBlock&, Index, const ElementValues&, Index, Index)>& f) const {
-  const CutCells& cc = cut_->cells;
-  for (Index cell = 0; cell < mesh_.num_cells(); ++cell) {
-    const Index w0 = cc.wall_offset[size_t(cell)], w1 = cc.wall_offset[size_t(cell) + 1];
-    if (w1 == w0 || cc.state[size_t(cell)] == CutState::Solid) continue;
-    const auto [blk, row] = mesh_.locate_cell(cell);
-    const CellBlock& b = mesh_.cells[size_t(blk)];
-    ElementValues ev(mesh_, b, cut_rule(mesh_, b, row, cc.wall, w0, w1));
-    ev.reinit(row);
-    f(b, row, ev, w0, w1);
-  }
+  for_each_cut_wall_cell(mesh_, cut_->cells, f);
 }
 
 NsElementState FluidSolver::cell_state(const CellBlock& b, Index row, const Vector& x) const {
