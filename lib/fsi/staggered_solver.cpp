@@ -199,8 +199,12 @@ bool StaggeredSolver::solve(const std::function<void(const CouplingIterate&)>& l
     }
     // Converged when the solid moved by <= tol and the fluid iterate, computed around the solid of
     // the previous iterate, had itself moved by <= tol: a further fluid solve would see the same solid.
+    // Cut mode: the solid moving by <= tol suffices. u_l = S(F(u_l-1)) = u_l-1 to tol is the fixed
+    // point, and the fluid iterate belongs to it; the cut of a solid moved by round-off is not the same
+    // cut (pieces at the round-off tolerance come and go), so the fluid step stays at that noise
+    // (5e-4 on rough3's CI step 2 with the solid at 1e-16) and would never reach tol.
     if (l > 1 && prm_.fluid && !prm_.rigid && it.step_solid <= prm_.tolerance &&
-        history_.back().step_fluid <= prm_.tolerance) {
+        (cut_mode() || history_.back().step_fluid <= prm_.tolerance)) {
       it.seconds = seconds_since(t0);
       history_.push_back(it);
       if (log) log(it);
