@@ -17,13 +17,15 @@ int main(int argc, char** argv) {
   Options opts("solve-fluid", "FLUID_MESH -o OUT.h5 [options]",
                "Incompressible Navier-Stokes (or Stokes) on a P1/Q1 mesh, equal order with SUPG/PSPG and grad-div\n"
                "stabilisation, hanging nodes eliminated; steady (Newton with line search) or BDF2 in time.\n"
-               "With --solid, the fluid velocity is tied to the solid's over the overlap (fictitious domain,\n"
-               "augmented Lagrangian of eq_coupling_weak on the fluid nodes with T_fsi 1 > t). Boundaries not\n"
-               "listed are do-nothing outflows. OUT holds the fluid mesh, the fields velocity, velocity_old,\n"
+               "With --solid, the flow is solved on the fluid part of the cut cells with Nitsche walls (--coupling\n"
+               "cut, the default on one rank with a quad/hex mesh and no --transfer), or the fluid velocity is\n"
+               "tied to the solid's over the overlap (the paper's fictitious domain, augmented Lagrangian of\n"
+               "eq_coupling_weak on the fluid nodes with T_fsi 1 > t; --coupling augmented, the default otherwise).\n"
+               "Boundaries not listed are do-nothing outflows. OUT holds the fluid mesh, the fields velocity, velocity_old,\n"
                "pressure (and lambda_fsi), /results/flow_rate/*, /results/force/*, residual histories.");
   opts.positionals("FLUID_MESH", "fluid mesh (.h5 or .msh): quadrilaterals/hexahedra or triangles/tetrahedra", 1, 1);
   opts.output(true);
-  declare_fluid_options(opts);
+  declare_fluid_options(opts, "", true);
   declare_flow_model_options(opts);
   declare_fluid_run_options(opts);
   opts.epilog("Results: /results/flow_rate/<boundary|plane> (outward positive, m^3/s in 3D, m^2/s in 2D),\n"
@@ -45,6 +47,7 @@ int main(int argc, char** argv) {
     if (fluid.dim != 2 && fluid.dim != 3) throw InputError(fluid_path + ": mesh must be 2D or 3D");
     FluidSetup setup = fluid_setup_from_options(opts, fluid, fluid_path);
     fluid_time_stepping_from_options(opts, fluid.dim, setup.prm);
+    if (const auto c = choose_coupling(opts, fluid, setup.prm, setup.coupling); !c.first.empty()) run.decide(c.first, c.second);
 
     // 2. The immersed solid (read first: the Reynolds estimate sees its volume and velocity).
     const ImmersedSolid solid = read_immersed_solid(run, fluid);

@@ -1,8 +1,12 @@
 #include "app/fluid_options.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 
+#include <Eigen/Core>
+
 #include "base/error.hpp"
+#include "base/parallel.hpp"
 #include "fe/quadrature.hpp"
 #include "fluid/block_ilu_gmres.hpp"
 #include "io/mesh_io.hpp"
@@ -18,7 +22,7 @@ std::vector<std::string> name_list(const Options& o, const std::string& option) 
   return out;
 }
 
-void declare_fluid_options(Options& o, const std::string& prefix) {
+void declare_fluid_options(Options& o, const std::string& prefix, bool automatic_coupling) {
   o.option("density", "RHO", "fluid density, kg/m^3", "1000");
   o.option("viscosity", "MU", "dynamic viscosity, Pa s", "1e-3");
   o.option("no-slip", "NAME[,NAME...]", "v = 0 on these boundaries (wins at shared nodes)", "", true);
@@ -30,9 +34,12 @@ void declare_fluid_options(Options& o, const std::string& prefix) {
   o.option("flux-plane", "NAME=POINT,NORMAL", "report the flow rate through a plane, e.g. mid=0.5,0,1,0", "", true);
   const FluidParameters fp;
   const CouplingParameters cp;
-  o.option("coupling", "KIND", "augmented (penalty + Uzawa multiplier), penalty, multiplier (exact), cut (the fluid "
-           "on the exact fluid part of cut cells, Nitsche walls, ghost penalty; solve-fluid)",
-           coupling_kind_name(cp.kind));
+  o.option("coupling", "KIND", std::string("augmented (penalty + Uzawa multiplier), penalty, multiplier (exact), cut (the "
+           "fluid on the exact fluid part of cut cells, Nitsche walls, ghost penalty; solve-fluid)") +
+           (automatic_coupling ? ", auto (with --solid: cut on one rank with a quadrilateral / hexahedral mesh and no "
+                                 "--transfer, --solid-output or volume-coupling option; augmented otherwise)"
+                               : ""),
+           automatic_coupling ? "auto" : coupling_kind_name(cp.kind));
   o.option("nitsche-penalty", "GAMMA", "--coupling cut: Nitsche penalty gamma_N mu / h on the wall",
            default_text(cp.nitsche_penalty));
   o.option("ghost-penalty", "GU[,GP]", "--coupling cut: ghost-penalty constants of the velocity and pressure "
@@ -120,8 +127,8 @@ FluidSetup fluid_setup_from_options(const Options& o, const Mesh& fluid, const s
   for (const auto& [n, v] : bc.parabolic_inflow) boundary_facets(fluid, n, source);
   for (const auto& [n, v] : bc.pressure) boundary_facets(fluid, n, source);
 
-  const std::string kind = o.get("coupling");
-  if (kind != "augmented" && kind != "penalty" && kind != "multiplier" && kind != "cut")
+  const std::string kind = o.get("coupling");  // auto: augmented until choose_coupling
+  if (kind != "augmented" && kind != "penalty" && kind != "multiplier" && kind != "cut" && kind != "auto")
     throw UsageError("option '--coupling': expected augmented, penalty, multiplier or cut, got '" + kind + "'");
   s.coupling.kind = kind == "augmented" ? CouplingKind::Augmented
                     : kind == "penalty" ? CouplingKind::Penalty
@@ -146,6 +153,52 @@ FluidSetup fluid_setup_from_options(const Options& o, const Mesh& fluid, const s
   s.coupling.threshold = o.get_double("coupling-threshold");
   s.coupling.check();
   return s;
+}
+
+namespace {
+
+// Why the cut coupling cannot take this run (empty: it can).
+std::string cut_excluded(const Options& o, const Mesh& fluid, const FluidParameters& prm) {
+  if (o.has("transfer")) return "--transfer gives the volume coupling's operator";
+  if (o.has("solid-output")) return "--solid-output asks for the nodal force B^T lambda of the volume coupling";
+  for (const char* k : {"relative-penalty", "coupling-threshold", "solid-stabilization", "solid-reaction-penalty"})
+    if (o.has(k)) return std::string("--") + k + " is an option of the volume coupling";
+  if (mpi_size() > 1) return "the run has " + std::to_string(mpi_size()) + " ranks (cut cells run on one)";
+  if (prm.linear_solver == "petsc" || prm.linear_solver == "fieldsplit")
+    return "--linear-solver " + prm.linear_solver + " is distributed (cut cells run on one rank)";
+  static const int kRef[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  for (const CellBlock& b : fluid.cells) {
+    if (b.type != CellType::Quadrilateral && b.type != CellType::Hexahedron)
+      return "the fluid mesh is not made of quadrilaterals / hexahedra";
+    // transfer/cut_cells needs affine cells: x_i = x_0 + J ref_i (its tolerance or looser)
+    const int nv = fluid.dim == 3 ? 8 : 4;
+    for (Index r = 0; r < b.size(); ++r) {
+      auto x = [&](int i) { return Eigen::Vector3d(fluid.points.row(b.conn(r, i)).transpose()); };
+      Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
+      J.col(0) = x(1) - x(0), J.col(1) = x(3) - x(0);
+      if (fluid.dim == 3) J.col(2) = x(4) - x(0);
+      double h = 0;
+      for (int i = 0; i < nv; ++i) h = std::max(h, (x(i) - x(0)).norm());
+      for (int i = 0; i < nv; ++i)
+        if ((x(0) + J * Eigen::Vector3d(kRef[i][0], kRef[i][1], kRef[i][2]) - x(i)).norm() > 1e-10 * h)
+          return "fluid cell " + std::to_string(r) + " is not a parallelogram / parallelepiped";
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+std::pair<std::string, std::string> choose_coupling(const Options& o, const Mesh& fluid, const FluidParameters& prm,
+                                                    CouplingParameters& coupling) {
+  if (o.get("coupling") != "auto" || !o.has("solid")) return {};
+  const std::string why = cut_excluded(o, fluid, prm);
+  coupling.kind = why.empty() ? CouplingKind::Cut : CouplingKind::Augmented;
+  if (why.empty())
+    return {"coupling", "cut (auto: --solid on one rank, quadrilateral / hexahedral cells, no --transfer; the walls "
+                        "on the exact intersections are the most accurate coupling measured, docs/fluid.md \"Which "
+                        "coupling\"; --coupling augmented for the paper's volume coupling)"};
+  return {"coupling", "augmented, the paper's volume coupling (auto: " + why + ")"};
 }
 
 }  // namespace fracfsi

@@ -389,7 +389,7 @@ void FluidSolver::newton_loop(NonlinearReport& rep) {
   SolverOptions so;
   so.tolerance = prm_.linear_tolerance;
   if (distributed_ && partition_.parts > 1) so.node_rank = partition_.node_part;
-  so.schur_mass = [this] { return schur_pressure_mass(mesh_, prm_.density, prm_.viscosity, dt_); };
+  so.schur_mass = [this] { return unknowns_block(schur_pressure_mass(mesh_, prm_.density, prm_.viscosity, dt_)); };
   // One linear solver for the whole run: UMFPACK keeps its symbolic analysis across the Newton
   // iterations, Uzawa rounds and time steps while the pattern does not change.
   if (!linear_solver_) {

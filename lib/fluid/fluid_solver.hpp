@@ -138,6 +138,9 @@ class FluidSolver {
     return k < 0 ? 0.0 : x[k];
   }
   void cell_dofs(const CellBlock& b, Index row, std::vector<Index>& dofs) const;
+  // A nodal matrix (one row per mesh node) restricted to the nodes with unknowns, in their numbering,
+  // and to the node pairs of the pattern (the fieldsplit's Schur mass; unchanged unless cut).
+  SparseMatrix unknowns_block(SparseMatrix nodal) const;
   // fe/sparsity's add_element_vector / add_element_matrix, skipping the -1 entries of dofs.
   static void add_vector(Vector& R, const std::vector<Index>& dofs, const Eigen::VectorXd& Fe);
   static void add_matrix(SparseMatrix& J, const std::vector<Index>& dofs, const Eigen::MatrixXd& Ke);

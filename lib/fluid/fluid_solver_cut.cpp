@@ -270,6 +270,27 @@ std::map<std::string, Eigen::Vector3d> FluidSolver::cut_region_forces() const {
   return F;
 }
 
+SparseMatrix FluidSolver::unknowns_block(SparseMatrix nodal) const {
+  if (!cut_) return nodal;
+  // Pairs of nodes that share only Solid cells are not in the pattern (nor in the Jacobian the
+  // fieldsplit's S_p is built on): left out.
+  const int C = components(), d = dim_;
+  auto in_pattern = [&](Index r, Index c) {
+    const int* begin = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[c * C + d];
+    const int* end = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[c * C + d + 1];
+    return std::binary_search(begin, end, int(r * C + d));
+  };
+  std::vector<Eigen::Triplet<double>> t;
+  for (int j = 0; j < nodal.outerSize(); ++j)
+    for (SparseMatrix::InnerIterator it(nodal, j); it; ++it) {
+      const Index r = node_index_[size_t(it.row())], c = node_index_[size_t(j)];
+      if (r >= 0 && c >= 0 && in_pattern(r, c)) t.emplace_back(int(r), int(c), it.value());
+    }
+  SparseMatrix M(cut_dofs_.num_unknown_nodes, cut_dofs_.num_unknown_nodes);
+  M.setFromTriplets(t.begin(), t.end());
+  return M;
+}
+
 double FluidSolver::boundary_flow_rate(const std::string& name) const {
   if (cut_) return cut_boundary_flow_rate(mesh_, cut_->cells, velocity(), name);
   return fracfsi::boundary_flow_rate(mesh_, velocity(), name, orientation_);

@@ -3,11 +3,13 @@ history round trip (--initial), the fictitious domain from an assemble-transfer 
 iterative solver, and exit codes with diagnoses."""
 import os
 import subprocess
+import sys
 import unittest
 
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 BIN = os.environ.get("FRACFSI_BIN", "build/bin")
 TMP = os.path.join(os.environ.get("FRACFSI_TMP", "/tmp"), "fluid_cli")
 os.makedirs(TMP, exist_ok=True)
@@ -91,6 +93,34 @@ class SolveFluidCli(unittest.TestCase):
             self.assertGreater(F[0], 0)  # the flow drags the plate downstream
         with h5py.File(path("fd_solid.h5")) as s:
             self.assertAlmostEqual(s["fields/fluid_force"][:, 0].sum(), F[0], delta=1e-9 * abs(F[0]))
+
+    def test_default_coupling_is_cut_where_it_runs(self):
+        # solve-fluid --solid without --coupling (docs/fluid.md "Which coupling"): cut cells on this
+        # one-rank quad mesh, the same run as --coupling cut, within the acceptance bound of the cubic
+        # law at 8 cells across the aperture; the paper's augmented coupling with --transfer or on a
+        # triangle mesh, each decision naming why.
+        from fracfsi_test import decisions  # noqa: E402 (tests/ on the path above)
+        tool("box-mesh", "--size", "2,0.5", "--cells", "24,6", "--simplex", "-o", path("plate_c.h5"), "--quiet")
+        tool("box-mesh", "--size", "2,1", "--cells", "32,16", "--simplex", "-o", path("channel_tri.h5"), "--quiet")
+        tool("assemble-transfer", path("plate_c.h5"), path("channel.h5"), "-o", path("T_c.h5"), "--quiet")
+        bc = ["--density", 1, "--viscosity", 1, "--no-slip", "bottom,top", "--pressure", "left=1",
+              "--pressure", "right=0", "--solid", path("plate_c.h5"), "--quiet"]
+        tool("solve-fluid", path("channel.h5"), *bc, "-o", path("auto.h5"))
+        tool("solve-fluid", path("channel.h5"), *bc, "-o", path("cut.h5"), "--coupling", "cut")
+        tool("solve-fluid", path("channel.h5"), *bc, "-o", path("auto_t.h5"), "--transfer", path("T_c.h5"))
+        tool("solve-fluid", path("channel_tri.h5"), *bc, "-o", path("auto_tri.h5"))
+        d = decisions(path("auto.h5"))
+        self.assertTrue(d["coupling"].startswith("cut (auto"), d["coupling"])
+        self.assertTrue(decisions(path("auto_t.h5"))["coupling"].startswith("augmented, the paper's volume coupling "
+                                                                            "(auto: --transfer"))
+        self.assertIn("quadrilaterals", decisions(path("auto_tri.h5"))["coupling"])
+        self.assertNotIn("coupling", decisions(path("cut.h5")))  # an explicit --coupling is no decision
+        q_exact = 0.5 ** 3 / (12 * 2.0)
+        with h5py.File(path("auto.h5")) as a, h5py.File(path("cut.h5")) as c:
+            q = float(np.ravel(a["results/flow_rate/right"][()])[0])
+            self.assertEqual(q, float(np.ravel(c["results/flow_rate/right"][()])[0]))
+            print(f"default coupling (cut): Q = {q:.6g}, {100 * (q - q_exact) / q_exact:+.3f} % against the cubic law")
+            self.assertLess(abs(q - q_exact) / q_exact, 0.025)
 
     def test_iterative_solver_in_3d(self):
         tool("box-mesh", "--size", "2,1,0.5", "--cells", "8,6,3", "-o", path("duct.h5"), "--quiet")
