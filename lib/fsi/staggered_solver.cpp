@@ -19,8 +19,9 @@ namespace fracfsi {
 namespace {
 
 // |a - b| / |a| (Frobenius), 0 when both vanish, 1 when only a does not.
-double relative_step(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  const double na = a.norm(), nd = (a - b).norm();
+// |a - b| / max(|a|, floor) (Frobenius norms); 1 when both are 0 and a != b.
+double relative_step(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double floor = 0) {
+  const double na = std::max(a.norm(), floor), nd = (a - b).norm();
   if (na == 0) return nd == 0 ? 0.0 : 1.0;
   return nd / na;
 }
@@ -182,7 +183,12 @@ bool StaggeredSolver::solve(const std::function<void(const CouplingIterate&)>& l
       // Aitken's dynamic omega (Irons & Tuck 1969; Kuettler & Wall 2008, Comput. Mech. 43) clipped to
       // (0, 1] so that u_l stays a convex combination of admissible (non-penetrating) displacements.
       const Eigen::MatrixXd r = state_.displacement - u_prev;
-      it.step_solid = relative_step(state_.displacement, u_prev);
+      // Cut mode: relative to at least h_min of the fluid at every node. A displacement driven by the
+      // fluid alone (an unloaded step: 1e-13 m on rough3) would otherwise have to reproduce to tol of
+      // itself, below the cut's own noise in the force (the cut moves by round-off: docs/fsi.md
+      // "Cut mode"); tol h_min is far below anything the cut resolves (it snaps at 1e-3 h_min).
+      const double floor = cut_mode() ? fluid_min_edge(state_.fluid) * std::sqrt(double(state_.displacement.rows())) : 0.0;
+      it.step_solid = relative_step(state_.displacement, u_prev, floor);
       if (l == 1) {
         omega = 1;
       } else if (prm_.relaxation == Relaxation::Fixed) {

@@ -10,7 +10,8 @@
 //        or under --flow reynolds the Reynolds equation on the fracture surfaces (fsi/reynolds_coupling);
 //     5. stop when the relative step length max(|u_l - u_l-1| / |u_l|, |v_l - v_l-1| / |v_l|) <= tol
 //        (or, before step 3, when the solid moved by <= tol after a fluid step <= tol: the fluid would
-//        be solved around the same solid again).
+//        be solved around the same solid again). Cut mode: the solid's step alone, measured against at
+//        least h_min of the fluid per node (docs/fsi.md "Cut mode": the cut is not continuous in u).
 // The solid is quasi-static (the paper's choice); the fluid is steady, or one BDF2 step of dt.
 // Rhythm of a deal.II tutorial: setup(), solve() (assemble inside each iteration), output().
 #pragma once
@@ -76,6 +77,10 @@ struct CutMassBalance {
 };
 
 // The shortest edge of a fluid mesh (cut_step.cpp).
+double fluid_min_edge(const Mesh& fluid);
+
+// Shortest edge from each cell's first node over the cells of `fluid` (cut_step.cpp: the snapping
+// distance and the cut mode's displacement scale).
 double fluid_min_edge(const Mesh& fluid);
 
 class StaggeredSolver {
