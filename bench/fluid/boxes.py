@@ -5,7 +5,8 @@ Stokes and Navier-Stokes, fracfsi's linear-solver kinds side by side with FEniCS
 
 usage: boxes.py BUILD RESULTS   (run.sh calls it for BENCH_FLUID_PARTS containing "boxes")
 Environment: BENCH_BOXES cell counts n ("22 46"), BENCH_REPS runs per case (median; 3),
-BENCH_BOXES_KINDS ("umfpack fieldsplit gmres-bilu0"), BENCH_BOXES_FLOWS ("stokes ns"),
+BENCH_BOXES_KINDS ("umfpack fieldsplit gmres-bilu0"; "fieldsplit-gamg" is fieldsplit with GAMG + SOR on
+the velocity block through PETSc options), BENCH_BOXES_FLOWS ("stokes ns"),
 BENCH_BOXES_PEER (FEniCSx's solvers, "mumps iterative"), BENCH_FLUID_MEM_GB address-space limit of
 each run (14), BENCH_FLUID_TIMEOUT seconds (900). A case that cannot run is reported with its reason:
 MUMPS above 6e4 nodes (7.1 GB at 5e4 nodes, fill ~ n^(4/3): > 14 GB), UMFPACK's own estimate (exit 1).
@@ -81,6 +82,10 @@ def fracfsi(n, flow, kind):
     cmd = [f"{BIN}/solve-fluid", mesh, "-o", out, "--density", str(RHO), "--viscosity", str(MU), "--pressure",
            f"left={DP:g}", "--pressure", "right=0", "--no-slip", "bottom,top,front,back", "--linear-solver", kind,
            "--quiet"] + (["--stokes"] if flow == "stokes" else ["--flow", "navier-stokes"])
+    if kind == "fieldsplit-gamg":  # docs/fluid.md "Linear solvers", Options
+        cmd[cmd.index(kind)] = "fieldsplit"
+        cmd += ["-fieldsplit_u_pc_type", "gamg", "-fieldsplit_u_mg_levels_ksp_type", "richardson",
+                "-fieldsplit_u_mg_levels_pc_type", "sor"]
     cpu, wall, _, _ = measured(cmd)
     with h5py.File(out) as f:
         its = f["results/linear_iterations"][()].astype(int)

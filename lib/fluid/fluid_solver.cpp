@@ -174,10 +174,8 @@ void FluidSolver::setup() {
   step_ = 0;
   build_constraints(0.0);
   constraints_.distribute(x_);
-  if (distributed_) {  // the constraints' fill is fixed by setup (only their values change later)
-    const auto masters = constraints_.node_masters(mesh_.num_points(), c);
-    pattern_ = sparsity_pattern(mesh_.num_points(), c, local_sets_, &masters);
-  }
+  if (distributed_)  // the constraints' fill is fixed by setup (only their values change later)
+    masters_ = constraints_.node_masters(mesh_.num_points(), c);
   std::string chosen;  // the kind --linear-solver auto resolves to (and a check of the kind)
   const bool coupled_or_simplex = (coupling_ && !coupling_->nodes.empty()) || is_simplex(mesh_.cell_block().type);
   make_fluid_linear_solver(prm_.linear_solver, dim_, long(mesh_.num_points()), {}, &chosen, coupled_or_simplex);
@@ -247,7 +245,9 @@ void FluidSolver::assemble(const Vector& x, bool matrix, bool picard, bool with_
                            Vector& R) const {
   const int c = components(), d = dim_;
   R.setZero(ndofs_);
-  if (matrix) *J = pattern_;
+  // distributed_: the pattern anew (FluidSolver keeps no matrix: the solver's copy is the only one
+  // between assemblies, factorize_partial_and_free); otherwise a copy of the kept pattern.
+  if (matrix) *J = distributed_ ? sparsity_pattern(mesh_.num_points(), c, local_sets_, &masters_) : pattern_;
   NsElementSettings s;
   s.rho = prm_.density;
   s.mu = prm_.viscosity;
@@ -411,6 +411,7 @@ void FluidSolver::newton_loop(NonlinearReport& rep) {
     const bool picard = prm_.stokes ? false : rep.iterations < prm_.picard_iterations;
     auto direction = [&](bool use_picard) {
       la_detail::Stopwatch sa;
+      if (distributed_) solver->free_preconditioner();  // not alive next to the new J
       assemble(x_, true, use_picard, true, &J, R);
       rep.seconds_assembly += sa.seconds();
       Vector b = -R;
@@ -419,7 +420,7 @@ void FluidSolver::newton_loop(NonlinearReport& rep) {
       la_detail::Stopwatch sl;
       Vector dx;
       try {
-        if (distributed_) solver->factorize_partial(J);
+        if (distributed_) solver->factorize_partial_and_free(J);
         else solver->factorize(J);
         dx = solver->solve(b);
       } catch (const SolverError& e) {

@@ -128,7 +128,8 @@ class FluidSolver {
   CouplingParameters coupling_prm_;
   int dim_ = 0;
   Index ndofs_ = 0;
-  SparseMatrix pattern_;           // distributed_: this rank's cells, constraints eliminated per element
+  SparseMatrix pattern_;           // one rank, not distributed_: the Jacobian's pattern
+  std::vector<std::vector<Index>> masters_;  // distributed_: node_masters of the constraints (pattern's fill)
   // Distributed assembly (--linear-solver petsc, docs/scale.md): each rank assembles the cells of
   // its METIS part, the matrix is summed by the solver, the residual over the ranks.
   bool distributed_ = false;

@@ -77,6 +77,18 @@ class LinearSolver {
   // whole right-hand side on every rank, and so is the solution. Kinds without it: only one rank.
   virtual bool supports_partial() const { return false; }
   virtual void factorize_partial(const SparseMatrix& local) { factorize(local); }
+  // factorize_partial that frees `local` (left empty) as soon as the solver holds its own copy of
+  // the values, before the preconditioner is set up: the caller's matrix and the solver's are then
+  // never both alive next to the preconditioner (issue 17's memory target; petsc_solver.cpp).
+  virtual void factorize_partial_and_free(SparseMatrix& local) {
+    factorize_partial(local);
+    SparseMatrix().swap(local);  // (assigning an empty matrix keeps Eigen's allocation)
+  }
+  // Frees what the next factorize rebuilds anyway (fieldsplit: the KSP with its AMG hierarchies and
+  // Krylov space), so that the caller assembles its next matrix without them; solve() then needs a
+  // factorize first. Kinds that keep their set-up across factorizations (UMFPACK's symbolic
+  // analysis): nothing.
+  virtual void free_preconditioner() {}
 };
 
 // Throws std::invalid_argument for an unknown kind.

@@ -50,9 +50,15 @@ class PetscSolver : public LinearSolver {
   void factorize(const SparseMatrix& A) override { setup(A, false); }
   // Distributed assembly: the sum of the ranks' partial matrices (part-boundary rows sent to their owner).
   void factorize_partial(const SparseMatrix& local) override { setup(local, true); }
+  void factorize_partial_and_free(SparseMatrix& local) override { setup(local, true, &local); }
+  void free_preconditioner() override {  // fieldsplit: setup() makes a new KSP and S_p anyway
+    if (!fieldsplit_ || !petsc_initialized()) return;
+    if (ksp_) KSPDestroy(&ksp_);
+    if (Sp_) MatDestroy(&Sp_);
+  }
 
   Vector solve(const Vector& b) override {
-    if (!M_) throw SolverError("petsc: solve() without factorize()");
+    if (!M_ || !ksp_) throw SolverError("petsc: solve() without factorize()");
     if (b.size() != n_) throw SolverError(info_.method + ": right-hand side of size " + std::to_string(b.size()) +
                                           " for a matrix of size " + std::to_string(n_));
     la_detail::Stopwatch sw;
@@ -273,9 +279,10 @@ class PetscSolver : public LinearSolver {
   // This rank's rows (PETSc numbering) as sorted CSR, preallocated exactly: its own entries of them
   // and, when `partial`, the entries the other ranks assembled for them (rows of nodes on the part
   // boundary), summed; without `partial` A is the whole matrix and the other rows are skipped.
-  void set_rows(const SparseMatrix& A, bool partial) {
+  void set_rows(const SparseMatrix& A, bool partial, SparseMatrix* release) {
     const int size = mpi_size();
     Eigen::SparseMatrix<double, Eigen::RowMajor, int> R = A;
+    if (release) SparseMatrix().swap(*release);  // A is gone: the row-major copy is the only one
     using RowIt = Eigen::SparseMatrix<double, Eigen::RowMajor, int>::InnerIterator;
     auto owner = [&](PetscInt g) {
       return int(std::upper_bound(first_.begin(), first_.end(), g / bs_) - first_.begin()) - 1;
@@ -322,7 +329,8 @@ class PetscSolver : public LinearSolver {
       ia[std::size_t(i) + 1] = PetscInt(ja.size());
       if (fieldsplit_ && (rstart_ + i) % bs_ == bs_ - 1) negate_pressure_row(i, ia, ja, va);
     }
-    R = {};  // before PETSc's copy of the rows: one matrix fewer at the peak
+    decltype(R)().swap(R);  // before PETSc's copy of the rows: one matrix fewer at the peak (R = {} keeps
+                            // Eigen's allocation)
     if (M_) MatDestroy(&M_);  // the vectors and the gather keep the layout
     create_matrix();
     check(MatSeqAIJSetPreallocationCSR(M_, ia.data(), ja.data(), va.data()), "MatSeqAIJSetPreallocationCSR");
@@ -330,7 +338,8 @@ class PetscSolver : public LinearSolver {
   }
   // The matrix from A (set_rows), the vectors for its layout, the KSP (its type chosen by the
   // first matrix) and the preconditioner.
-  void setup(const SparseMatrix& A, bool partial) {
+  // release: A itself, freed once the values are in PETSc's storage (factorize_partial_and_free).
+  void setup(const SparseMatrix& A, bool partial, SparseMatrix* release = nullptr) {
     la_detail::Stopwatch sw;
     la_detail::check_matrix(A, fieldsplit_ ? "fieldsplit" : "petsc");
     if (fieldsplit_ && (opt_.block_size < 2 || A.rows() % opt_.block_size != 0))
@@ -347,8 +356,9 @@ class PetscSolver : public LinearSolver {
       if (fieldsplit_) flip_.assign(std::size_t(nloc_), 1), pinned_.assign(std::size_t(nloc_ / bs_), 0);
       if (nest_) set_blocks_serial(A);
       else set_rows_serial(A);
+      if (release) SparseMatrix().swap(*release);  // before the preconditioner's set-up (the peak)
     } else {
-      set_rows(A, partial);
+      set_rows(A, partial, release);
     }
     if (!b_ && nest_) {  // plain vectors in the nest's numbering (MatMult_Nest takes their sub-vectors)
       check(VecCreate(PETSC_COMM_WORLD, &x_), "VecCreate");

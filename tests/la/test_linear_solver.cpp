@@ -148,3 +148,46 @@ TEST(LinearSolver, BadInput) {
   s->factorize(grid_operator(3, 0.0));
   EXPECT_THROW(s->solve(Vector::Ones(5)), SolverError);  // wrong size
 }
+
+// factorize_partial_and_free (issue 17, one copy of the matrix): the caller's matrix is freed,
+// storage and all, and the solves equal those of the kept matrix, also after free_preconditioner
+// and a second factorization of the same pattern with new values (PETSc overwrites its own storage).
+// Fieldsplit: a saddle-point system with block_size 2 (u_k, p_k interleaved):
+// [L + I, B; B^T, -C] with L the 1D Laplacian, B = 0.5 I, C = 0.1 I.
+TEST(LinearSolver, FactorizePartialAndFreeLeavesOneCopy) {
+  auto saddle = [](int n, double scale) {
+    std::vector<Eigen::Triplet<double>> t;
+    for (int k = 0; k < n; ++k) {
+      t.emplace_back(2 * k, 2 * k, scale * 3.0);
+      if (k > 0) t.emplace_back(2 * k, 2 * (k - 1), -scale);
+      if (k + 1 < n) t.emplace_back(2 * k, 2 * (k + 1), -scale);
+      t.emplace_back(2 * k, 2 * k + 1, 0.5);
+      t.emplace_back(2 * k + 1, 2 * k, 0.5);
+      t.emplace_back(2 * k + 1, 2 * k + 1, -0.1);
+    }
+    SparseMatrix A(2 * n, 2 * n);
+    A.setFromTriplets(t.begin(), t.end());
+    return A;
+  };
+  std::vector<std::pair<std::string, int>> kinds = {{"umfpack", 1}, {"gmres", 1}};
+  if (have_petsc_solver()) kinds.insert(kinds.end(), {{"petsc", 1}, {"fieldsplit", 2}});
+  for (const auto& [kind, bs] : kinds) {
+    SCOPED_TRACE(kind);
+    SolverOptions o;
+    o.block_size = bs;
+    o.tolerance = 1e-12;
+    auto s = make_solver(kind, o);
+    for (double scale : {1.0, 2.5}) {  // the second: the same pattern, new values
+      const SparseMatrix A = saddle(40, scale);
+      const Vector x_exact = Vector::LinSpaced(A.rows(), -1.0, 2.0).array().sin();
+      SparseMatrix local = A;
+      if (scale != 1.0) s->free_preconditioner();  // fieldsplit: the KSP goes, factorize rebuilds it
+      s->factorize_partial_and_free(local);
+      EXPECT_EQ(local.rows(), 0);
+      EXPECT_EQ(local.nonZeros(), 0);
+      EXPECT_EQ(local.data().allocatedSize(), 0);
+      const Vector x = s->solve(A * x_exact);
+      EXPECT_LT((x - x_exact).norm() / x_exact.norm(), 1e-8) << "scale " << scale;
+    }
+  }
+}
