@@ -247,7 +247,12 @@ void FluidSolver::assemble(const Vector& x, bool matrix, bool picard, bool with_
   R.setZero(ndofs_);
   // distributed_: the pattern anew (FluidSolver keeps no matrix: the solver's copy is the only one
   // between assemblies, factorize_partial_and_free); otherwise a copy of the kept pattern.
-  if (matrix) *J = distributed_ ? sparsity_pattern(mesh_.num_points(), c, local_sets_, &masters_) : pattern_;
+  if (matrix && distributed_) {
+    SparseMatrix p = sparsity_pattern(mesh_.num_points(), c, local_sets_, &masters_);
+    J->swap(p);  // (Eigen 3.4 has no move assignment: *J = ... would copy)
+  } else if (matrix) {
+    *J = pattern_;
+  }
   NsElementSettings s;
   s.rho = prm_.density;
   s.mu = prm_.viscosity;

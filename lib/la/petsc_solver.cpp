@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "base/error.hpp"
 #include "base/format.hpp"
@@ -55,6 +58,9 @@ class PetscSolver : public LinearSolver {
     if (!fieldsplit_ || !petsc_initialized()) return;
     if (ksp_) KSPDestroy(&ksp_);
     if (Sp_) MatDestroy(&Sp_);
+#ifdef __GLIBC__
+    malloc_trim(0);  // the hierarchies' many small blocks back to the system before the next matrix
+#endif
   }
 
   Vector solve(const Vector& b) override {
