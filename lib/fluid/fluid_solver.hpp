@@ -128,7 +128,7 @@ class FluidSolver {
   CouplingParameters coupling_prm_;
   int dim_ = 0;
   Index ndofs_ = 0;
-  SparseMatrix pattern_;           // one rank, not distributed_: the Jacobian's pattern
+  SparseMatrix pattern_;           // the serial kinds (not distributed_): the Jacobian's pattern, copied per assembly
   std::vector<std::vector<Index>> masters_;  // distributed_: node_masters of the constraints (pattern's fill)
   // Distributed assembly (--linear-solver petsc, docs/scale.md): each rank assembles the cells of
   // its METIS part, the matrix is summed by the solver, the residual over the ranks.
