@@ -154,7 +154,8 @@ class FluidSolver {
   int dim_ = 0;
   Index ndofs_ = 0;
   std::vector<Index> node_index_;  // mesh node -> its index in the numbering of the unknowns (-1: none)
-  SparseMatrix pattern_;           // distributed_: this rank's cells, constraints eliminated per element
+  SparseMatrix pattern_;           // the serial kinds (not distributed_): the Jacobian's pattern, copied per assembly
+  std::vector<std::vector<Index>> masters_;  // distributed_: node_masters of the constraints (pattern's fill)
   // Distributed assembly (--linear-solver petsc, docs/scale.md): each rank assembles the cells of
   // its METIS part, the matrix is summed by the solver, the residual over the ranks.
   bool distributed_ = false;
