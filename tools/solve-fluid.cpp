@@ -66,8 +66,11 @@ int main(int argc, char** argv) {
     solver.setup();
     for (const auto& [what, choice] : solver.decisions()) run.decide(what, choice);
 
-    // 5. Solve: steady, or the time steps (from --initial if given).
+    // 5. Solve: steady, or the time steps (from --initial if given); decisions taken on the way (a
+    //    linear-solver fallback) are recorded too.
+    const size_t decided = solver.decisions().size();
     const FluidRunLog log = run_fluid(run, solver);
+    for (size_t i = decided; i < solver.decisions().size(); ++i) run.decide(solver.decisions()[i].first, solver.decisions()[i].second);
 
     // 6. Diagnostics and output.
     const FluidSummary sum = fluid_summary(solver, setup.planes);

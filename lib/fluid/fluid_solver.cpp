@@ -394,6 +394,9 @@ void FluidSolver::newton_loop(NonlinearReport& rep) {
   so.tolerance = prm_.linear_tolerance;
   if (distributed_ && partition_.parts > 1) so.node_rank = partition_.node_part;
   so.schur_mass = [this] { return unknowns_block(schur_pressure_mass(mesh_, prm_.density, prm_.viscosity, dt_)); };
+  // auto: an iterative kind gives up after 1000 iterations (healthy systems take 17-80, docs/benchmarks.md)
+  // and the direct solver takes over (the fallback below).
+  if (prm_.linear_solver == "auto") so.max_iterations = 1000;
   // One linear solver for the whole run: UMFPACK keeps its symbolic analysis across the Newton
   // iterations, Uzawa rounds and time steps while the pattern does not change.
   if (!linear_solver_) {
@@ -431,9 +434,25 @@ void FluidSolver::newton_loop(NonlinearReport& rep) {
       la_detail::Stopwatch sl;
       Vector dx;
       try {
-        if (distributed_) solver->factorize_partial_and_free(J);
-        else solver->factorize(J);
-        dx = solver->solve(b);
+        try {
+          if (distributed_) solver->factorize_partial_and_free(J);
+          else solver->factorize(J);
+          dx = solver->solve(b);
+        } catch (const SolverError& e) {
+          // --linear-solver auto: an iterative kind that fails falls back to the direct solver, which
+          // checks its memory estimate before factorising (la/umfpack_solver.cpp) and says so if it
+          // does not fit. Measured: rough3's closed step on the cut cells (16 832 nodes with unknowns,
+          // slivers of 1e-11) left fieldsplit at 1e-5 after 10 000 iterations.
+          if (prm_.linear_solver != "auto" || distributed_ || linear_chosen_ == "umfpack" ||
+              std::string(e.what()).find("singular") != std::string::npos)
+            throw;
+          decide("linear solver fallback", linear_chosen_ + " failed (" + e.what() + "): umfpack from nonlinear "
+                                           "iteration " + std::to_string(rep.iterations + 1) + " on");
+          linear_solver_ = make_fluid_linear_solver("umfpack", dim_, long(nn), so, &linear_chosen_, true);
+          solver = linear_solver_.get();
+          solver->factorize(J);
+          dx = solver->solve(b);
+        }
       } catch (const SolverError& e) {
         throw SolverError(std::string("linear solve failed at nonlinear iteration ") + std::to_string(rep.iterations + 1) +
                           ": " + e.what() +

@@ -141,6 +141,9 @@ void StaggeredSolver::solve_fluid() {
   }
   fluid_log_ = FluidRunLog{};
   fluid_log_.add(rep, solver->time());
+  for (const auto& dec : solver->decisions())  // taken during the solve (a linear-solver fallback), once
+    if (dec.first == "linear solver fallback" && std::find(decisions.begin(), decisions.end(), dec) == decisions.end())
+      decisions.push_back(dec);
   fluid_summary_ = fracfsi::fluid_summary(*solver, fluid_.planes);
   if (cut_mode()) {  // the residual-based Nitsche force, distributed to the solid cells' nodes
     const CutForce cf = cut_solid_force(fluid_mesh_, *solver->cut_cells(), solver->velocity(), solver->pressure(),
