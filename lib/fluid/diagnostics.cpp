@@ -69,11 +69,14 @@ FluxPlane parse_flux_plane(const std::string& option, const std::string& value, 
   return p;
 }
 
-double plane_flow_rate(const Mesh& mesh, const Eigen::MatrixXd& v, const FluxPlane& plane) {
+double plane_flow_rate(const Mesh& mesh, const Eigen::MatrixXd& v, const FluxPlane& plane, const FluidPoint& in_fluid) {
   const Eigen::Vector3d& n = plane.normal;
   double q = 0;
+  Index offset = 0;  // global id of the block's first cell
   for (const CellBlock& b : mesh.cells) {
+    offset += b.size();
     if (cell_dim(b.type) != mesh.dim) continue;
+    const Index first = offset - b.size();
     const Points ref = reference_nodes(b.type);
     std::vector<std::vector<int>> simplices;
     if (b.type == CellType::Quadrilateral)
@@ -113,18 +116,21 @@ double plane_flow_rate(const Mesh& mesh, const Eigen::MatrixXd& v, const FluxPla
             for (int c : minus) cut_ref.push_back(cut(a, c));
         }
         auto phys = [&](const Eigen::Vector3d& xi) { return map_to_physical(b.type, X, xi); };
+        // v . n at a reference point, 0 where in_fluid says solid (the cut cells' rock part)
+        auto vn = [&](const Eigen::Vector3d& xi) {
+          return !in_fluid || in_fluid(first + r, phys(xi)) ? vn_at(mesh, b, r, v, xi, n) : 0.0;
+        };
         if (mesh.dim == 2) {
           if (cut_ref.size() != 2) continue;
           const double len = (phys(cut_ref[1]) - phys(cut_ref[0])).norm();
           const double g = 0.5 / std::sqrt(3.0);
-          for (double t : {0.5 - g, 0.5 + g})
-            q += 0.5 * len * vn_at(mesh, b, r, v, cut_ref[0] + t * (cut_ref[1] - cut_ref[0]), n);
+          for (double t : {0.5 - g, 0.5 + g}) q += 0.5 * len * vn(cut_ref[0] + t * (cut_ref[1] - cut_ref[0]));
         } else {
           for (size_t k = 1; k + 1 < cut_ref.size(); ++k) {  // fan triangles
             const Eigen::Vector3d &A = cut_ref[0], &B = cut_ref[k], &C = cut_ref[k + 1];
             const double area = 0.5 * (phys(B) - phys(A)).cross(phys(C) - phys(A)).norm();
             const double w[3][3] = {{2. / 3, 1. / 6, 1. / 6}, {1. / 6, 2. / 3, 1. / 6}, {1. / 6, 1. / 6, 2. / 3}};
-            for (const auto& l : w) q += area / 3.0 * vn_at(mesh, b, r, v, l[0] * A + l[1] * B + l[2] * C, n);
+            for (const auto& l : w) q += area / 3.0 * vn(l[0] * A + l[1] * B + l[2] * C);
           }
         }
       }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,13 @@ FluxPlane parse_flux_plane(const std::string& option, const std::string& value, 
 // them (marching simplices, a node on the plane counts on the + side so shared faces count once),
 // v is evaluated with the cell's own shape functions at Gauss points of the cut. Exact for affine
 // cells (boxes, simplices); second order on distorted Q1 cells.
-double plane_flow_rate(const Mesh& mesh, const Eigen::MatrixXd& v, const FluxPlane& plane);
+// in_fluid(cell, x): whether the point x of that cell is fluid (cut cells: not inside the solid;
+// empty: everywhere). With the cut cells the rule is exact only where the cut is resolved by the
+// rule's points: 2 Gauss points per segment (2D), 3 per triangle (3D), so a plane through a cut cell
+// is second order in the cell size there.
+using FluidPoint = std::function<bool(Index, const Eigen::Vector3d&)>;
+double plane_flow_rate(const Mesh& mesh, const Eigen::MatrixXd& v, const FluxPlane& plane,
+                       const FluidPoint& in_fluid = {});
 
 // ( int (div v)^2 )^1/2 and ( int |grad v|^2 )^1/2 (to judge the former).
 double divergence_l2(const Mesh& mesh, const Eigen::MatrixXd& v);

@@ -1,6 +1,7 @@
 #include "fluid/fluid_output.hpp"
 
 #include <cmath>
+#include <memory>
 
 #include "base/error.hpp"
 #include "base/format.hpp"
@@ -8,6 +9,7 @@
 #include "fluid/boundary_data.hpp"
 #include "io/mesh_io.hpp"
 #include "io/operator_io.hpp"
+#include "transfer/solid_interior.hpp"
 
 namespace fracfsi {
 
@@ -35,7 +37,17 @@ FluidSummary fluid_summary(const FluidSolver& s, const std::vector<FluxPlane>& p
   const std::vector<double> orient = facet_orientation(m);
   for (const auto& [name, ids] : m.boundaries)
     sum.flow_rates[name] = s.has_cut() ? s.boundary_flow_rate(name) : boundary_flow_rate(m, v, name, orient);
-  for (const FluxPlane& p : planes) sum.flow_rates[p.name] = plane_flow_rate(m, v, p);
+  FluidPoint in_fluid;  // cut cells: the planes see the fluid only (no extension values in the rock)
+  std::unique_ptr<SolidInterior> solid;
+  if (s.has_cut() && !planes.empty()) {
+    const CutCells& cc = *s.cut_cells();
+    if (s.cut_solid()) solid = std::make_unique<SolidInterior>(*s.cut_solid());
+    in_fluid = [&cc, &solid](Index cell, const Eigen::Vector3d& x) {
+      const CutState st = cc.state[size_t(cell)];
+      return st == CutState::Fluid || (st == CutState::Cut && (!solid || !solid->contains(x)));
+    };
+  }
+  for (const FluxPlane& p : planes) sum.flow_rates[p.name] = plane_flow_rate(m, v, p, in_fluid);
   sum.forces = s.solid_region_forces();
   sum.divergence_l2 = divergence_l2(m, v);
   sum.gradient_l2 = gradient_l2(m, v);

@@ -94,6 +94,7 @@ class FluidSolver {
   bool has_coupling() const { return bool(coupling_); }
   bool has_cut() const { return bool(cut_); }
   const CutCells* cut_cells() const { return cut_ ? &cut_->cells : nullptr; }
+  const Mesh* cut_solid() const { return cut_ ? cut_->solid : nullptr; }  // the solid that made the cut
   const CutDofs& cut_dofs() const { return cut_dofs_; }
   // int_F v over the fluid domain (the fluid parts of cut cells only; cut_quadrature.hpp).
   Eigen::Vector3d fluid_velocity_integral() const;

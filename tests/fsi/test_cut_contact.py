@@ -56,12 +56,13 @@ def solve(tmp, box, name):
     out = tmp(name + "_flow.h5")
     r = run("solve-fluid", box, "--solid", solid, "--coupling", "cut", "--stokes", "--viscosity", 1e-3,
             "--density", 1000, "--pressure", "left=1", "--pressure", "right=0", "--no-slip", "top,bottom",
-            "--linear-solver", "umfpack", "-o", out, quiet=False)
+            "--linear-solver", "umfpack", "--flux-plane", "mid=%g,0,1,0" % (0.5 * L), "-o", out, quiet=False)
     with h5py.File(out, "r") as f:
         q = float(f["results/flow_rate/right"][()][0])
+        q_mid = float(f["results/flow_rate/mid"][()][0])
         ok = bool(np.all(np.isfinite(f["fields/velocity"][:])))
     m = re.search(r"cut-off fluid: (\d+) fluid region", r.stdout + r.stderr)
-    return dict(area=area, q=q, regions=int(m.group(1)) if m else 0, finite=ok)
+    return dict(area=area, q=q, q_mid=q_mid, regions=int(m.group(1)) if m else 0, finite=ok)
 
 
 def main():
@@ -83,6 +84,12 @@ def main():
     check(q_open > 0, "the open channel carries flow (%.3e m^2/s)" % q_open)
     d = abs(res["notch"]["q"] - q_open) / q_open
     check(d < 1e-9, "the pinned pocket leaves the flow unchanged (relative difference %.2e)" % d)
+    # The flux plane x = L/2 crosses the pocket, the bridge and the open channel: it sees the fluid only
+    # (no extension values of the cut cells' rock part), and carries the outflow up to the
+    # discretisation's weak conservation.
+    for name in ("notch", "filled"):
+        e = res[name]["q_mid"] / res[name]["q"] - 1
+        check(abs(e) < 5e-3, "%s: the mid-plane flux is the outflow within 0.5 %% (%+.2e)" % (name, e))
     check(abs(res["sealed"]["q"]) < 1e-9 * q_open,
           "the sealed channel carries no flow (Q = %.2e, %.2e of the open one)" % (res["sealed"]["q"], res["sealed"]["q"] / q_open))
     finish()
