@@ -14,7 +14,7 @@ namespace fracfsi {
 class SolidInterior {
  public:
   explicit SolidInterior(const Mesh& solid);
-  // x strictly inside a cell, or within 1e-12 of its diameter of one (faces count as solid).
+  // x in a cell: every barycentric coordinate >= -1e-12 (faces count as solid).
   bool contains(const Eigen::Vector3d& x) const;
 
  private:
