@@ -81,11 +81,42 @@ REYNOLDS_BOUNDARY = {"1 upper branch": ("upper_left", -1.0), "2 lower branch": (
                      "3 main": ("main_right", 1.0)}
 
 
+def in_rock(f, pts, chunk=500):
+    """Which of the points (n x 3) lie inside the deformed solid of the state file f (barycentric
+    coordinates >= -1e-12 in a tetrahedron), or None for a state of the volume coupling. In the cut
+    mode (fsi-step --coupling cut, /results/cut) the fluid nodes of cut cells inside the rock carry
+    the ghost penalty's extension values, which are not flow (docs/fluid.md "Cut cells")."""
+    if "results/cut" not in f:
+        return None
+    x = f["mesh/points"][:].copy()
+    u = f["fields/displacement"][:]
+    x[:, :u.shape[1]] += u
+    tets = f["mesh/cells/tetrahedron/connectivity"][:]
+    v0 = x[tets[:, 0]]
+    inv = np.linalg.inv(np.stack([x[tets[:, i]] - v0 for i in (1, 2, 3)], axis=2))
+    lo, hi = x[tets].min(axis=1), x[tets].max(axis=1)
+    inside = np.zeros(len(pts), bool)
+    for a in range(0, len(tets), chunk):
+        b = slice(a, a + chunk)
+        box = np.all((pts[None, :, :] >= lo[b, None, :] - 1e-12) & (pts[None, :, :] <= hi[b, None, :] + 1e-12), axis=2)
+        t, n = np.nonzero(box)
+        if len(t) == 0:
+            continue
+        t += a
+        lam = np.einsum("kij,kj->ki", inv[t], pts[n] - v0[t])
+        ok = np.all(lam >= -1e-12, axis=1) & (lam.sum(axis=1) <= 1 + 1e-12)
+        inside[n[ok]] = True
+    return inside
+
+
 def navier_stokes_plane_flow(f, lz):
     """Navier-Stokes flow per plane: the inflow through the fluid's left face above (upper branch) and
     below (lower branch) z = LZ/2, the outflow through the right face (main). Each facet's flow is its
     area times the mean of its corners' v.n (exact for bilinear v on a planar quadrilateral)."""
-    x, v = f["fluid/mesh/points"][:], f["fluid/fields/velocity"][:]
+    x, v = f["fluid/mesh/points"][:], f["fluid/fields/velocity"][:].copy()
+    rock = in_rock(f, x)
+    if rock is not None:  # cut mode: no flow at nodes inside the rock (extension values)
+        v[rock] = 0
     flows = {}
     for side, sign in (("left", 1.0), ("right", -1.0)):  # sign: inflow positive along +x at left
         ids = f["fluid/mesh/boundaries/" + side][:]
@@ -164,6 +195,9 @@ def plane_maps(path, png, title):
         xf = f["fluid/mesh/points"][:]
         v = f["fluid/fields/velocity"][:]
         ind = f["fluid/fields/fsi_indicator"][:] if "fluid/fields/fsi_indicator" in f else np.zeros(len(xf))
+        rock = in_rock(f, xf)
+        if rock is not None:  # cut mode: the open fluid is outside the rock
+            ind = rock.astype(float)
         nodes = [boundary_nodes(f, "", b) for _, b, _ in PLANES]
         load = float(f["state"].attrs["load"])
     # every open fluid node belongs to the plane of the nearest non-mortar node (deformed positions)

@@ -39,7 +39,9 @@ sys.path.insert(0, os.path.join(SRC, "scripts"))
 def run_study():
     t0 = time.time()
     cmd = ["make", "-s", "-j2", "-f", os.path.join(SRC, "pipelines/rough3.mk"), "BIN=" + os.path.abspath(BIN),
-           "OUT=" + OUT, "CONV_GRIDS=" + GRIDS, "clean", "convergence"]
+           "OUT=" + OUT, "CONV_GRIDS=" + GRIDS, "convergence"]
+    # clean first, in its own make: under -j2 "clean convergence" race (a report reads while clean deletes)
+    subprocess.run(cmd[:-1] + ["clean"], cwd=SRC, capture_output=True, text=True)
     r = subprocess.run(cmd, cwd=SRC, capture_output=True, text=True)
     print(r.stdout[-4000:])
     if r.returncode != 0:

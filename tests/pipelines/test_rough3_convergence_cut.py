@@ -30,7 +30,9 @@ class Rough3ConvergenceCut(unittest.TestCase):
     def test_rough3_convergence_cut(self):
         t0 = time.time()
         cmd = ["make", "-s", "-j2", "-f", os.path.join(SRC, "pipelines/rough3.mk"), "BIN=" + os.path.abspath(BIN),
-               "OUT=" + OUT, "CONV_GRIDS=" + GRIDS, "CONV_COUPLINGS=cut", "clean", "convergence"]
+               "OUT=" + OUT, "CONV_GRIDS=" + GRIDS, "CONV_COUPLINGS=cut", "convergence"]
+        # clean first, in its own make: under -j2 "clean convergence" race (a report reads while clean deletes)
+        subprocess.run(cmd[:-1] + ["clean"], cwd=SRC, capture_output=True, text=True)
         r = subprocess.run(cmd, cwd=SRC, capture_output=True, text=True)
         if r.returncode != 0:
             raise AssertionError("pipeline failed (%d):\n%s" % (r.returncode, r.stderr[-4000:]))
