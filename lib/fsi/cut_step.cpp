@@ -7,6 +7,7 @@
 #include "fluid/cut_dofs.hpp"
 #include "fluid/cut_force.hpp"
 #include "fsi/staggered_solver.hpp"
+#include "transfer/refine_indicator.hpp"
 
 namespace fracfsi {
 
@@ -20,20 +21,11 @@ namespace fracfsi {
 // under displacements that small.
 constexpr double kSnap = 1e-3;
 
-double fluid_min_edge(const Mesh& fluid) {
-  double hmin = std::numeric_limits<double>::infinity();
-  for (const CellBlock& b : fluid.cells)
-    for (Index r = 0; r < b.size(); ++r)
-      for (Index a = 1; a < b.conn.cols(); ++a)
-        hmin = std::min(hmin, (fluid.points.row(b.conn(r, a)) - fluid.points.row(b.conn(r, 0))).norm());
-  return hmin;
-}
-
 Mesh StaggeredSolver::cut_solid(const Eigen::MatrixXd& u, const Mesh& fluid) const {
   Mesh m = state_.solid;
   const int d = m.dim;
   m.points.leftCols(d) += u;
-  const double hmin = fluid_min_edge(fluid);
+  const double hmin = shortest_cell_edge(fluid);
   if (!std::isfinite(hmin)) return m;
   const double tol = kSnap * hmin;
   for (int k = 0; k < d; ++k) {

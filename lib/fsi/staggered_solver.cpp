@@ -12,6 +12,7 @@
 #include "io/operator_io.hpp"
 #include "solid/mortar_pairs.hpp"
 #include "transfer/cut_cells.hpp"
+#include "transfer/refine_indicator.hpp"
 #include "transfer/transfer.hpp"
 
 namespace fracfsi {
@@ -190,7 +191,7 @@ bool StaggeredSolver::solve(const std::function<void(const CouplingIterate&)>& l
       // fluid alone (an unloaded step: 1e-13 m on rough3) would otherwise have to reproduce to tol of
       // itself, below the cut's own noise in the force (the cut moves by round-off: docs/fsi.md
       // "Cut mode"); tol h_min is far below anything the cut resolves (it snaps at 1e-3 h_min).
-      const double floor = cut_mode() ? fluid_min_edge(state_.fluid) * std::sqrt(double(state_.displacement.rows())) : 0.0;
+      const double floor = cut_mode() ? shortest_cell_edge(state_.fluid) * std::sqrt(double(state_.displacement.rows())) : 0.0;
       it.step_solid = relative_step(state_.displacement, u_prev, floor);
       if (l == 1) {
         omega = 1;

@@ -76,13 +76,6 @@ struct CutMassBalance {
   Index changed_cells = 0;   // fluid cells whose CutState changed over the step
 };
 
-// The shortest edge of a fluid mesh (cut_step.cpp).
-double fluid_min_edge(const Mesh& fluid);
-
-// Shortest edge from each cell's first node over the cells of `fluid` (cut_step.cpp: the snapping
-// distance and the cut mode's displacement scale).
-double fluid_min_edge(const Mesh& fluid);
-
 class StaggeredSolver {
  public:
   StaggeredSolver(const FsiState& initial, solid::SolidSetup solid, FluidSetup fluid, StaggeredParameters prm);
