@@ -2,13 +2,13 @@
 # three bodies with synthetic rough faces, the top and bottom displaced toward each other in STEPS
 # load steps, fluid driven by a pressure drop from left to right, one fsi-step per load step.
 #
-#   make -f pipelines/rough3.mk                      # CI size (about a minute on 2 cores)
+#   make -f pipelines/rough3.mk                      # CI size (cut cells; about a minute on 2 cores)
 #   make -f pipelines/rough3.mk SIZE=study -j2       # the CI cut at twice the resolution, 4 load steps
 #   make -f pipelines/rough3.mk SIZE=paper -j2       # the paper's sizes (not runnable on 2 cores: docs/fsi.md)
 #   make -f pipelines/rough3.mk OUT=/tmp/r STEPS=5 CLOSURE=4e-4 DP=1
 #   make -f pipelines/rough3.mk convergence -j2      # the fluid at 3 resolutions (CONV_GRIDS), Richardson
 #                                                    # and GCI per load step: convergence.json, .png
-#   make -f pipelines/rough3.mk convergence CONV_COUPLINGS="penalty cut"   # one curve per coupling
+#   make -f pipelines/rough3.mk convergence CONV_COUPLINGS="cut penalty"   # one curve per coupling
 #   make -f pipelines/rough3.mk MODEL=reynolds       # the closure curve by the Reynolds (local cubic law)
 #                                                    # network of the three fractures (docs/reynolds.md)
 #
@@ -91,13 +91,18 @@ POISSON      ?= 0.33
 DENSITY      ?= 1000
 VISCOSITY    ?= 1e-3
 PENALTY      ?= 1e-8
-COUPLING     ?= penalty
+# The cut cells (issue 19; docs/fsi.md "Cut mode"): the walls where the deformed rock cuts the cells, on
+# one rank. Measured at the CI size: Reynolds / Navier-Stokes 0.43-1.16 per plane while open against
+# the volume coupling's 2.9-9.6 (it closes channels below a cell), on 71 % of the fluid nodes.
+# COUPLING=penalty is the paper's volume coupling (eq_coupling_weak), the default under MPIRUN.
+COUPLING     ?= $(if $(strip $(MPIRUN)),penalty,cut)
 THRESHOLD    ?= 0.5
 SOLID_STABILIZATION ?= reaction
 REFINE_THRESHOLD ?= 0.99
-# INDICATOR=cut: refine by the exact cut (cells with wall and the fluid, never rock; docs/refinement.md).
-# The default keeps the coverage rule, so that both couplings of the convergence study share a mesh.
-INDICATOR    ?= coverage
+# INDICATOR=cut: refine by the exact cut (cells with wall and the fluid, never rock; docs/refinement.md),
+# the default with the cut cells; coverage: where the solid's coverage is below REFINE_THRESHOLD.
+# Every coupling of a convergence study refines by the same INDICATOR (the same meshes).
+INDICATOR    ?= $(if $(filter cut,$(COUPLING)),cut,coverage)
 REFINE_OPTS = $(if $(filter cut,$(INDICATOR)),--indicator cut,--refine-threshold $(REFINE_THRESHOLD))
 TOLERANCE    ?= 1e-9
 MAX_ITERATIONS ?= 20

@@ -157,7 +157,8 @@ def reynolds_record(state, path):
     # open from inlet to outlet: the flow is more than round-off of the flow through a square of the
     # largest transmissivity (closed, it is ~1e-15 of that: the imbalance's scale)
     rec["connected"] = bool(total > 1e-8 * scale)
-    ratio = lambda a, b: a / b if b != 0 else float("nan")  # noqa: E731
+    # None (JSON null) where Navier-Stokes carries exactly no flow: a plane inside the rock of the cut cells
+    ratio = lambda a, b: a / b if b != 0 else None  # noqa: E731
     rec.update({"flow_rate_m3_s": total, "navier_stokes_flow_rate_m3_s": ns_total,
                 "flow_ratio": ratio(total, ns_total),
                 "planes": {k: {"flow_rate_m3_s": rey[k], "navier_stokes_flow_rate_m3_s": ns[k],
@@ -318,8 +319,9 @@ def main(argv):
                  s["coupling_iterations"], s["time_s"]))
         if "reynolds" in s:
             r = s["reynolds"]
-            print("rough3: step %d Reynolds/Navier-Stokes flow: total %.4g, %s" % (s["step"], r["flow_ratio"], ", ".join(
-                "%s %.4g" % (k, v["flow_ratio"]) for k, v in r["planes"].items())))
+            fmt = lambda v: "closed" if v is None else "%.4g" % v  # noqa: E731
+            print("rough3: step %d Reynolds/Navier-Stokes flow: total %s, %s" % (s["step"], fmt(r["flow_ratio"]), ", ".join(
+                "%s %s" % (k, fmt(v["flow_ratio"])) for k, v in r["planes"].items())))
     print("rough3: wrote %s and %d figures in %s" % (a.output, len(figures), a.out_dir))
     return 0
 

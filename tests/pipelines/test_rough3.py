@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """The rough intersection scene at its CI size, end to end (pipelines/rough3.mk: synth-fracture,
-surf2solid, refine-by-indicator, fsi-step per load step, xdmf-series, rough3_report.py).
+surf2solid, refine-by-indicator, fsi-step per load step, xdmf-series, rough3_report.py), with the
+pipeline's default coupling, the cut cells (fsi-step --coupling cut, refinement by the cut).
 
 Asserts what the paper shows under increasing load: the mean aperture decreases, the contact area
 grows (non-decreasing, and in contact at the last step), the total flow rate decreases, nothing
@@ -51,22 +52,24 @@ def main():
     check(all(b < a for a, b in zip(q, q[1:])) and q[0] > 0, "total flow rate decreases with the load")
     check(pen <= 1e-10 * H_FRACTURE, "no penetration: max %.3g m <= 1e-10 h" % pen)
     # Reynolds on each state's geometry against Navier-Stokes (docs/reynolds.md, "against Navier-Stokes"):
-    # present and finite at every step; where the fracture is open from inlet to outlet the ratio, in
-    # total and per plane, lies in [0.04, 1.5]. Lower bound: each wall of a channel may sit up to one CI
-    # fluid cell h = 0.375 mm inside the rock (the fictitious domain frees the nodes below the indicator
-    # threshold), so Navier-Stokes sees up to a + 2h: (a / (a + 2h))^3 = 0.042 at the smallest open mean
-    # aperture of the CI states, a = 0.40 mm (step 1). Upper: the local cubic law's overestimate in the
-    # literature (up to about 50 %, Nicholl et al. 1999).
+    # present at every step, finite wherever Navier-Stokes carries flow through the plane (null: the
+    # plane lies in the rock of the cut cells, closed). Where the fracture is open from inlet to outlet
+    # the ratio, in total and per plane, lies in [1/3, 3] (issue 19: no artificial closure; the cut
+    # cells, the pipeline's default, measured 0.43-1.16 at the CI size). The paper's volume coupling
+    # (COUPLING=penalty) sees a channel of about a + 2h and closes it below a cell (2.9-9.6 at the same
+    # size: docs/fsi.md), test_rough3_convergence.py runs it.
     connected = 0
     for x in steps:
         r = x["reynolds"]
         ratios = [r["flow_ratio"]] + [p["flow_ratio"] for p in r["planes"].values()]
         print("step %d: Reynolds/Navier-Stokes flow %s (connected %s)" % (x["step"], ratios, r["connected"]))
-        check(len(r["planes"]) == 3 and all(math.isfinite(v) for v in ratios), "step %d: Reynolds ratios finite" % x["step"])
+        check(len(r["planes"]) == 3 and all(v is None or math.isfinite(v) for v in ratios),
+              "step %d: Reynolds ratios finite where defined" % x["step"])
         check(r["flow_imbalance"] < 1e-12, "step %d: Reynolds flow conserved" % x["step"])
         if r["connected"]:
             connected += 1
-            check(all(0.04 <= v <= 1.5 for v in ratios), "step %d: Reynolds/NS in [0.04, 1.5]: %s" % (x["step"], ratios))
+            check(all(v is not None and 1 / 3 <= v <= 3 for v in ratios),
+                  "step %d: Reynolds/NS in [1/3, 3]: %s" % (x["step"], ratios))
             check(abs(r["planes"]["3 main"]["flow_rate_m3_s"] / r["flow_rate_m3_s"] - 1) < 1e-10,
                   "step %d: Reynolds inflow of the branches = outflow of the main fracture" % x["step"])
     check(steps[0]["reynolds"]["connected"] and connected >= 2, "open at least at two steps (%d)" % connected)

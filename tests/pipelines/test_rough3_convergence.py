@@ -2,9 +2,10 @@
 """The rough intersection scene's convergence study at the CI size (pipelines/rough3.mk `convergence`,
 scripts/rough3_convergence.py, scripts/richardson.py), from a clean output directory.
 
-The CI run takes three coarser fluid grids than `make convergence`'s SIZE=ci default (CONV_GRIDS below:
-h = 1.5, 0.75, 0.375 mm at the fractures, refinement ratio 2; the finest is the CI pipeline's fluid)
-so that it fits the suite's budget; the load series is the CI's (0, 0.2, 0.4 mm per side).
+The paper's volume coupling (COUPLING=penalty; the pipeline's default, the cut cells, is
+test_rough3_convergence_cut.py's). The CI run takes three coarser fluid grids than `make
+convergence`'s SIZE=ci default (CONV_GRIDS below: h = 1.5, 0.75, 0.375 mm at the fractures,
+refinement ratio 2; the finest is the CI pipeline's fluid) so that it fits the suite's budget; the load series is the CI's (0, 0.2, 0.4 mm per side).
 
 Asserts: the JSON's structure (every step, grid and plane; flow, hydraulic and mechanical aperture,
 contact fraction, observed order, Richardson value, GCI band); the flow of every grid and of Reynolds
@@ -39,7 +40,7 @@ sys.path.insert(0, os.path.join(SRC, "scripts"))
 def run_study():
     t0 = time.time()
     cmd = ["make", "-s", "-j2", "-f", os.path.join(SRC, "pipelines/rough3.mk"), "BIN=" + os.path.abspath(BIN),
-           "OUT=" + OUT, "CONV_GRIDS=" + GRIDS, "convergence"]
+           "OUT=" + OUT, "CONV_GRIDS=" + GRIDS, "COUPLING=penalty", "convergence"]
     # clean first, in its own make: under -j2 "clean convergence" race (a report reads while clean deletes)
     subprocess.run(cmd[:-1] + ["clean"], cwd=SRC, capture_output=True, text=True)
     r = subprocess.run(cmd, cwd=SRC, capture_output=True, text=True)
