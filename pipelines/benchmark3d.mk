@@ -26,10 +26,14 @@ ANGLES      = $(ANGLE_UP),$(ANGLE_LOW)
 
 # Fluid box: coarse cells of 0.2 mm (the main channel's walls z = 2.35, 2.65 mm on grid lines of
 # every level >= 2); LEVELS 2 gives h = 50 um (the paper's 3D h_f), 6 cells across the aperture.
+# SIZE=paper: coarse cells of 0.1 mm and 1 level, the same h_f = 50 um where the flow is, coverage
+# threshold 0.9: 543 999 fluid nodes against the paper's 534 455 (+1.8 %); 0.2 mm / 2 levels gave
+# 388 759, the rock far from the channels being coarser (docs/scale.md).
 ifeq ($(SIZE),paper)
 WIDTH        ?= 0.005
-COARSE_CELLS ?= 50,25,25
-LEVELS       ?= 2
+COARSE_CELLS ?= 100,50,50
+LEVELS       ?= 1
+REFINE_THRESHOLD ?= 0.9
 H_FLUID      ?= 5e-5
 LINEAR_SOLVER ?= gmres-bilu0
 else ifeq ($(SIZE),study)
