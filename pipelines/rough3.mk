@@ -4,7 +4,7 @@
 #
 #   make -f pipelines/rough3.mk                      # CI size (about a minute on 2 cores)
 #   make -f pipelines/rough3.mk SIZE=study -j2       # the CI cut at twice the resolution, 4 load steps
-#   make -f pipelines/rough3.mk SIZE=paper -j2       # the paper's sizes (not runnable on 2 cores: docs/fsi.md)
+#   make -f pipelines/rough3.mk SIZE=paper           # the paper's sizes at 30 Pa, cut cells (memory: docs/fsi.md)
 #   make -f pipelines/rough3.mk OUT=/tmp/r STEPS=5 CLOSURE=4e-4 DP=1
 #   make -f pipelines/rough3.mk convergence -j2      # the fluid at 3 resolutions (CONV_GRIDS), Richardson
 #                                                    # and GCI per load step: convergence.json, .png
@@ -41,7 +41,7 @@ PYTHON ?= /usr/bin/python3
 
 ifeq ($(SIZE),paper)
   # The paper: 100 mm x 100 mm surfaces, D = 2.5, isotropic, sigma 1 mm, LT = LM = 10 mm; domain 96 x 44 x 44 mm^3;
-  # 1 MPa from left to right; top and bottom displaced toward each other by 0 ... 0.6 mm.
+  # top and bottom displaced toward each other by 0 ... 0.6 mm (docs/fsi.md, "Paper size").
   SURFACE      ?= 0.1,0.1
   GRID         ?= 256,256
   SIGMA        ?= 1e-3
@@ -49,13 +49,22 @@ ifeq ($(SIZE),paper)
   MISMATCH     ?= 0.01
   APERTURE     ?= 1e-3
   BOX          ?= 0.096,0.044,0.044
-  H_FRACTURE   ?= 1e-3
+  # the solid: 127 910 nodes (582 194 tets) against the paper's 126 614 (H_FRACTURE 1e-3: 27 035 nodes)
+  H_FRACTURE   ?= 4.5e-4
   H_FAR        ?= 4e-3
+  # the fluid: 2 mm coarse cells, 3 levels: h = 0.25 mm = a/4 at the fractures (the floor: h <= a/4 of the
+  # mean initial aperture a = APERTURE; do not lower it); refined only where the cut finds fluid or wall
+  # (INDICATOR=cut, docs/refinement.md), solved on the cut cells (COUPLING=cut): no unknowns in the rock
   FLUID_CELLS  ?= 48,22,22
-  LEVELS       ?= 2
+  LEVELS       ?= 3
+  INDICATOR    ?= cut
+  COUPLING     ?= cut
   STEPS        ?= 6
   CLOSURE      ?= 6e-4
-  DP           ?= 1e6
+  # The paper's 1 MPa is Re ~ 2.6e6 by the cubic law (fsi-step refuses it, exit 2: docs/fsi.md); 30 Pa is
+  # Re = 78 by fsi-step's estimate (w = 1.44 mm, the three fractures' open volume / (L depth)), laminar
+  # (issue 21: Re <= 100); Navier-Stokes by --flow auto.
+  DP           ?= 30
   FLOW         ?=
 else
   ifeq ($(SIZE),study)
