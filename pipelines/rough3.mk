@@ -4,7 +4,7 @@
 #
 #   make -f pipelines/rough3.mk                      # CI size (about a minute on 2 cores)
 #   make -f pipelines/rough3.mk SIZE=study -j2       # the CI cut at twice the resolution, 4 load steps
-#   make -f pipelines/rough3.mk SIZE=paper           # the paper's sizes at 30 Pa, cut cells (memory: docs/fsi.md)
+#   make -f pipelines/rough3.mk SIZE=paper           # the paper's sizes at 30 Pa, cut cells (> 24 GiB: docs/fsi.md)
 #   make -f pipelines/rough3.mk OUT=/tmp/r STEPS=5 CLOSURE=4e-4 DP=1
 #   make -f pipelines/rough3.mk convergence -j2      # the fluid at 3 resolutions (CONV_GRIDS), Richardson
 #                                                    # and GCI per load step: convergence.json, .png
