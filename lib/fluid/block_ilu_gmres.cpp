@@ -53,11 +53,13 @@ class DirectOrIterative : public LinearSolver {
 std::string auto_iterative_kind() { return have_petsc_solver() ? "fieldsplit" : "gmres-bilu0"; }
 
 std::unique_ptr<LinearSolver> make_fluid_linear_solver(const std::string& kind, int dim, long num_nodes,
-                                                      const SolverOptions& opt, std::string* chosen, bool coupled) {
+                                                      const SolverOptions& opt, std::string* chosen, bool coupled,
+                                                      bool cut) {
   std::string k = kind;
   if (k == "auto") {  // the measured table of docs/fluid.md, "Linear solvers"
-    const std::string iterative = coupled ? "gmres-bilu0" : auto_iterative_kind();
-    const long limit = coupled ? kAutoCoupledIterativeNodeLimit : kAutoIterativeNodeLimit;
+    const bool lu_first = coupled || cut;
+    const std::string iterative = lu_first ? "gmres-bilu0" : auto_iterative_kind();
+    const long limit = lu_first ? kAutoCoupledIterativeNodeLimit : kAutoIterativeNodeLimit;
     k = (dim == 2 || num_nodes <= limit) ? "umfpack" : iterative;
     if (k == "umfpack") {
       if (chosen) *chosen = k;

@@ -25,12 +25,15 @@ std::unique_ptr<LinearSolver> make_block_ilu_gmres(const SolverOptions& opt, int
 // 11 min with fieldsplit) or simplex cells (fewer couplings per row, so the LU is cheap and the
 // AMG V-cycle is not: 96 iterations on the 28 653-node body-fitted benchmark3d channels) — the
 // previous table: umfpack up to kAutoCoupledIterativeNodeLimit nodes,
-// gmres-bilu0 above. Otherwise "gmres-bilu0", "fieldsplit" (velocity-pressure blocks of d + 1
-// interleaved unknowns; opt.schur_mass) or any la/ kind (an explicit "umfpack" that does not fit
+// gmres-bilu0 above. With `cut` (the cut-cell coupling: active unknowns only, Nitsche walls, ghost
+// penalty) the same: on the 17 830-node benchmark3d CI cut system UMFPACK takes 72 s, gmres-bilu0 62 s
+// (92 iterations) and fieldsplit 197 s (156-158 iterations: the thin channels' Schur complement is
+// far from M_p, and one BoomerAMG V-cycle on the cut velocity block degrades with h). Otherwise
+// "gmres-bilu0", "fieldsplit" (velocity-pressure blocks of d + 1 interleaved unknowns; opt.schur_mass) or any la/ kind (an explicit "umfpack" that does not fit
 // throws FactorMemoryError: exit 1).
 std::unique_ptr<LinearSolver> make_fluid_linear_solver(const std::string& kind, int dim, long num_nodes,
                                                       const SolverOptions& opt, std::string* chosen = nullptr,
-                                                      bool coupled = false);
+                                                      bool coupled = false, bool cut = false);
 constexpr long kAutoIterativeNodeLimit = 8000;
 constexpr long kAutoCoupledIterativeNodeLimit = 100000;
 // "fieldsplit" in a PETSc build, else "gmres-bilu0".

@@ -61,7 +61,8 @@ void FluidSolver::setup() {
   for (Index p = 0; p < mesh_.num_points(); ++p) node_index_[size_t(p)] = p;
   AssemblyOptions ao;
   ao.components = c;
-  distributed_ = prm_.linear_solver == "petsc" || prm_.linear_solver == "fieldsplit";
+  // cut: one rank, the serial assembly over the active unknowns (fieldsplit then runs serially)
+  distributed_ = prm_.linear_solver == "petsc" || (prm_.linear_solver == "fieldsplit" && (!cut_ || mpi_size() > 1));
   if (distributed_) {
     partition_ = partition_mesh(mesh_, mpi_size());
     local_sets_ = part_cell_sets(mesh_, partition_.cell_part, mpi_rank());
@@ -181,7 +182,7 @@ void FluidSolver::setup() {
     masters_ = constraints_.node_masters(mesh_.num_points(), c);
   std::string chosen;  // the kind --linear-solver auto resolves to (and a check of the kind)
   const bool coupled_or_simplex = (coupling_ && !coupling_->nodes.empty()) || is_simplex(mesh_.cell_block().type);
-  make_fluid_linear_solver(prm_.linear_solver, dim_, long(ndofs_ / c), {}, &chosen, coupled_or_simplex);
+  make_fluid_linear_solver(prm_.linear_solver, dim_, long(ndofs_ / c), {}, &chosen, coupled_or_simplex, bool(cut_));
   decide("linear solver", chosen + (prm_.linear_solver == "auto" ? " (auto: " + std::to_string(ndofs_ / c) +
                                                                        " nodes, " + std::to_string(dim_) + "D)"
                                                                  : ""));
@@ -393,7 +394,9 @@ void FluidSolver::newton_loop(NonlinearReport& rep) {
   SolverOptions so;
   so.tolerance = prm_.linear_tolerance;
   if (distributed_ && partition_.parts > 1) so.node_rank = partition_.node_part;
-  so.schur_mass = [this] { return unknowns_block(schur_pressure_mass(mesh_, prm_.density, prm_.viscosity, dt_)); };
+  so.schur_mass = [this] {  // cut: M_p over the fluid domain (fluid/schur_preconditioner.hpp)
+    return unknowns_block(schur_pressure_mass(mesh_, prm_.density, prm_.viscosity, dt_, cut_ ? &cut_->cells : nullptr));
+  };
   // auto: an iterative kind gives up after 1000 iterations (healthy systems take 17-80, docs/benchmarks.md)
   // and the direct solver takes over (the fallback below).
   if (prm_.linear_solver == "auto") so.max_iterations = 1000;
@@ -401,7 +404,8 @@ void FluidSolver::newton_loop(NonlinearReport& rep) {
   // iterations, Uzawa rounds and time steps while the pattern does not change.
   if (!linear_solver_) {
     const bool coupled_or_simplex = (coupling_ && !coupling_->nodes.empty()) || is_simplex(mesh_.cell_block().type);
-    linear_solver_ = make_fluid_linear_solver(prm_.linear_solver, dim_, long(nn), so, &linear_chosen_, coupled_or_simplex);
+    linear_solver_ = make_fluid_linear_solver(prm_.linear_solver, dim_, long(nn), so, &linear_chosen_, coupled_or_simplex,
+                                              bool(cut_));
   }
   LinearSolver* solver = linear_solver_.get();
   const std::string& chosen = linear_chosen_;

@@ -66,7 +66,7 @@ NitscheSettings nitsche_settings(const FluidParameters& prm, const CouplingParam
 void FluidSolver::setup_cut() {
   if (coupling_prm_.kind != CouplingKind::Cut)
     throw InputError("cut cells given but --coupling is " + std::string(coupling_kind_name(coupling_prm_.kind)));
-  if (distributed_) throw InputError("--coupling cut runs on one rank (not with --linear-solver petsc)");
+  if (distributed_) throw InputError("--coupling cut runs on one rank (not with --linear-solver petsc, nor fieldsplit under mpirun)");
   coupling_prm_.check();
   CutCells& cc = cut_->cells;
   const Index nc = mesh_.num_cells();

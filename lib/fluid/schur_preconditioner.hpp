@@ -9,11 +9,14 @@
 
 #include "la/types.hpp"
 #include "mesh/mesh.hpp"
+#include "transfer/cut_cells.hpp"
 
 namespace fracfsi {
 
 // Scalar nodal matrix (one row per mesh point): int N_i N_j / (mu + rho tau_C) over the volume
-// cells, tau_C of the Stokes limit (u = 0) and of the time step dt (<= 0: steady).
-SparseMatrix schur_pressure_mass(const Mesh& mesh, double density, double viscosity, double dt = 0);
+// cells, tau_C of the Stokes limit (u = 0) and of the time step dt (<= 0: steady). With `cut`: over
+// the fluid domain only (Cut cells by their fluid-part points, Solid cells not at all).
+SparseMatrix schur_pressure_mass(const Mesh& mesh, double density, double viscosity, double dt = 0,
+                                 const CutCells* cut = nullptr);
 
 }  // namespace fracfsi
