@@ -10,6 +10,9 @@ the velocity block through PETSc options), BENCH_BOXES_FLOWS ("stokes ns"),
 BENCH_BOXES_PEER (FEniCSx's solvers, "mumps iterative"), BENCH_FLUID_MEM_GB address-space limit of
 each run (14), BENCH_FLUID_TIMEOUT seconds (900). A case that cannot run is reported with its reason:
 MUMPS above 6e4 nodes (7.1 GB at 5e4 nodes, fill ~ n^(4/3): > 14 GB), UMFPACK's own estimate (exit 1).
+Cut-cell series (docs/fluid.md "Linear solvers"): BENCH_CUT cell counts n ("12 18 24"; empty: none) of
+the 4 x 1 x 1 mm box of 4n x n x n hexahedra cut by a 0.3 mm tetrahedral slab tilted by 4 degrees (two
+0.35 mm channels), --coupling cut, Stokes, kinds BENCH_CUT_KINDS ("umfpack gmres-bilu0 fieldsplit").
 Writes RESULTS/fluid_boxes.csv and RESULTS/fluid_boxes.md.
 """
 import json
@@ -95,6 +98,43 @@ def fracfsi(n, flow, kind):
                     method=str(f["results/linear_iterations"].attrs.get("method", kind)))
 
 
+CUT = [int(n) for n in os.environ.get("BENCH_CUT", "12 18 24").split()]
+CUT_KINDS = os.environ.get("BENCH_CUT_KINDS", "umfpack gmres-bilu0 fieldsplit").split()
+
+
+def tilted_slab():
+    """The slab (0.3 mm thick about z = 0.5 mm, through the box in y, overhanging x) tilted by 4 degrees"""
+    path = os.path.join(TMP, "slab.h5")
+    if os.path.exists(path):
+        return path
+    run([f"{BIN}/box-mesh", "--size", "4.4e-3,1.6e-3,0.3e-3", "--origin", "-0.2e-3,-0.3e-3,0.35e-3", "--cells",
+         "22,8,2", "--simplex", "-o", path, "--quiet"])
+    with h5py.File(path, "r+") as f:
+        P = f["mesh/points"][()]
+        a, xc, zc = np.deg2rad(4.0), 2e-3, 0.5e-3
+        x, z = P[:, 0] - xc, P[:, 2] - zc
+        P[:, 0], P[:, 2] = xc + np.cos(a) * x - np.sin(a) * z, zc + np.sin(a) * x + np.cos(a) * z
+        f["mesh/points"][...] = P
+    return path
+
+
+def fracfsi_cut(n, kind):
+    mesh = os.path.join(TMP, f"slot{n}.h5")
+    if not os.path.exists(mesh):
+        run([f"{BIN}/box-mesh", "--size", "4e-3,1e-3,1e-3", "--cells", f"{4 * n},{n},{n}", "-o", mesh, "--quiet"])
+    out = os.path.join(TMP, f"slot{n}_{kind}.h5")
+    cmd = [f"{BIN}/solve-fluid", mesh, "--solid", tilted_slab(), "--coupling", "cut", "-o", out, "--density", str(RHO),
+           "--viscosity", str(MU), "--pressure", f"left={DP:g}", "--pressure", "right=0", "--no-slip",
+           "bottom,top,front,back", "--linear-solver", kind, "--flow", "stokes", "--quiet"]
+    cpu, wall, _, _ = measured(cmd)
+    with h5py.File(out) as f:
+        its = f["results/linear_iterations"][()].astype(int)
+        return dict(nodes=f["mesh/points"].shape[0], cpu=cpu, wall=wall, peak=float(f.attrs["peak_rss_bytes"]),
+                    newton=int(np.sum(f["results/nonlinear_iterations"][()])), its=int(its.max()) if its.size else 0,
+                    q=float(np.ravel(f["results/flow_rate/right"][()])[0]),
+                    method=str(f["results/linear_iterations"].attrs.get("method", kind)))
+
+
 def fenicsx(n, flow, solver):
     if solver == "mumps" and (n + 1) ** 3 > 60000:
         raise RuntimeError("not run: MUMPS needs > 14 GB here (7.1 GB at 5e4 nodes, fill ~ n^(4/3))")
@@ -125,6 +165,17 @@ for n in SIZES:
                 r = dict(tool=tool, kind=kind, n=n, flow=flow, error=str(e).splitlines()[0][:160], nodes=(n + 1) ** 3)
             rows.append(r)
             print(json.dumps(r), flush=True)
+
+for n in CUT:
+    for kind in CUT_KINDS:
+        try:
+            r = fracfsi_cut(n, kind)
+            r.update(tool="fracfsi", kind=kind, n=n, flow="stokes, cut slot", error="")
+        except Exception as e:  # noqa: BLE001
+            r = dict(tool="fracfsi", kind=kind, n=n, flow="stokes, cut slot", error=str(e).splitlines()[0][:160],
+                     nodes=(4 * n + 1) * (n + 1) ** 2)
+        rows.append(r)
+        print(json.dumps(r), flush=True)
 
 with open(os.path.join(RESULTS, "fluid_boxes.csv"), "w") as f:
     f.write("cells,nodes,flow,tool,kind,newton,linear_iterations_max,wall_s,cpu_s,peak_mib,kb_per_node,flow_rate,note\n")
