@@ -27,6 +27,8 @@ void declare_fsi_step_options(Options& o) {
   o.flag("dry", "no fluid solve (contact only, no fluid force)");
   o.flag("fluid-follows-solid", "map the fluid box, axis by axis, onto the deformed solid's bounding box (scenes\n"
             "      whose solid fills the box: no fluid layer opens between a loaded face and the box)");
+  o.flag("no-solver-reuse", "rebuild the contact and fluid solvers in every coupling iteration (default: keep the\n"
+            "      stiffness, contact rows, factorisations, fluid pattern and linear solver across them; same results)");
   o.flag("check", "with --scene-file: validate the scene file only (exit 0 or 2, no other work)");
   o.flag("accept-unconverged", "restart from STATE_IN even if it is a step that did not converge (an .unconverged.h5\n"
             "      file or /state converged = 0); refused otherwise");
@@ -46,6 +48,7 @@ StaggeredParameters staggered_parameters_from_options(const Options& o) {
   prm.load = o.get_double("load");
   prm.fluid = !o.has("dry");
   prm.fluid_follows_solid = o.has("fluid-follows-solid");
+  prm.solver_reuse = !o.has("no-solver-reuse");
   if (o.has("time-step")) prm.time_step = o.get_double("time-step");
   const std::string relax = o.get("relaxation");
   if (relax == "aitken") prm.relaxation = Relaxation::Aitken;

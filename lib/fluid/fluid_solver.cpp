@@ -50,6 +50,24 @@ void FluidSolver::set_coupling(FsiCouplingInput in) { coupling_input_ = std::mov
 
 void FluidSolver::set_cut(CutInput in) { cut_ = std::move(in); }
 
+void FluidSolver::reuse_structures(FluidSolver& previous, bool same_geometry) {
+  if (setup_done_ || !previous.setup_done_) throw std::logic_error("FluidSolver::reuse_structures: before setup(), of a set-up solver");
+  if (previous.mesh_.num_points() != mesh_.num_points() || previous.mesh_.num_cells() != mesh_.num_cells() ||
+      previous.prm_.linear_solver != prm_.linear_solver)
+    return;
+  if (!cut_ && !previous.cut_ && previous.pattern_.rows() > 0) pattern_.swap(previous.pattern_), reused_pattern_ = true;
+  if (previous.distributed_) partition_ = std::move(previous.partition_), have_partition_ = true;
+  // fieldsplit keeps its Schur mass (the geometry's and the cut's); so does an auto solver that switched to it
+  const bool fieldsplit = previous.linear_chosen_.rfind("fieldsplit", 0) == 0 ||
+                          (previous.linear_solver_ && previous.linear_solver_->info().method.find("(auto: ") != std::string::npos);
+  if (previous.linear_solver_ && (!fieldsplit || (same_geometry && !cut_ && !previous.cut_))) {
+    linear_solver_ = std::move(previous.linear_solver_);
+    linear_chosen_ = previous.linear_chosen_;
+    schur_mass_ = previous.schur_mass_;
+    reused_solver_ = true;
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // 1. Setup: dofs, pattern, boundary data, coupling, constraints.
 void FluidSolver::setup() {
@@ -63,12 +81,12 @@ void FluidSolver::setup() {
   ao.components = c;
   distributed_ = prm_.linear_solver == "petsc" || prm_.linear_solver == "fieldsplit";
   if (distributed_) {
-    partition_ = partition_mesh(mesh_, mpi_size());
+    if (!have_partition_) partition_ = partition_mesh(mesh_, mpi_size());  // (topology only: reuse_structures)
     local_sets_ = part_cell_sets(mesh_, partition_.cell_part, mpi_rank());
     if (partition_.parts > 1) decide("partition", partition_.describe() + "; each rank assembles its cells");
   } else {
     local_sets_ = cell_sets(mesh_);
-    if (!cut_) pattern_ = sparsity_pattern(mesh_, ao);
+    if (!cut_ && !reused_pattern_) pattern_ = sparsity_pattern(mesh_, ao);
   }
   if (cut_) setup_cut();
   else if (coupling_input_ && coupling_prm_.kind == CouplingKind::Cut)
@@ -182,6 +200,8 @@ void FluidSolver::setup() {
   std::string chosen;  // the kind --linear-solver auto resolves to (and a check of the kind)
   const bool coupled_or_simplex = (coupling_ && !coupling_->nodes.empty()) || is_simplex(mesh_.cell_block().type);
   make_fluid_linear_solver(prm_.linear_solver, dim_, long(ndofs_ / c), {}, &chosen, coupled_or_simplex);
+  if (reused_solver_ && chosen != linear_chosen_)  // another kind now (or the last solve fell back to umfpack)
+    linear_solver_.reset(), linear_chosen_.clear(), reused_solver_ = false;
   decide("linear solver", chosen + (prm_.linear_solver == "auto" ? " (auto: " + std::to_string(ndofs_ / c) +
                                                                        " nodes, " + std::to_string(dim_) + "D)"
                                                                  : ""));
@@ -393,7 +413,8 @@ void FluidSolver::newton_loop(NonlinearReport& rep) {
   SolverOptions so;
   so.tolerance = prm_.linear_tolerance;
   if (distributed_ && partition_.parts > 1) so.node_rank = partition_.node_part;
-  so.schur_mass = [this] { return unknowns_block(schur_pressure_mass(mesh_, prm_.density, prm_.viscosity, dt_)); };
+  *schur_mass_ = [this] { return unknowns_block(schur_pressure_mass(mesh_, prm_.density, prm_.viscosity, dt_)); };
+  so.schur_mass = [slot = schur_mass_] { return (*slot)(); };
   // auto: an iterative kind gives up after 1000 iterations (healthy systems take 17-80, docs/benchmarks.md)
   // and the direct solver takes over (the fallback below).
   if (prm_.linear_solver == "auto") so.max_iterations = 1000;

@@ -68,6 +68,20 @@ class FluidSolver {
   // Cut cells instead (coupling parameters' kind must be Cut); before setup().
   void set_cut(CutInput in);
   void setup();
+  // Before setup(): take over what `previous` built that this setup() would build again (fsi-step's
+  // coupling iterations, docs/scale.md). `previous` was set up on a mesh of the same topology (same
+  // nodes and cells), with the same parameters; `same_geometry`: also the same node coordinates. Taken:
+  // the Jacobian's sparsity pattern (not under the cut, whose pattern is the cut's), the METIS partition,
+  // and the linear solver, which keeps its symbolic analysis (UMFPACK) or PETSc layout while the
+  // pattern does not change. setup() drops the solver if its kind would be chosen differently now;
+  // fieldsplit's is taken only on the same geometry without cut (its Schur mass is kept). The
+  // results are those of a solver without it.
+  void reuse_structures(FluidSolver& previous, bool same_geometry);
+  bool reused_pattern() const { return reused_pattern_; }
+  bool reused_partition() const { return have_partition_; }
+  bool reused_linear_solver() const { return reused_solver_; }
+  // The linear solver's record (SolveInfo::symbolic_analyses counts over the solvers it was reused by).
+  SolveInfo linear_info() const { return linear_solver_ ? linear_solver_->info() : SolveInfo{}; }
 
   // Steady (or Stokes) solve from the current state.
   NonlinearReport solve_steady();
@@ -184,6 +198,10 @@ class FluidSolver {
   Eigen::VectorXd viscous_diag_, mass_diag_;
   std::unique_ptr<LinearSolver> linear_solver_;  // kept across solves (newton_loop)
   std::string linear_chosen_;
+  bool reused_pattern_ = false, reused_solver_ = false, have_partition_ = false;
+  // SolverOptions::schur_mass of the linear solver, through this slot: a solver taken over by
+  // reuse_structures calls its new owner.
+  std::shared_ptr<std::function<SparseMatrix()>> schur_mass_ = std::make_shared<std::function<SparseMatrix()>>();
 
   // state and BDF history
   Vector x_, x_old_, x_old2_;

@@ -56,18 +56,35 @@ void StaggeredSolver::setup() {
 }
 
 // --- one solid solve (rows S of eq_discrete_system) -------------------------------------------
+// Linear elasticity: K, the constraints and the mortar rows are those of the whole step, only the
+// fluid force changes; one problem keeps them with its solver cache (solid/semismooth_newton.hpp)
+// unless --no-solver-reuse.
 void StaggeredSolver::solve_solid() {
-  solid::LoadCase loads = solid_.loads;
-  loads.nodal_force = state_.fluid_force;  // B^T y_lambda of the previous fluid iterate
-  auto problem = std::make_unique<solid::ContactProblem>(state_.solid);
-  problem->setup(solid_.materials, loads, solid_.pairs, mortar_);
-  problem->assemble();
-  if (!contact_)
-    for (const auto& dec : solid::contact_decisions(problem->contact())) decisions.push_back(dec);
-  problem->set_initial_displacement(state_.displacement);  // warm start: last iterate or step
-  problem->solve(solid_.newton);
-  state_.displacement = problem->displacement();
-  contact_ = std::move(problem);
+  const auto t0 = std::chrono::steady_clock::now();
+  if (contact_ && prm_.solver_reuse) {
+    contact_->set_nodal_force(state_.fluid_force);  // B^T y_lambda of the previous fluid iterate
+  } else {
+    solid::LoadCase loads = solid_.loads;
+    loads.nodal_force = state_.fluid_force;
+    auto problem = std::make_unique<solid::ContactProblem>(state_.solid);
+    problem->setup(solid_.materials, loads, solid_.pairs, mortar_);
+    problem->assemble();
+    if (!contact_)
+      for (const auto& dec : solid::contact_decisions(problem->contact())) decisions.push_back(dec);
+    ++reuse_.solid_setups;
+    contact_ = std::move(problem);
+  }
+  reuse_.solid_setup_seconds += seconds_since(t0);
+  const auto t1 = std::chrono::steady_clock::now();
+  const solid::ContactSolverCache& cache = contact_->solver_cache();
+  const int factorizations = cache.factorizations(), reused = cache.reused_factors(), analyses = cache.analyses();
+  contact_->set_initial_displacement(state_.displacement);  // warm start: last iterate or step
+  contact_->solve(solid_.newton);
+  reuse_.solid_factorizations += cache.factorizations() - factorizations;
+  reuse_.solid_reused_factors += cache.reused_factors() - reused;
+  reuse_.solid_analyses += cache.analyses() - analyses;
+  state_.displacement = contact_->displacement();
+  reuse_.solid_solve_seconds += seconds_since(t1);
 }
 
 // --- one fluid solve (rows F and C) -----------------------------------------------------------
@@ -95,6 +112,7 @@ void StaggeredSolver::solve_fluid() {
   } else {
     fluid_mesh_ = state_.fluid;
   }
+  const auto t_setup = std::chrono::steady_clock::now();
   CutInput ci;
   if (cut_mode()) {
     deformed_ = cut_solid(state_.displacement, fluid_mesh_);
@@ -102,8 +120,16 @@ void StaggeredSolver::solve_fluid() {
     cut_seconds_ += ci.cells.seconds;
   }
   if (prm_.time_step > 0) in.solid_velocity = (state_.displacement - u_start_) / prm_.time_step;
-  fluid_solver_.reset();  // it refers to fluid_mesh_
+  // The last iterate's solver (its mesh_ is fluid_mesh_, of the same topology): its pattern, partition
+  // and linear solver go to the new one (FluidSolver::reuse_structures), unless --no-solver-reuse.
+  std::unique_ptr<FluidSolver> previous = std::move(fluid_solver_);
   auto solver = std::make_unique<FluidSolver>(fluid_mesh_, fluid_.prm, fluid_.bc, fluid_.coupling);
+  int analyses_before = 0;
+  if (previous && prm_.solver_reuse) {
+    solver->reuse_structures(*previous, !prm_.fluid_follows_solid);
+    if (solver->reused_linear_solver()) analyses_before = solver->linear_info().symbolic_analyses;
+  }
+  previous.reset();
   if (cut_mode()) {  // the cut of the fluid mesh by the solid at x + u, recomputed every iteration
     ci.solid = &deformed_;
     ci.solid_velocity = in.solid_velocity;
@@ -124,6 +150,10 @@ void StaggeredSolver::solve_fluid() {
     solver->set_coupling(std::move(in));
     solver->setup();
   }
+  reuse_.fluid_setup_seconds += seconds_since(t_setup);
+  ++reuse_.fluid_solves;
+  reuse_.fluid_setups += !(solver->reused_pattern() || solver->reused_partition());
+  reuse_.fluid_linear_solvers += !solver->reused_linear_solver();
   // Start from the last iterate (steady) or from the step's history (BDF2).
   const bool have_v = state_.velocity.rows() == state_.fluid.num_points();
   const bool have_old = state_.velocity_old.rows() == state_.fluid.num_points();
@@ -142,6 +172,11 @@ void StaggeredSolver::solve_fluid() {
   }
   fluid_log_ = FluidRunLog{};
   fluid_log_.add(rep, solver->time());
+  if (!solver->reused_linear_solver()) analyses_before = 0;  // setup() dropped it: a new one
+  reuse_.fluid_symbolic_analyses += solver->linear_info().symbolic_analyses - analyses_before;
+  reuse_.fluid_factorizations += int(rep.linear_iterations.size());
+  reuse_.fluid_linear_seconds += rep.seconds_linear;
+  reuse_.fluid_seconds += seconds_since(t_setup);
   for (const auto& dec : solver->decisions())  // taken during the solve (a linear-solver fallback), once
     if (dec.first == "linear solver fallback" && std::find(decisions.begin(), decisions.end(), dec) == decisions.end())
       decisions.push_back(dec);
@@ -259,10 +294,31 @@ bool StaggeredSolver::solve(const std::function<void(const CouplingIterate&)>& l
       return true;
     }
   }
+  decide_reuse();
   return false;
 }
 
+// The "solver reuse" line: what the step's coupling iterations built and what they kept.
+void StaggeredSolver::decide_reuse() {
+  const SolverReuse& r = reuse_;
+  const int n = int(history_.size());
+  std::string s = prm_.solver_reuse ? "kept across the coupling iterations (--no-solver-reuse: rebuilt)"
+                                    : "none (--no-solver-reuse): rebuilt in every coupling iteration";
+  if (!prm_.rigid && contact_)
+    s += "; contact: " + std::to_string(r.solid_setups) + " stiffness/constraint set-up(s), " +
+         std::to_string(r.solid_factorizations) + " factorisation(s), " + std::to_string(r.solid_reused_factors) +
+         " Newton step(s) on the kept factor of their active set";
+  if (r.fluid_solves > 0)
+    s += "; fluid: " + std::to_string(r.fluid_setups) + " pattern/partition set-up(s) and " +
+         std::to_string(r.fluid_linear_solvers) + " linear solver(s) for " + std::to_string(r.fluid_solves) +
+         " solve(s), " + std::to_string(r.fluid_symbolic_analyses) + " symbolic analysis(es) for " +
+         std::to_string(r.fluid_factorizations) + " factorisation(s)";
+  s += " in " + std::to_string(n) + " iteration(s)";
+  decisions.emplace_back("solver reuse", s);
+}
+
 void StaggeredSolver::finish_step() {
+  decide_reuse();
   state_.converged = true;
   state_.step += 1;
   state_.load = prm_.load;
@@ -321,6 +377,23 @@ void StaggeredSolver::output(h5::File& f) const {
   write_result(f, "coupling/active_nodes", act, "1");
   write_result(f, "coupling/seconds", secs, "s");
   write_result(f, "coupling/relaxation", om, "1");
+  // What the iterations built and kept (SolverReuse; --no-solver-reuse rebuilds it all).
+  const SolverReuse& r = reuse_;
+  write_result(f, "coupling/reuse/enabled", {prm_.solver_reuse ? 1.0 : 0.0}, "1");
+  write_result(f, "coupling/reuse/solid_setups", {double(r.solid_setups)}, "1");
+  write_result(f, "coupling/reuse/solid_analyses", {double(r.solid_analyses)}, "1");
+  write_result(f, "coupling/reuse/solid_factorizations", {double(r.solid_factorizations)}, "1");
+  write_result(f, "coupling/reuse/solid_reused_factors", {double(r.solid_reused_factors)}, "1");
+  write_result(f, "coupling/reuse/fluid_solves", {double(r.fluid_solves)}, "1");
+  write_result(f, "coupling/reuse/fluid_setups", {double(r.fluid_setups)}, "1");
+  write_result(f, "coupling/reuse/fluid_linear_solvers", {double(r.fluid_linear_solvers)}, "1");
+  write_result(f, "coupling/reuse/fluid_symbolic_analyses", {double(r.fluid_symbolic_analyses)}, "1");
+  write_result(f, "coupling/reuse/fluid_factorizations", {double(r.fluid_factorizations)}, "1");
+  write_result(f, "coupling/reuse/solid_setup_seconds", {r.solid_setup_seconds}, "s");
+  write_result(f, "coupling/reuse/solid_solve_seconds", {r.solid_solve_seconds}, "s");
+  write_result(f, "coupling/reuse/fluid_setup_seconds", {r.fluid_setup_seconds}, "s");
+  write_result(f, "coupling/reuse/fluid_linear_seconds", {r.fluid_linear_seconds}, "s");
+  write_result(f, "coupling/reuse/fluid_seconds", {r.fluid_seconds}, "s");
   write_result(f, "load", {prm_.load}, "1");
   const char* area_units = d == 3 ? "m^2" : "m";
   for (const PlaneStats& p : plane_stats()) {

@@ -47,6 +47,26 @@ struct StaggeredParameters {
   bool fluid_follows_solid = false;  // map the fluid box onto the deformed solid's bounding box
   Relaxation relaxation = Relaxation::None;  // the first iterate of a step is never relaxed
   double omega = 1;          // Fixed: the factor
+  // Keep the solver structures across the coupling iterations (solve_solid, solve_fluid; docs/scale.md);
+  // false (--no-solver-reuse): rebuild them in every iteration. The results are the same.
+  bool solver_reuse = true;
+};
+
+// What the coupling iterations of the step built, and what they kept (results/coupling/reuse/*).
+struct SolverReuse {
+  int solid_setups = 0;            // contact problems set up and assembled (stiffness, contact rows)
+  int solid_analyses = 0;          // symbolic analyses of the reduced contact system (cholmod)
+  int solid_factorizations = 0;    // its numeric factorisations
+  int solid_reused_factors = 0;    // Newton steps that solved with the kept factor of their active set
+  int fluid_setups = 0;            // fluid dof numberings, sparsity patterns and partitions built
+  int fluid_solves = 0;            // fluid solves (coupling iterations with a fluid solve)
+  int fluid_linear_solvers = 0;    // linear solvers made (PETSc objects, UMFPACK's symbolic analysis)
+  int fluid_symbolic_analyses = 0; // UMFPACK symbolic analyses
+  int fluid_factorizations = 0;    // Jacobian factorisations or preconditioner set-ups
+  double solid_setup_seconds = 0, solid_solve_seconds = 0;
+  double fluid_setup_seconds = 0;  // FluidSolver::setup and T_fsi's assembly
+  double fluid_linear_seconds = 0; // factorisations and solves
+  double fluid_seconds = 0;        // the fluid solves in all
 };
 
 struct CouplingIterate {
@@ -95,6 +115,7 @@ class StaggeredSolver {
   const FluidSummary& fluid_summary() const { return fluid_summary_; }
   const CutMassBalance& cut_mass_balance() const { return cut_mass_; }
   Index newly_active_nodes() const { return newly_active_; }
+  const SolverReuse& solver_reuse() const { return reuse_; }
   const std::map<std::string, Eigen::Vector3d>& cut_region_forces() const { return cut_region_forces_; }
   const solid::ContactProblem* contact() const { return contact_.get(); }
   const FsiState& state() const { return state_; }
@@ -108,6 +129,7 @@ class StaggeredSolver {
   void solve_fluid();
   void solve_reynolds_flow();
   void finish_step();
+  void decide_reuse();
   // --coupling cut (docs/fsi.md "Cut mode").
   bool cut_mode() const { return fluid_.coupling.kind == CouplingKind::Cut; }
   Index fill_new_fluid_history(const FluidSolver& s, const Eigen::MatrixXd& solid_velocity, Eigen::MatrixXd& v,
@@ -129,6 +151,7 @@ class StaggeredSolver {
   FluidSummary fluid_summary_;
   Eigen::MatrixXd u_start_;                  // displacement at the step start
   std::vector<CouplingIterate> history_;
+  SolverReuse reuse_;
   // --coupling cut: the fluid nodes active at the step start and the fluid volume there (transient),
   // the nodes that became fluid in the last iterate, its force per region, its mass balance.
   std::vector<char> active_start_;

@@ -23,11 +23,19 @@ void ContactProblem::setup(const MaterialMap& materials, const LoadCase& loads, 
   bodies_ = find_bodies(mesh_);
   bc_ = dirichlet_conditions(mesh_, loads_);
   contact_ = make_contact_system(mesh_, pairs, mortar, bc_);
+  cache_.clear();
 }
 
 // --- assemble ---------------------------------------------------------------------------------
 void ContactProblem::assemble() {
   K_ = assemble_stiffness(mesh_, *materials_);
+  f_ = external_forces(mesh_, loads_);
+  cache_.clear();
+}
+
+void ContactProblem::set_nodal_force(const Eigen::MatrixXd& force) {
+  if (K_.rows() == 0) throw std::logic_error("ContactProblem::set_nodal_force: assemble() first");
+  loads_.nodal_force = force;
   f_ = external_forces(mesh_, loads_);
 }
 
@@ -78,7 +86,7 @@ void ContactProblem::solve(const NewtonOptions& opt, const StepLog& log) {
   std::vector<char> initial;
   if (initial_u_.size() > 0) initial = active_set_from_displacement(contact_, dim_, initial_u_);
   solution_ = solve_contact(K_, f_, bc_, contact_, dim_, opt, initial,
-                            [this](const std::vector<char>& a) { check_supports(a); }, log);
+                            [this](const std::vector<char>& a) { check_supports(a); }, log, &cache_);
   postprocess();
 }
 

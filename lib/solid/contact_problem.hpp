@@ -54,6 +54,10 @@ class ContactProblem {
   // needs 2 steps). May be called before or after setup()/assemble(); an empty matrix clears it.
   // std::invalid_argument if the shape is not num_points x dim.
   void set_initial_displacement(const Eigen::MatrixXd& u);
+  // Replaces the load case's nodal force (num_points x dim; fsi-step's fluid force of the next coupling
+  // iteration) and f, keeping K, the constraints and the solver cache (semismooth_newton.hpp): the next
+  // solve() equals that of a new problem with this load. After assemble().
+  void set_nodal_force(const Eigen::MatrixXd& force);
   void solve(const NewtonOptions& opt, const StepLog& log = {});
   // /fields/{displacement, contact_pressure, active, gap, von_mises} and /results/... (docs/contact.md).
   void output(h5::File& f) const;
@@ -63,6 +67,7 @@ class ContactProblem {
   const ContactSolution& solution() const { return solution_; }
   const std::vector<PairResult>& pair_results() const { return pairs_; }
   const std::vector<Reaction>& reactions() const { return reactions_; }
+  const ContactSolverCache& solver_cache() const { return cache_; }
   // Point fields (num_points rows).
   Eigen::MatrixXd displacement() const;            // x dim
   Eigen::VectorXd contact_pressure() const;        // mu_k / D_kk, 0 off contact
@@ -86,6 +91,7 @@ class ContactProblem {
   Vector f_;
   ContactSolution solution_;
   Vector initial_u_;                             // set_initial_displacement (dof-ordered); empty: none
+  ContactSolverCache cache_;                     // across solves; cleared by setup() and assemble()
   std::vector<PairResult> pairs_;
   std::vector<Reaction> reactions_;
 };

@@ -107,7 +107,7 @@ namespace {
 // contact node, the bodies, the free-dof numbering, the pattern of Q^T K Q, the contact neighbours).
 struct ContactSetup {
   const SparseMatrix& K;
-  const Vector& f;
+  const Vector* fp = nullptr;  // f of the current solve (the setup does not depend on it)
   const ContactSystem& cs;
   const int dim;
   Index n = 0, nc = 0;
@@ -122,10 +122,9 @@ struct ContactSetup {
   SparseMatrix pattern;
   std::vector<std::vector<Index>> neighbours;
 
-  ContactSetup(const SparseMatrix& K_, const Vector& f_, const DirichletBC& bc, const ContactSystem& cs_, int dim_,
-               std::vector<char>& active)
-      : K(K_), f(f_), cs(cs_), dim(dim_), n(K_.rows()), nc(Index(cs_.nodes.size())) {
-    if (K.cols() != n || f.size() != n) throw std::invalid_argument("solve_contact: size mismatch");
+  ContactSetup(const SparseMatrix& K_, const DirichletBC& bc, const ContactSystem& cs_, int dim_)
+      : K(K_), cs(cs_), dim(dim_), n(K_.rows()), nc(Index(cs_.nodes.size())) {
+    if (K.cols() != n) throw std::invalid_argument("solve_contact: size mismatch");
     if (n % dim != 0) throw std::invalid_argument("solve_contact: K is not num_points * dim square");
     dirichlet.assign(std::size_t(n), 0);
     prescribed = Vector::Zero(n);
@@ -137,11 +136,6 @@ struct ContactSetup {
       elim[k] = cn.node * dim + cn.component;
       c[k] = K.coeff(elim[k], elim[k]);
     }
-    if (active.empty()) {
-      active.assign(std::size_t(nc), 0);
-      for (Index k = 0; k < nc; ++k) active[k] = cs.nodes[k].gap <= 0;
-    }
-    if (Index(active.size()) != nc) throw std::invalid_argument("solve_contact: initial active set size");
     comp = node_components(K, dim, ncomp);
     check_translations();
     col.assign(std::size_t(n), -1);
@@ -241,13 +235,24 @@ struct Substitution {
   }
 };
 
-// What the Newton steps pass on: the Cholesky factor (reused by later steps), the previous z,
-// and the timings that decide between reuse and refactorisation.
-struct FactorCache {
+// The factor and what it belongs to, kept across solves (ContactSolverCache): the Cholesky factor (or
+// the other solver's), the active set whose reduced matrix it factors (empty: none), the analysis.
+struct KeptFactor {
   Cholesky chol;
-  bool analysed = false, have_factor = false;
+  std::unique_ptr<LinearSolver> other;
+  bool analysed = false;
+  std::vector<char> active;
+  double last_factor_seconds = 0;
+  int analyses = 0, factorizations = 0, reused = 0;
+};
+
+// What the Newton steps of one solve pass on: the factor (reused by later steps as CG's
+// preconditioner), the previous z, and the timings that decide between reuse and refactorisation.
+struct FactorCache {
+  KeptFactor& kept;
+  bool have_factor = false;  // a factor of this solve's steps (the first step never starts on CG)
   Vector z_prev;
-  double last_factor_seconds = 0, cg_seconds = 0;
+  double cg_seconds = 0;
   Index changed = 0;  // nodes whose state changed in the last update
 };
 
@@ -279,7 +284,7 @@ class ReducedStep {
       fc_.cg_seconds = mpi_max(now() - t1 - step_.factor_seconds) / double(step_.linear_iterations);
     check_backward_error(z);
     step_.solve_seconds = now() - t1 - step_.factor_seconds;
-    residual = s_.f - s_.K * v;
+    residual = *s_.fp - s_.K * v;
   }
 
  private:
@@ -297,38 +302,49 @@ class ReducedStep {
     if (A_.nonZeros() != s_.pattern.nonZeros()) throw std::logic_error("solve_contact: reduced matrix outside its pattern");
   }
 
+  // A kept factor of this active set is the factor of the same matrix A_: it is used as it is.
   void factorize() {
+    KeptFactor& k = fc_.kept;
+    fc_.have_factor = true;
+    if (!k.active.empty() && k.active == active_) {
+      ++k.reused;
+      step_.reused_factor = 1;
+      if (opt_.linear_solver == "cholmod") step_.factor_nonzeros = k.chol.factor_nonzeros();
+      return;
+    }
+    k.active.clear();  // until the new factor exists
     const double tf = now();
     if (opt_.linear_solver == "cholmod") {
-      if (!fc_.analysed) fc_.chol.analyzePattern(A_), fc_.analysed = true;
-      fc_.chol.factorize(A_);
-      if (fc_.chol.info() != Eigen::Success) throw SolverError(singular_);
-      step_.factor_nonzeros = fc_.chol.factor_nonzeros();
+      if (!k.analysed) k.chol.analyzePattern(A_), k.analysed = true, ++k.analyses;
+      k.chol.factorize(A_);
+      if (k.chol.info() != Eigen::Success) throw SolverError(singular_);
+      step_.factor_nonzeros = k.chol.factor_nonzeros();
     } else {
-      other_ = make_solver(opt_.linear_solver);
+      if (!k.other) k.other = make_solver(opt_.linear_solver);
       try {
-        other_->factorize(A_);
+        k.other->factorize(A_);
       } catch (const SolverError& e) {
         throw SolverError(singular_ + ": " + e.what());
       }
     }
-    fc_.have_factor = true;
+    k.active = active_;
+    ++k.factorizations;
     ++step_.factorizations;
-    fc_.last_factor_seconds = mpi_max(now() - tf);  // timing decisions agree over the ranks
-    step_.factor_seconds += fc_.last_factor_seconds;
+    k.last_factor_seconds = mpi_max(now() - tf);  // timing decisions agree over the ranks
+    step_.factor_seconds += k.last_factor_seconds;
   }
 
   Vector precondition(const Vector& r) {
-    if (opt_.linear_solver != "cholmod") return other_->solve(r);
-    Vector x = fc_.chol.solve(r);
-    if (fc_.chol.info() != Eigen::Success || !x.allFinite()) throw SolverError(singular_);
+    if (opt_.linear_solver != "cholmod") return fc_.kept.other->solve(r);
+    Vector x = fc_.kept.chol.solve(r);
+    if (fc_.kept.chol.info() != Eigen::Success || !x.allFinite()) throw SolverError(singular_);
     return x;
   }
 
   // The unknowns are solved for as w = z - z_t, u = Q w + h_t + t: t is the mean translation of each
   // body (K t = 0), z_t its free part and h_t = Q z_t + h - t, so that a stiff body moving almost
   // rigidly is represented by a small w without the rounding of |u| (stiffness ratios 1e6).
-  Vector residual_w(const Vector& ww) const { return sub_.Qt * (s_.f - s_.K * (sub_.Q * ww + ht_)); }
+  Vector residual_w(const Vector& ww) const { return sub_.Qt * (*s_.fp - s_.K * (sub_.Q * ww + ht_)); }
 
   // Solves A w = Q^T (f - K (Q w + h_t)) by iterative refinement, each correction by conjugate gradients
   // preconditioned with the current factorisation (one iteration when it is A's own). false if a
@@ -392,11 +408,11 @@ class ReducedStep {
     bool ok = false;
     // the correction has about 8 times the number of changed nodes CG iterations (rank of the change)
     if (fc_.have_factor && opt_.reuse_factorization &&
-        8.0 * double(fc_.changed) * fc_.cg_seconds < 0.5 * fc_.last_factor_seconds) {
+        8.0 * double(fc_.changed) * fc_.cg_seconds < 0.5 * fc_.kept.last_factor_seconds) {
       Vector trial = z;
       shift(trial);
       // worth it while cheaper than refactorising: at most half the last factorisation's time
-      ok = refine(trial, opt_.max_cg_iterations, 0.5 * fc_.last_factor_seconds, full);
+      ok = refine(trial, opt_.max_cg_iterations, 0.5 * fc_.kept.last_factor_seconds, full);
       if (ok) z = trial;
     }
     if (!ok) {
@@ -412,7 +428,7 @@ class ReducedStep {
   // A solve that did not reduce the residual to rounding level: singular or nearly so.
   void check_backward_error(const Vector& z) const {
     const Vector res = residual_w(z);
-    const double bnorm = (sub_.Qt * (s_.f - s_.K * ht_)).cwiseAbs().maxCoeff() + (A_.cwiseAbs() * z.cwiseAbs()).maxCoeff();
+    const double bnorm = (sub_.Qt * (*s_.fp - s_.K * ht_)).cwiseAbs().maxCoeff() + (A_.cwiseAbs() * z.cwiseAbs()).maxCoeff();
     if (!(res.cwiseAbs().maxCoeff() <= 1e-8 * std::max(bnorm, 1e-300)))
       throw SolverError(singular_ + ": backward error " + std::to_string(res.cwiseAbs().maxCoeff() / bnorm));
   }
@@ -425,7 +441,6 @@ class ReducedStep {
   NewtonStep& step_;
   const std::string singular_;
   SparseMatrix A_;
-  std::unique_ptr<LinearSolver> other_;
   Vector ht_, tfull_, zt_;
 };
 
@@ -528,11 +543,53 @@ void record_step(int it, double t0, NewtonStep& step, ContactSolution& sol, cons
 
 }  // namespace
 
+struct ContactSolverCache::Impl {
+  const SparseMatrix* K = nullptr;  // the matrix the setup was built for
+  std::string linear_solver;
+  std::unique_ptr<ContactSetup> setup;
+  std::unique_ptr<KeptFactor> factor;
+  int setups = 0;
+};
+
+ContactSolverCache::Impl& cache_impl(ContactSolverCache& c) {
+  if (!c.impl_) c.impl_ = std::make_unique<ContactSolverCache::Impl>();
+  return *c.impl_;
+}
+
+ContactSolverCache::ContactSolverCache() = default;
+ContactSolverCache::~ContactSolverCache() = default;
+ContactSolverCache::ContactSolverCache(ContactSolverCache&&) noexcept = default;
+ContactSolverCache& ContactSolverCache::operator=(ContactSolverCache&&) noexcept = default;
+void ContactSolverCache::clear() { impl_.reset(); }
+int ContactSolverCache::setups() const { return impl_ ? impl_->setups : 0; }
+int ContactSolverCache::analyses() const { return impl_ && impl_->factor ? impl_->factor->analyses : 0; }
+int ContactSolverCache::factorizations() const { return impl_ && impl_->factor ? impl_->factor->factorizations : 0; }
+int ContactSolverCache::reused_factors() const { return impl_ && impl_->factor ? impl_->factor->reused : 0; }
+
 ContactSolution solve_contact(const SparseMatrix& K, const Vector& f, const DirichletBC& bc, const ContactSystem& cs,
                               int dim, const NewtonOptions& opt, std::vector<char> active, const ActiveSetCheck& check,
-                              const StepLog& log) {
-  const ContactSetup setup(K, f, bc, cs, dim, active);
-  FactorCache fc;
+                              const StepLog& log, ContactSolverCache* cache) {
+  if (f.size() != K.rows()) throw std::invalid_argument("solve_contact: size mismatch");
+  const Index nc = Index(cs.nodes.size());
+  if (active.empty()) {
+    active.assign(std::size_t(nc), 0);
+    for (Index k = 0; k < nc; ++k) active[k] = cs.nodes[k].gap <= 0;
+  }
+  if (Index(active.size()) != nc) throw std::invalid_argument("solve_contact: initial active set size");
+  ContactSolverCache local;
+  ContactSolverCache::Impl& kept = cache_impl(cache ? *cache : local);
+  if (!kept.setup || kept.K != &K || kept.linear_solver != opt.linear_solver ||
+      kept.setup->n != K.rows() || kept.setup->nc != nc) {
+    kept.setup.reset();
+    kept.factor = std::make_unique<KeptFactor>();
+    kept.setup = std::make_unique<ContactSetup>(K, bc, cs, dim);
+    kept.K = &K;
+    kept.linear_solver = opt.linear_solver;
+    ++kept.setups;
+  }
+  ContactSetup& setup = *kept.setup;
+  setup.fp = &f;
+  FactorCache fc{*kept.factor, false, Vector(), 0.0, 0};
   ActiveSetPath path(active, opt.extrapolate);
   ContactSolution sol;
   for (int it = 1; it <= opt.max_iterations; ++it) {

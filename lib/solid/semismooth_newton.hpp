@@ -12,6 +12,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,7 @@ struct NewtonStep {
   double factor_nonzeros = 0;   // entries of the Cholesky factor (cholmod; 0 for other solvers)
   Index extrapolated = 0;       // nodes released by the extrapolation after this step
   int factorizations = 0;       // 1 if the step factorised, 0 if it reused the previous factor
+  int reused_factor = 0;        // 1 if it solved with a kept factor of its own active set (ContactSolverCache)
   int linear_iterations = 0;    // preconditioned CG iterations of the step (1 per refinement with its own factor)
 };
 
@@ -63,6 +65,31 @@ struct ContactSolution {
   std::vector<NewtonStep> history;
 };
 
+// What solve_contact keeps between calls on the same K, Dirichlet conditions and contact system in
+// which only f and the start change (fsi-step's coupling iterations, docs/scale.md): the setup (the
+// free-dof numbering, the pattern of Q^T K Q over all active sets, the bodies), CHOLMOD's symbolic
+// analysis of that pattern, and the last factor with the active set it is the factor of. A step whose
+// active set is that one solves with it instead of factorising the same matrix again, so the results
+// equal those of a fresh cache; any other set refactorises on the kept analysis. The caller clears it
+// when K, the conditions or the contact system change (ContactProblem::setup/assemble do).
+class ContactSolverCache {
+ public:
+  ContactSolverCache();
+  ~ContactSolverCache();
+  ContactSolverCache(ContactSolverCache&&) noexcept;
+  ContactSolverCache& operator=(ContactSolverCache&&) noexcept;
+  void clear();
+  int setups() const;          // setups built (1 while it is kept)
+  int analyses() const;        // symbolic analyses (cholmod)
+  int factorizations() const;  // numeric factorisations
+  int reused_factors() const;  // steps that solved with the kept factor of their own active set
+  struct Impl;
+
+ private:
+  friend Impl& cache_impl(ContactSolverCache&);
+  std::unique_ptr<Impl> impl_;
+};
+
 // Called with the active set before each factorisation; throws to stop (rigid-motion check).
 using ActiveSetCheck = std::function<void(const std::vector<char>& active)>;
 using StepLog = std::function<void(int iteration, const NewtonStep& step)>;
@@ -71,7 +98,8 @@ using StepLog = std::function<void(int iteration, const NewtonStep& step)>;
 // convergence within max_iterations, and on a failed factorisation.
 ContactSolution solve_contact(const SparseMatrix& K, const Vector& f, const DirichletBC& bc, const ContactSystem& cs,
                               int dim, const NewtonOptions& opt, std::vector<char> initial = {},
-                              const ActiveSetCheck& check = {}, const StepLog& log = {});
+                              const ActiveSetCheck& check = {}, const StepLog& log = {},
+                              ContactSolverCache* cache = nullptr);
 
 // The initial active set from a displacement u0 (dof = node * dim + component; e.g. the previous load
 // step's solution): node k is active where its deformed gap g_k - n_k . [u0]_k <= tol, tol = 1e-9 times
