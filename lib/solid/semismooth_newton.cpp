@@ -236,11 +236,11 @@ struct Substitution {
 };
 
 // The factor and what it belongs to, kept across solves (ContactSolverCache): the Cholesky factor (or
-// the other solver's), the active set whose reduced matrix it factors (empty: none), the analysis.
+// the other solver's), the active set whose reduced matrix it factors, the analysis.
 struct KeptFactor {
   Cholesky chol;
   std::unique_ptr<LinearSolver> other;
-  bool analysed = false;
+  bool analysed = false, valid = false;  // valid: the factor of `active`'s reduced matrix exists
   std::vector<char> active;
   double last_factor_seconds = 0;
   int analyses = 0, factorizations = 0, reused = 0;
@@ -306,13 +306,13 @@ class ReducedStep {
   void factorize() {
     KeptFactor& k = fc_.kept;
     fc_.have_factor = true;
-    if (!k.active.empty() && k.active == active_) {
+    if (k.valid && k.active == active_) {
       ++k.reused;
       step_.reused_factor = 1;
       if (opt_.linear_solver == "cholmod") step_.factor_nonzeros = k.chol.factor_nonzeros();
       return;
     }
-    k.active.clear();  // until the new factor exists
+    k.valid = false;  // until the new factor exists
     const double tf = now();
     if (opt_.linear_solver == "cholmod") {
       if (!k.analysed) k.chol.analyzePattern(A_), k.analysed = true, ++k.analyses;
@@ -328,6 +328,7 @@ class ReducedStep {
       }
     }
     k.active = active_;
+    k.valid = true;
     ++k.factorizations;
     ++step_.factorizations;
     k.last_factor_seconds = mpi_max(now() - tf);  // timing decisions agree over the ranks
