@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """fsi-step with its solver structures kept across the coupling iterations against --no-solver-reuse
-(issue 17, point 4; docs/scale.md "Solver reuse"): per case the median over the runs of the seconds per
+(issue 17, point 4; docs/scale.md "Solver reuse"): per case the median over the runs of the process's
+CPU seconds (user + system: the wall clock of a shared machine is not the run's), of the seconds per
 coupling iteration, of the set-up (contact problem: stiffness, contact rows; fluid: dof numbering,
 pattern, T_fsi, coupling) and of the fluid's linear solves (factorisations), the counts of set-ups,
 symbolic analyses and factorisations, and the largest relative difference of the two state files.
@@ -10,6 +11,7 @@ Cases: plate3d (an elastic plate in a 3D channel, Stokes, penalty coupling; buil
 load step of pipelines/rough3.mk SIZE=ci, built with make into RESULTS/fsi_rough3). CSV on stdout."""
 import argparse
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -24,18 +26,22 @@ from compare_states import datasets  # noqa: E402
 
 
 def sh(*cmd, **kw):
+    """Runs cmd; returns its CPU seconds (user + system; the wall clock of a shared machine is not its own)."""
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     subprocess.run([str(c) for c in cmd], check=True, stdout=subprocess.DEVNULL, **kw)
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r1.ru_utime + r1.ru_stime - r0.ru_utime - r0.ru_stime
 
 
 def plate3d(bin_dir, work):
     fluid, plate = os.path.join(work, "fluid.h5"), os.path.join(work, "plate.h5")
     if not os.path.exists(plate):
-        sh(os.path.join(bin_dir, "box-mesh"), "--quiet", "--size", "0.01,0.005,0.005", "--cells", "24,12,12", "-o", fluid)
+        sh(os.path.join(bin_dir, "box-mesh"), "--quiet", "--size", "0.01,0.005,0.005", "--cells", "20,10,10", "-o", fluid)
         sh(os.path.join(bin_dir, "box-mesh"), "--quiet", "--size", "0.004,0.0005,0.003", "--origin", "0.003,0.00225,0.001",
-           "--cells", "16,2,12", "--simplex", "-o", plate)
+           "--cells", "12,2,8", "--simplex", "-o", plate)
     return [plate, "--fluid-mesh", fluid, "--displace", "left=0,0,0", "--young", "1e5", "--poisson", "0.3",
             "--pressure", "left=1", "--pressure", "right=0", "--free-slip", "top,bottom,front,back", "--stokes",
-            "--coupling", "penalty", "--relative-penalty", "1e-10", "--tolerance", "1e-9"]
+            "--coupling", "penalty", "--relative-penalty", "1e-10", "--tolerance", "1e-6"]
 
 
 def rough3(bin_dir, work):
@@ -84,7 +90,7 @@ def main():
     args = ap.parse_args()
     bin_dir = os.path.join(os.path.abspath(args.build), "bin")
     fsi = os.path.join(bin_dir, "fsi-step")
-    cols = ["case", "mode", "fluid_nodes", "iterations", "s_per_iteration", "setup_s_per_iteration",
+    cols = ["case", "mode", "fluid_nodes", "iterations", "cpu_s_run", "s_per_iteration", "setup_s_per_iteration",
             "fluid_linear_s_per_iteration", "setup_fraction", "solid_setups", "solid_factorizations",
             "fluid_setups", "fluid_linear_solvers", "fluid_symbolic_analyses", "fluid_factorizations", "max_rel_difference"]
     print(",".join(cols))
@@ -96,9 +102,9 @@ def main():
         recs = {m: [] for m in out}
         for _ in range(args.runs):  # alternating, so that the machine's load hits both alike
             for m in out:
-                sh(fsi, "--quiet", *cmd, "-o", out[m], *(["--no-solver-reuse"] if m == "rebuild" else []),
-                   env=dict(os.environ, OMP_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1"))
-                recs[m].append(record(out[m]))
+                cpu = sh(fsi, "--quiet", *cmd, "-o", out[m], *(["--no-solver-reuse"] if m == "rebuild" else []),
+                         env=dict(os.environ, OMP_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1"))
+                recs[m].append(dict(record(out[m]), cpu=cpu))
         with h5py.File(out["reuse"], "r") as f:
             nodes = f["fluid/mesh/points"].shape[0]
         diff = max_difference(out["reuse"], out["rebuild"])
@@ -106,7 +112,7 @@ def main():
             med = lambda key: statistics.median(r[key] for r in rs)  # noqa: E731
             n = rs[0]["iterations"]
             setup = med("solid_setup_seconds") + med("fluid_setup_seconds")
-            row = [case, m, nodes, n, "%.3g" % (med("seconds") / n), "%.3g" % (setup / n),
+            row = [case, m, nodes, n, "%.3g" % med("cpu"), "%.3g" % (med("seconds") / n), "%.3g" % (setup / n),
                    "%.3g" % (med("fluid_linear_seconds") / n), "%.3f" % (setup / med("seconds")),
                    *("%d" % rs[0][k] for k in ("solid_setups", "solid_factorizations", "fluid_setups",
                                                "fluid_linear_solvers", "fluid_symbolic_analyses", "fluid_factorizations")),

@@ -111,9 +111,9 @@ def check_kept(name, r, b, volume=True):
 
 def blocks():
     W, H1, H2, GAP, HF = 0.01, 0.002, 0.002, 4e-4, 2e-4
-    subprocess.run(["gmsh", "-2", "-format", "msh41", "-setnumber", "W", str(W), "-setnumber", "H1", str(H1),
-                    "-setnumber", "H2", str(H2), "-setnumber", "gap", str(GAP), "-setnumber", "h_lower", "5e-4",
-                    "-setnumber", "h_upper", "4e-4", os.path.join(SRC, "data/meshes/contact/patch2d.geo"),
+    geo = dict(W=W, H1=H1, H2=H2, gap=GAP, h_lower=5e-4, h_upper=4e-4)  # test_coupled_extremes' blocks
+    numbers = [a for k, v in geo.items() for a in ("-setnumber", k, str(v))]
+    subprocess.run(["gmsh", "-2", "-format", "msh41", *numbers, os.path.join(SRC, "data/meshes/contact/patch2d.geo"),
                     "-o", tmp("blocks.msh")], check=True, capture_output=True)
     run("box-mesh", "--size", "%g,%g" % (W, H1 + GAP + H2), "--cells", "%d,%d" % (round(W / HF), round((H1 + GAP + H2) / HF)),
         "-o", tmp("box.h5"))
