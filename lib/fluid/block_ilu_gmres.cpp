@@ -35,6 +35,7 @@ class DirectOrIterative : public LinearSolver {
     }
   }
   Vector solve(const Vector& b) override { return impl_->solve(b); }
+  void free_preconditioner() override { impl_->free_preconditioner(); }
   SolveInfo info() const override {
     SolveInfo i = impl_->info();
     if (switched_) i.method += " (auto: " + reason_ + ")";

@@ -65,6 +65,7 @@ void FluidSolver::reuse_structures(FluidSolver& previous, bool same_geometry) {
     linear_chosen_ = previous.linear_chosen_;
     schur_mass_ = previous.schur_mass_;
     reused_solver_ = true;
+    linear_solver_->free_preconditioner();  // the last factors are not alive next to the new set-up and assembly
   }
 }
 

@@ -87,6 +87,13 @@ class UmfpackSolver : public LinearSolver {
 
   SolveInfo info() const override { return info_; }
 
+  // The numeric factors and the copy of A go; the symbolic analysis stays for the next factorize.
+  void free_preconditioner() override {
+    if (numeric_) umfpack_dl_free_numeric(&numeric_);
+    numeric_ = nullptr;
+    SparseMatrix().swap(A_);
+  }
+
  private:
   // The pattern of A_ equals the analysed one: keep the symbolic factorization.
   bool same_pattern() const {
