@@ -85,9 +85,8 @@ class LinearSolver {
     SparseMatrix().swap(local);  // (assigning an empty matrix keeps Eigen's allocation)
   }
   // Frees what the next factorize rebuilds anyway (fieldsplit: the KSP with its AMG hierarchies and
-  // Krylov space), so that the caller assembles its next matrix without them; solve() then needs a
-  // factorize first. Kinds that keep their set-up across factorizations (UMFPACK's symbolic
-  // analysis): nothing.
+  // Krylov space; umfpack: the numeric factors, its symbolic analysis stays), so that the caller
+  // assembles its next matrix without them; solve() then needs a factorize first. Other kinds: nothing.
   virtual void free_preconditioner() {}
 };
 
