@@ -13,6 +13,7 @@
 #include "fe/geometry.hpp"
 #include "fluid/block_ilu_gmres.hpp"
 #include "fluid/boundary_data.hpp"
+#include "fluid/condense_columns.hpp"
 #include "fluid/cut_boundary.hpp"
 #include "fluid/cut_quadrature.hpp"
 #include "fluid/ghost_penalty.hpp"
@@ -68,7 +69,10 @@ void FluidSolver::setup() {
     if (partition_.parts > 1) decide("partition", partition_.describe() + "; each rank assembles its cells");
   } else {
     local_sets_ = cell_sets(mesh_);
-    if (!cut_) pattern_ = sparsity_pattern(mesh_, ao);
+    if (!cut_) {
+      SparseMatrix p = sparsity_pattern(mesh_, ao);
+      pattern_.swap(p);  // (Eigen 3.4 has no move assignment: = would hold two copies)
+    }
   }
   if (cut_) setup_cut();
   else if (coupling_input_ && coupling_prm_.kind == CouplingKind::Cut)
@@ -256,6 +260,9 @@ void FluidSolver::assemble(const Vector& x, bool matrix, bool picard, bool with_
   if (matrix && distributed_) {
     SparseMatrix p = sparsity_pattern(mesh_.num_points(), c, local_sets_, &masters_);
     J->swap(p);  // (Eigen 3.4 has no move assignment: *J = ... would copy)
+  } else if (matrix && cut_) {  // cut: built anew, not kept next to the Jacobian (docs/fluid.md "Cut cells")
+    SparseMatrix p = cut_pattern();
+    J->swap(p);
   } else if (matrix) {
     *J = pattern_;
   }
@@ -425,17 +432,18 @@ void FluidSolver::newton_loop(NonlinearReport& rep) {
     const bool picard = prm_.stokes ? false : rep.iterations < prm_.picard_iterations;
     auto direction = [&](bool use_picard) {
       la_detail::Stopwatch sa;
-      if (distributed_) solver->free_preconditioner();  // not alive next to the new J
+      solver->free_preconditioner();  // not alive next to the new J (kinds that keep their set-up: nothing)
       assemble(x_, true, use_picard, true, &J, R);
       rep.seconds_assembly += sa.seconds();
       Vector b = -R;
       if (distributed_) b = constraints_.condense_vector(b);  // J is condensed element by element
-      else constraints_.condense(J, b, true);
+      else condense_columns(constraints_, J, b);  // = constraints_.condense(J, b, true), without its temporaries
       la_detail::Stopwatch sl;
       Vector dx;
       try {
         try {
-          if (distributed_) solver->factorize_partial_and_free(J);
+          // J freed once the solver holds its copy (but kept for auto's fallback below)
+          if (distributed_ || prm_.linear_solver != "auto") solver->factorize_partial_and_free(J);
           else solver->factorize(J);
           dx = solver->solve(b);
         } catch (const SolverError& e) {

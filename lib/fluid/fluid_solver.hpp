@@ -155,7 +155,7 @@ class FluidSolver {
   int dim_ = 0;
   Index ndofs_ = 0;
   std::vector<Index> node_index_;  // mesh node -> its index in the numbering of the unknowns (-1: none)
-  SparseMatrix pattern_;           // the serial kinds (not distributed_): the Jacobian's pattern, copied per assembly
+  SparseMatrix pattern_;           // the serial kinds (not distributed_, not cut): the Jacobian's pattern, copied per assembly
   std::vector<std::vector<Index>> masters_;  // distributed_: node_masters of the constraints (pattern's fill)
   // Distributed assembly (--linear-solver petsc, docs/scale.md): each rank assembles the cells of
   // its METIS part, the matrix is summed by the solver, the residual over the ranks.
@@ -174,6 +174,7 @@ class FluidSolver {
   CutDofs cut_dofs_;
   Eigen::MatrixXd wall_velocity_;  // g per wall point (rows of cut_->cells.wall x 3)
   void setup_cut();
+  SparseMatrix cut_pattern() const;  // the cut kinds' Jacobian pattern, built per assembly (not kept)
   std::map<std::string, Eigen::Vector3d> cut_region_forces() const;
   NsElementState cell_state(const CellBlock& b, Index row, const Vector& x) const;
   // f(block, row, ElementValues on its wall points, first and end wall point) for every active cell

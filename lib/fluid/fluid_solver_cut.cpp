@@ -27,7 +27,7 @@ namespace {
 // (the inlet of a slot between rock slabs). Removed; returns their number.
 Index drop_outward_wall_points(const Mesh& mesh, CutCells& cc) {
   const double tol = 1e-9;
-  std::vector<WallPoint> kept;
+  size_t kept = 0;  // the kept points move forward in cc.wall (no second copy)
   std::vector<Index> offset(cc.wall_offset.size(), 0);
   Index dropped = 0;
   for (Index cell = 0; cell < mesh.num_cells(); ++cell) {
@@ -44,12 +44,12 @@ Index drop_outward_wall_points(const Mesh& mesh, CutCells& cc) {
         for (int k = 0; k < mesh.dim; ++k)
           out = out || (wp.ref[k] < tol && dxi[k] < -tol) || (wp.ref[k] > 1 - tol && dxi[k] > tol);
         if (out) ++dropped;
-        else kept.push_back(wp);
+        else cc.wall[kept++] = wp;
       }
     }
-    offset[size_t(cell) + 1] = Index(kept.size());
+    offset[size_t(cell) + 1] = Index(kept);
   }
-  cc.wall = std::move(kept);
+  cc.wall.resize(kept);
   cc.wall_offset = std::move(offset);
   return dropped;
 }
@@ -74,6 +74,8 @@ void FluidSolver::setup_cut() {
     throw InputError("cut cells: " + std::to_string(cc.state.size()) + " cell states for a fluid mesh of " +
                      std::to_string(nc) + " cells (computed for another mesh?)");
   const Index dropped = drop_outward_wall_points(mesh_, cc);
+  // Exact sizes: the quadrature is kept for every assembly (its growth left up to half unused).
+  cc.volume.shrink_to_fit(), cc.wall.shrink_to_fit(), cc.ghost_faces.shrink_to_fit();
   for (const CellBlock& b : mesh_.cells)
     if (b.type != CellType::Quadrilateral && b.type != CellType::Hexahedron)
       throw InputError("--coupling cut needs a quadrilateral / hexahedral fluid mesh");
@@ -113,9 +115,45 @@ void FluidSolver::setup_cut() {
     }
   }
 
-  // Pattern over the unknowns: the active cells plus the two cells of every ghost face, in the compact
-  // node numbering; a node without unknowns (isolated, or a hanging node whose masters have none)
-  // stands in for the first node of its row that has some (no new entry), a row without any is left out.
+  Index n[3] = {0, 0, 0};
+  double fmin = 1;
+  for (size_t k = 0; k < cc.state.size(); ++k) {
+    ++n[int(cc.state[k])];
+    if (cc.state[k] == CutState::Cut) fmin = std::min(fmin, cc.fluid_fraction[k]);
+  }
+  auto fmt = [](double v) { return format_number(v); };
+  decide("fsi coupling",
+         "cut cells (docs/fluid.md \"Cut cells\"): " + std::to_string(n[0]) + " fluid, " + std::to_string(n[1]) +
+             " cut, " + std::to_string(n[2]) + " solid cells; smallest fluid fraction of a cut cell " +
+             (n[1] ? fmt(fmin) : std::string("-")) + "; " + std::to_string(cc.wall.size()) + " wall points, " +
+             std::to_string(cc.ghost_faces.size()) + " ghost-penalty faces");
+  decide("cut wall", "Nitsche, symmetric (adjoint consistent), gamma_N = " + fmt(coupling_prm_.nitsche_penalty) +
+                         " of gamma_N mu / h (--nitsche-penalty)" + (prm_.stokes ? "" : ", with the inflow term") +
+                         (dropped ? "; " + std::to_string(dropped) +
+                                        " wall points on cell faces facing away from the fluid (solid ends on the "
+                                        "mesh boundary) dropped"
+                                  : std::string()));
+  decide("ghost penalty", "gradient jumps on the faces of cut cells: gamma_u = " +
+                              fmt(coupling_prm_.ghost_penalty_velocity) + ", gamma_p = " +
+                              fmt(coupling_prm_.ghost_penalty_pressure) + " (--ghost-penalty)");
+  decide("inactive unknowns", std::to_string(mesh_.num_points() - cut_dofs_.num_active) + " of " +
+                                  std::to_string(mesh_.num_points()) +
+                                  " fluid nodes lie in Solid cells only: no unknowns, no matrix rows (the system has " +
+                                  std::to_string(ndofs_) + " unknowns on " + std::to_string(cut_dofs_.num_unknown_nodes) +
+                                  " nodes; Solid cells are not assembled)");
+  if (cut_dofs_.num_isolated)
+    decide("cut-off fluid", std::to_string(cut_dofs_.isolated_regions) + " fluid region(s) of " +
+                                std::to_string(cut_dofs_.num_isolated) +
+                                " nodes reach no inlet or outlet: v = 0, p = 0 there, no unknowns");
+}
+
+// Pattern over the unknowns: the active cells plus the two cells of every ghost face, in the compact
+// node numbering; a node without unknowns (isolated, or a hanging node whose masters have none)
+// stands in for the first node of its row that has some (no new entry), a row without any is left out.
+// Built per assembly: kept, it would be a third copy of the matrix next to the Jacobian and the
+// condensed one (the largest item of a cut solve's memory, docs/fluid.md "Cut cells").
+SparseMatrix FluidSolver::cut_pattern() const {
+  const CutCells& cc = cut_->cells;
   const int nn = nodes_per_cell(mesh_.cells[0].type);
   CellBlock rows;
   rows.type = mesh_.cells[0].type;
@@ -156,38 +194,8 @@ void FluidSolver::setup_cut() {
   ElementSet all;
   all.block = &rows;
   for (Index r = 0; r < used; ++r) all.rows.push_back(r);
-  pattern_ = sparsity_pattern(cut_dofs_.num_unknown_nodes, components(), {all});
+  return sparsity_pattern(cut_dofs_.num_unknown_nodes, components(), {all});
 
-  Index n[3] = {0, 0, 0};
-  double fmin = 1;
-  for (size_t k = 0; k < cc.state.size(); ++k) {
-    ++n[int(cc.state[k])];
-    if (cc.state[k] == CutState::Cut) fmin = std::min(fmin, cc.fluid_fraction[k]);
-  }
-  auto fmt = [](double v) { return format_number(v); };
-  decide("fsi coupling",
-         "cut cells (docs/fluid.md \"Cut cells\"): " + std::to_string(n[0]) + " fluid, " + std::to_string(n[1]) +
-             " cut, " + std::to_string(n[2]) + " solid cells; smallest fluid fraction of a cut cell " +
-             (n[1] ? fmt(fmin) : std::string("-")) + "; " + std::to_string(cc.wall.size()) + " wall points, " +
-             std::to_string(cc.ghost_faces.size()) + " ghost-penalty faces");
-  decide("cut wall", "Nitsche, symmetric (adjoint consistent), gamma_N = " + fmt(coupling_prm_.nitsche_penalty) +
-                         " of gamma_N mu / h (--nitsche-penalty)" + (prm_.stokes ? "" : ", with the inflow term") +
-                         (dropped ? "; " + std::to_string(dropped) +
-                                        " wall points on cell faces facing away from the fluid (solid ends on the "
-                                        "mesh boundary) dropped"
-                                  : std::string()));
-  decide("ghost penalty", "gradient jumps on the faces of cut cells: gamma_u = " +
-                              fmt(coupling_prm_.ghost_penalty_velocity) + ", gamma_p = " +
-                              fmt(coupling_prm_.ghost_penalty_pressure) + " (--ghost-penalty)");
-  decide("inactive unknowns", std::to_string(mesh_.num_points() - cut_dofs_.num_active) + " of " +
-                                  std::to_string(mesh_.num_points()) +
-                                  " fluid nodes lie in Solid cells only: no unknowns, no matrix rows (the system has " +
-                                  std::to_string(ndofs_) + " unknowns on " + std::to_string(cut_dofs_.num_unknown_nodes) +
-                                  " nodes; Solid cells are not assembled)");
-  if (cut_dofs_.num_isolated)
-    decide("cut-off fluid", std::to_string(cut_dofs_.isolated_regions) + " fluid region(s) of " +
-                                std::to_string(cut_dofs_.num_isolated) +
-                                " nodes reach no inlet or outlet: v = 0, p = 0 there, no unknowns");
 }
 
 void FluidSolver::for_each_wall_cell(
@@ -267,9 +275,10 @@ SparseMatrix FluidSolver::unknowns_block(SparseMatrix nodal) const {
   // Pairs of nodes that share only Solid cells are not in the pattern (nor in the Jacobian the
   // fieldsplit's S_p is built on): left out.
   const int C = components(), d = dim_;
+  const SparseMatrix pattern = cut_pattern();
   auto in_pattern = [&](Index r, Index c) {
-    const int* begin = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[c * C + d];
-    const int* end = pattern_.innerIndexPtr() + pattern_.outerIndexPtr()[c * C + d + 1];
+    const int* begin = pattern.innerIndexPtr() + pattern.outerIndexPtr()[c * C + d];
+    const int* end = pattern.innerIndexPtr() + pattern.outerIndexPtr()[c * C + d + 1];
     return std::binary_search(begin, end, int(r * C + d));
   };
   std::vector<Eigen::Triplet<double>> t;

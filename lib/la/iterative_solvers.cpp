@@ -184,6 +184,26 @@ class BlockIluGmres : public LinearSolver {
     info_.setup_seconds = sw.seconds();
   }
 
+  // The caller's matrix becomes the solver's (no copy next to it; left empty, as the interface says).
+  void factorize_partial_and_free(SparseMatrix& A) override {
+    la_detail::check_matrix(A, info_.method);
+    free_preconditioner();
+    A_.swap(A);
+    SparseMatrix().swap(A);
+    Stopwatch sw;
+    A_.makeCompressed();
+    ilu_.compute(A_);
+    op_ = std::make_unique<RightPreconditioned>(A_, ilu_);
+    gmres_.compute(*op_);
+    info_.setup_seconds = sw.seconds();
+  }
+  // Everything is rebuilt by the next factorize.
+  void free_preconditioner() override {
+    op_.reset();
+    ilu_ = BlockIlu0(opt_.block_size);
+    SparseMatrix().swap(A_);
+  }
+
   Vector solve(const Vector& b) override {
     if (!op_) throw SolverError(info_.method + ": solve() without factorize()");
     la_detail::check_rhs(A_, b, info_.method);
