@@ -176,9 +176,6 @@ class FluidSolver {
   void setup_cut();
   std::map<std::string, Eigen::Vector3d> cut_region_forces() const;
   NsElementState cell_state(const CellBlock& b, Index row, const Vector& x) const;
-  // f(block, row, ElementValues on its wall points, first and end wall point) for every active cell
-  // with wall points.
-  void for_each_wall_cell(const std::function<void(const CellBlock&, Index, const ElementValues&, Index, Index)>& f) const;
   void assemble_cut_terms(const Vector& x, bool matrix, bool picard, SparseMatrix* J, Vector& R) const;
   std::optional<FsiCouplingInput> coupling_input_;
   Eigen::VectorXd viscous_diag_, mass_diag_;

@@ -190,11 +190,6 @@ void FluidSolver::setup_cut() {
                                 " nodes reach no inlet or outlet: v = 0, p = 0 there, no unknowns");
 }
 
-void FluidSolver::for_each_wall_cell(
-    const std::function<void(const CellBlock&, Index, const ElementValues&, Index, Index)>& f) const {
-  for_each_cut_wall_cell(mesh_, cut_->cells, f);
-}
-
 NsElementState FluidSolver::cell_state(const CellBlock& b, Index row, const Vector& x) const {
   const int d = dim_, nn = int(b.conn.cols());
   NsElementState st;
@@ -214,10 +209,17 @@ void FluidSolver::assemble_cut_terms(const Vector& x, bool matrix, bool picard, 
   Eigen::MatrixXd Ke;
   std::vector<Index> dofs, dofs1;
   // Nitsche on the wall of every active cell that carries wall points.
-  for_each_wall_cell([&](const CellBlock& b, Index row, const ElementValues& ev, Index w0, Index w1) {
-    nitsche_wall(ev, &cc.wall[size_t(w0)], wall_velocity_.middleRows(w0, w1 - w0), ns, cell_state(b, row, x), Fe,
+  for_each_cut_wall_cell(mesh_, cc, [&](const WallCell& wc) {
+    const NsElementState st = cell_state(*wc.block, wc.row, x);
+    const NsElementState fst = wc.split() ? cell_state(*wc.flux_block, wc.flux_row, x) : NsElementState{};
+    nitsche_wall(*wc.ev, wc.split() ? wc.flux_ev : nullptr, &cc.wall[size_t(wc.w0)],
+                 wall_velocity_.middleRows(wc.w0, wc.w1 - wc.w0), ns, st, wc.split() ? &fst : nullptr, Fe,
                  matrix ? &Ke : nullptr);
-    cell_dofs(b, row, dofs);
+    cell_dofs(*wc.block, wc.row, dofs);
+    if (wc.split()) {  // the flux cell's dofs after the cell's (nitsche.hpp)
+      cell_dofs(*wc.flux_block, wc.flux_row, dofs1);
+      dofs.insert(dofs.end(), dofs1.begin(), dofs1.end());
+    }
     add_vector(R, dofs, Fe);
     if (matrix) add_matrix(*J, dofs, Ke);
   });
@@ -247,11 +249,11 @@ std::map<std::string, Eigen::Vector3d> FluidSolver::cut_region_forces() const {
   const NitscheSettings ns = nitsche_settings(prm_, coupling_prm_, false, dt_);
   std::map<std::string, Eigen::Vector3d> F;
   for (const std::string& name : cc.region_names) F[name].setZero();
-  for_each_wall_cell([&](const CellBlock& b, Index row, const ElementValues& ev, Index w0, Index w1) {
-    const Eigen::MatrixXd t = nitsche_traction(ev, &cc.wall[size_t(w0)], wall_velocity_.middleRows(w0, w1 - w0), ns,
-                                               cell_state(b, row, x_));
-    for (Index q = 0; q < w1 - w0; ++q) {
-      const WallPoint& wp = cc.wall[size_t(w0 + q)];
+  for_each_cut_wall_cell(mesh_, cc, [&](const WallCell& wc) {
+    const NsElementState fst = wc.split() ? cell_state(*wc.flux_block, wc.flux_row, x_) : NsElementState{};
+    const Eigen::MatrixXd t = wall_cell_traction(wc, cc, wall_velocity_, ns, cell_state(*wc.block, wc.row, x_), &fst);
+    for (Index q = 0; q < wc.w1 - wc.w0; ++q) {
+      const WallPoint& wp = cc.wall[size_t(wc.w0 + q)];
       const std::string name = wp.region >= 0 && size_t(wp.region) < cc.region_names.size()
                                    ? cc.region_names[size_t(wp.region)]
                                    : std::string("solid");

@@ -34,15 +34,20 @@ struct NitscheSettings {
 
 // ev: the cell's ElementValues on the wall points' reference coordinates (its weights unused; the
 // points' own w are); g: solid velocity per wall point (rows, 3 columns). Fe, Ke as in ns_element
-// (overwritten).
-void nitsche_wall(const ElementValues& ev, const WallPoint* wall, const Eigen::MatrixXd& g,
-                  const NitscheSettings& s, const NsElementState& st, Eigen::VectorXd& Fe, Eigen::MatrixXd* Ke);
+// (overwritten). flux_ev, flux_st (both or neither): the normal fluxes mu grad v n, p n and the test
+// functions' mu grad w n, q from another cell's polynomial at the same points (a small cut's root,
+// cut_force.hpp WallCell); the local dofs are then the cell's nodes followed by the flux cell's.
+void nitsche_wall(const ElementValues& ev, const ElementValues* flux_ev, const WallPoint* wall,
+                  const Eigen::MatrixXd& g, const NitscheSettings& s, const NsElementState& st,
+                  const NsElementState* flux_st, Eigen::VectorXd& Fe, Eigen::MatrixXd* Ke);
 
 // The force density of the fluid on the solid at each wall point (rows x 3, N/m^(d-1)):
-// R_Nitsche with the test function w = e_i, i.e. -(mu grad v n - p n) + pen (v - g) - rho min(v.n,0)(v - g).
-// Its integral equals -R_fluid(v, p; w = e_i on the wall cells' nodes): the residual-based,
-// variationally consistent force (the penalty part is the discrete multiplier's).
-Eigen::MatrixXd nitsche_traction(const ElementValues& ev, const WallPoint* wall, const Eigen::MatrixXd& g,
-                                 const NitscheSettings& s, const NsElementState& st);
+// R_Nitsche with the test function w = e_i, i.e. -(mu grad v n - p n) + pen (v - g) - rho min(v.n,0)(v - g)
+// (the flux from flux_ev / flux_st if given). Its integral equals -R_fluid(v, p; w = e_i on the wall
+// cells' nodes): the residual-based, variationally consistent force (the penalty part is the discrete
+// multiplier's).
+Eigen::MatrixXd nitsche_traction(const ElementValues& ev, const ElementValues* flux_ev, const WallPoint* wall,
+                                 const Eigen::MatrixXd& g, const NitscheSettings& s, const NsElementState& st,
+                                 const NsElementState* flux_st);
 
 }  // namespace fracfsi

@@ -11,15 +11,18 @@
 
 namespace fracfsi {
 
-// The cut is a discontinuous function of the solid's position where a solid face lies exactly on a
-// fluid grid plane (a wall on a cell face, cut_cells.hpp) and a displacement of 1e-10 h moves it into
-// the neighbour cell: another set of active cells and ghost faces, a nodal force some per cent
-// different. Solid faces meshed on the grid (box meshes, the plates of tests/fsi) would then make the
-// coupling iteration flip between the two without a fixed point. The deformed solid's coordinates
+// The cut is a discontinuous function of the solid's position where a solid face crosses a fluid
+// grid plane: on the one side the cells the face leaves fluid slivers in are active, with their
+// ghost-penalty faces; on the other they are Solid and the cells next to them carry the wall on their
+// face, with theirs. The wall terms are continuous there (a sliver's are its root cell's,
+// cut_force.hpp), the ghost penalty is not: the nodal force jumps by 6.4e-3 relative on
+// test_coupled_cut_stiffness' plate (5e-5 without ghost penalty), and the coupling iteration has no
+// fixed point where a face's displacement changes sign (a 2-cycle). The deformed solid's coordinates
 // within kSnap h_min of a coordinate of the fluid nodes (per axis) are therefore set to it: the
-// geometry moves by <= kSnap h_min (below the discretisation error), and an aligned face stays aligned
-// under displacements that small.
-constexpr double kSnap = 1e-3;
+// geometry moves by <= kSnap h_min (below the discretisation error), and a face near a grid plane
+// stays on it. The jump then sits at the band's edge; 3e-3 measured (docs/fsi.md "Cut mode": the
+// plate converges for E = 7e2 ... 1e14; 1e-3 and 5e-3 each leave one E of 1e3, 5e2 in a 2-cycle).
+constexpr double kSnap = 3e-3;
 
 Mesh StaggeredSolver::cut_solid(const Eigen::MatrixXd& u, const Mesh& fluid) const {
   Mesh m = state_.solid;
