@@ -11,9 +11,10 @@ coupling (--coupling penalty), over E = 1e14 ... 1e3 Pa (issue 19, acceptance 3;
   fluid cells thick).
 * E = 1e1 Pa: converges with the balance, or stops with exit 1 naming the divergence and keeps its
   last iterate, as the volume coupling does.
-* Measured: with the default ghost penalty (0.01, 0.1) the cut's nodal force on sliver cells (plate
-  faces that move off a grid line by a fraction of a cell) is too weakly controlled and the E = 1e3
-  iteration does not converge; --ghost-penalty 1 is used here (docs/fsi.md).
+* The default cut settings (--ghost-penalty 0.01,0.1, --nitsche-penalty 20): the plate's faces move
+  off the grid lines by fractions of a cell and leave sliver cells, whose wall terms take their normal
+  flux from a neighbour (lib/fluid/cut_force.hpp WallCell; docs/fsi.md "Cut mode"). Before that the
+  E = 1e3 iteration did not converge with these settings.
 
 Env: FRACFSI_BIN, FRACFSI_TMP."""
 import os
@@ -31,7 +32,7 @@ DP, H = 1.0, 0.005
 COMMON = ["--displace", "left=0,0", "--poisson", "0.3", "--free-slip", "top,bottom", "--pressure", "left=%g" % DP,
           "--pressure", "right=0", "--stokes", "--model-solid", "elastic"]
 KIND = {"volume": ["--coupling", "penalty", "--penalty", "1e-10", "--solid-stabilization", "reaction"],
-        "cut": ["--coupling", "cut", "--ghost-penalty", "1"]}
+        "cut": ["--coupling", "cut"]}
 
 
 def step(kind, E, expect=0):
